@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(dctsync VERSION 0.1.0 LANGUAGES CXX)
+
+# dctsync: design, simulation and tuning workbench for a DCT synchronizer (Gustavsson 2009).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DCTSYNC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DCTSYNC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(DCTSYNC_WITH_MPI "Build MPI execution of sweeps (needs OpenMPI)" OFF)
+option(DCTSYNC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(DCTSYNC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+if(DCTSYNC_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
+
+include(cmake/DctsyncModule.cmake)
+
+add_subdirectory(design)
+add_subdirectory(sim)
+add_subdirectory(optimize)
+add_subdirectory(reports)
+add_subdirectory(apps)
+
+if(DCTSYNC_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(DCTSYNC_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: bench/ is not built")
+  endif()
+endif()

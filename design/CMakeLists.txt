@@ -1,0 +1,1 @@
+dctsync_module(dctsync_design design Eigen3::Eigen)

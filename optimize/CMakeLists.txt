@@ -1,0 +1,5 @@
+dctsync_module(dctsync_optimize optimize dctsync_sim NLopt::nlopt PkgConfig::IPOPT Threads::Threads)
+if(DCTSYNC_WITH_MPI)
+  target_link_libraries(dctsync_optimize PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(dctsync_optimize PUBLIC DCTSYNC_WITH_MPI=1)
+endif()

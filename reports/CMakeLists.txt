@@ -1,0 +1,1 @@
+dctsync_module(dctsync_reports reports dctsync_optimize)
