@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Configures and builds dctsync: scripts/build.sh [release|asan] (default release).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+flavour=${1:-release}
+case "$flavour" in
+  release) flags=(-DCMAKE_BUILD_TYPE=Release) ;;
+  asan)    flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DDCTSYNC_SANITIZE=ON -DDCTSYNC_BUILD_BENCH=OFF) ;;
+  *) echo "build.sh: unknown flavour '$flavour' (release|asan)" >&2; exit 2 ;;
+esac
+cmake -S . -B "build/$flavour" "${flags[@]}" >/dev/null
+cmake --build "build/$flavour" -j "$(nproc)"

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Installs what is needed, builds (Release) and runs the whole test suite; then the unit tests
+# once more under AddressSanitizer + UndefinedBehaviorSanitizer.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+scripts/build.sh release
+(cd build/release && ctest --output-on-failure -j "$(nproc)")
+if [[ "${DCTSYNC_SKIP_SANITIZERS:-0}" != 1 ]]; then
+  scripts/build.sh asan
+  (cd build/asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+     ctest --output-on-failure -j "$(nproc)" -E "${DCTSYNC_SANITIZER_EXCLUDE:-^$}")
+fi
