@@ -1,0 +1,35 @@
+#pragma once
+// The whole resolved configuration of a dctsync run (CONTRACTS.md "Configuration").
+
+#include <cstdint>
+
+#include "sim/config/fields.hpp"
+#include "sim/params/controller_params.hpp"
+#include "sim/params/design_params.hpp"
+#include "sim/params/plant_params.hpp"
+#include "sim/params/scenario_params.hpp"
+#include "sim/params/simulation_params.hpp"
+
+namespace dctsync::config {
+
+/// Every section, defaulting to the thesis baseline (chapter 5 setup).
+struct Config {
+  sim::PlantParams plant;
+  sim::ControllerParams controller;
+  sim::ScenarioParams scenario;
+  sim::SimulationParams simulation;
+  std::uint64_t seed = 20090101;  // the one seed every random draw derives from
+  sim::DesignParams design;
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Group("plant", s.plant);
+    v.Group("controller", s.controller);
+    v.Group("scenario", s.scenario);
+    v.Group("simulation", s.simulation);
+    v.Integer("seed", s.seed);
+    v.Group("design", s.design);
+  }
+};
+
+}  // namespace dctsync::config

@@ -1,0 +1,331 @@
+#pragma once
+// One field list per configuration struct drives JSON load, JSON dump and validation.
+//
+// A configuration struct S declares its fields once:
+//   template <class Self, class V> static void Fields(Self& s, V& v) {
+//     v.Number("mass_kg", s.mass_kg, Rule::Positive(), "kg");
+//     v.Group("fork", s.fork);
+//   }
+// and may add cross-field rules with `void Check(Checker& c) const`.
+// ReadJson, WriteJson and Validate below are the only visitors; a field cannot be loaded
+// without being dumped and validated.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/config/format.hpp"
+#include "sim/config/input_error.hpp"
+#include "sim/config/rule.hpp"
+
+namespace dctsync::config {
+
+using Json = nlohmann::ordered_json;
+
+/// Names of an enumeration's values as they appear in JSON.
+template <class E>
+using Choices = std::vector<std::pair<const char*, E>>;
+
+/// Where each leaf value came from ("built-in default", a file name, "--set"), by field path.
+using SourceMap = std::map<std::string, std::string>;
+
+/// Joins a parent path and a field name ("plant" + "fork" -> "plant.fork").
+inline std::string JoinPath(const std::string& parent, const std::string& name) {
+  return parent.empty() ? name : parent + "." + name;
+}
+
+/// Returns the source recorded for `path`, or "built-in default".
+inline std::string SourceOf(const SourceMap& sources, const std::string& path) {
+  auto it = sources.find(path);
+  return it == sources.end() ? "built-in default" : it->second;
+}
+
+/// Returns the JSON type name used in messages ("number", "string", ...).
+inline std::string JsonTypeName(const Json& j) {
+  if (j.is_number()) return "number";
+  return j.type_name();
+}
+
+/// Cross-field rule checker handed to a struct's Check(); throws InputError on the first failure.
+class Checker {
+ public:
+  Checker(std::string path, const SourceMap& sources) : path_(std::move(path)), sources_(sources) {}
+
+  /// Throws unless `ok`: "<source>: <path>.<field> = <value> <unit>; <rule>".
+  void Require(bool ok, const char* field, double value, const char* unit, const std::string& rule) const {
+    if (ok) return;
+    const std::string path = JoinPath(path_, field);
+    std::string text = FormatNumber(value);
+    if (unit && *unit) text += std::string(" ") + unit;
+    throw InputError(SourceOf(sources_, path) + ": " + path + " = " + text + "; " + rule);
+  }
+  /// Throws unless `ok`, for rules on a field that is not a single number.
+  void RequireThat(bool ok, const char* field, const std::string& rule) const {
+    if (ok) return;
+    const std::string path = JoinPath(path_, field);
+    throw InputError(SourceOf(sources_, path) + ": " + path + ": " + rule);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  const SourceMap& sources_;
+};
+
+template <class S>
+concept HasCheck = requires(const S& s, Checker& c) { s.Check(c); };
+
+template <class S>
+void ReadJson(const Json& j, S& s, const std::string& path, const std::string& source, SourceMap& sources);
+template <class S>
+Json WriteJson(const S& s);
+template <class S>
+void Validate(const S& s, const std::string& path, const SourceMap& sources);
+
+/// Visitor that overwrites the fields present in a JSON object and rejects unknown keys.
+class JsonReader {
+ public:
+  JsonReader(const Json& object, std::string path, std::string source, SourceMap& sources)
+      : object_(object), path_(std::move(path)), source_(std::move(source)), sources_(sources) {}
+
+  void Number(const char* name, double& x, const Rule& = {}, const char* unit = "") {
+    if (const Json* j = Take(name)) {
+      if (!j->is_number()) Fail(name, "expected a number" + Unit(unit), *j);
+      x = j->get<double>();
+    }
+  }
+  void Number(const char* name, std::optional<double>& x, const Rule& = {}, const char* unit = "") {
+    if (const Json* j = Take(name)) {
+      if (j->is_null()) { x.reset(); return; }
+      if (!j->is_number()) Fail(name, "expected a number" + Unit(unit) + " or null", *j);
+      x = j->get<double>();
+    }
+  }
+  template <class I>
+    requires std::is_integral_v<I>
+  void Integer(const char* name, I& x, const Rule& = {}, const char* unit = "") {
+    if (const Json* j = Take(name)) {
+      if (!j->is_number_integer()) Fail(name, "expected an integer" + Unit(unit), *j);
+      if constexpr (std::is_unsigned_v<I>) {
+        if (j->is_number_unsigned() || j->get<long long>() >= 0) { x = j->get<I>(); return; }
+        Fail(name, "expected a non-negative integer", *j);
+      } else {
+        x = j->get<I>();
+      }
+    }
+  }
+  void Flag(const char* name, bool& x) {
+    if (const Json* j = Take(name)) {
+      if (!j->is_boolean()) Fail(name, "expected true or false", *j);
+      x = j->get<bool>();
+    }
+  }
+  void Text(const char* name, std::string& x) {
+    if (const Json* j = Take(name)) {
+      if (!j->is_string()) Fail(name, "expected a string", *j);
+      x = j->get<std::string>();
+    }
+  }
+  template <class E>
+  void Choice(const char* name, E& x, const Choices<E>& choices) {
+    if (const Json* j = Take(name)) {
+      std::vector<std::string> names;
+      for (const auto& [text, value] : choices) names.emplace_back(text);
+      if (!j->is_string()) Fail(name, "expected one of " + List(names), *j);
+      const std::string given = j->get<std::string>();
+      for (const auto& [text, value] : choices)
+        if (given == text) { x = value; return; }
+      Fail(name, "unknown value '" + given + "'; expected one of " + List(names) + DidYouMean(given, names), *j);
+    }
+  }
+  void Numbers(const char* name, std::vector<double>& x, const Rule& = {}, const char* unit = "") {
+    if (const Json* j = Take(name)) {
+      if (!j->is_array()) Fail(name, "expected an array of numbers" + Unit(unit), *j);
+      std::vector<double> values;
+      for (std::size_t i = 0; i < j->size(); ++i) {
+        if (!(*j)[i].is_number())
+          Fail(name, "element [" + std::to_string(i) + "]: expected a number", (*j)[i]);
+        values.push_back((*j)[i].get<double>());
+      }
+      x = std::move(values);
+    }
+  }
+  template <class S>
+  void Group(const char* name, S& sub) {
+    if (const Json* j = Take(name)) ReadJson(*j, sub, JoinPath(path_, name), source_, sources_);
+  }
+  template <class S>
+  void Optional(const char* name, std::optional<S>& sub) {
+    if (const Json* j = Take(name)) {
+      if (j->is_null()) { sub.reset(); return; }
+      if (!sub) sub.emplace();
+      ReadJson(*j, *sub, JoinPath(path_, name), source_, sources_);
+    }
+  }
+  template <class S>
+  void List(const char* name, std::vector<S>& items) {
+    if (const Json* j = Take(name)) {
+      if (!j->is_array()) Fail(name, "expected an array of objects", *j);
+      std::vector<S> loaded(j->size());
+      for (std::size_t i = 0; i < j->size(); ++i)
+        ReadJson((*j)[i], loaded[i], JoinPath(path_, name) + "[" + std::to_string(i) + "]", source_, sources_);
+      items = std::move(loaded);
+    }
+  }
+
+  /// Throws for the first key of the object that no field consumed.
+  void RejectUnknownKeys() const {
+    for (const auto& [key, value] : object_.items()) {
+      bool known = false;
+      for (const auto& name : names_) known = known || name == key;
+      if (!known)
+        throw InputError(source_ + ": " + JoinPath(path_, key) + ": unknown key" + DidYouMean(key, names_));
+    }
+  }
+
+ private:
+  const Json* Take(const char* name) {
+    names_.emplace_back(name);
+    auto it = object_.find(name);
+    if (it == object_.end()) return nullptr;
+    MarkSource(JoinPath(path_, name), *it);
+    return &*it;
+  }
+  void MarkSource(const std::string& path, const Json& j) {
+    sources_[path] = source_;
+    if (j.is_array())
+      for (std::size_t i = 0; i < j.size(); ++i) sources_[path + "[" + std::to_string(i) + "]"] = source_;
+  }
+  [[noreturn]] void Fail(const char* name, const std::string& rule, const Json& got) const {
+    throw InputError(source_ + ": " + JoinPath(path_, name) + " = " + got.dump() + " (" + JsonTypeName(got) +
+                     "); " + rule);
+  }
+  static std::string Unit(const char* unit) { return unit && *unit ? std::string(" in ") + unit : ""; }
+  static std::string List(const std::vector<std::string>& names) {
+    std::string out;
+    for (const auto& n : names) out += (out.empty() ? "'" : ", '") + n + "'";
+    return out;
+  }
+
+  const Json& object_;
+  std::string path_;
+  std::string source_;
+  SourceMap& sources_;
+  std::vector<std::string> names_;
+};
+
+/// Visitor that writes every field to a JSON object, in declaration order.
+class JsonWriter {
+ public:
+  void Number(const char* name, const double& x, const Rule& = {}, const char* = "") { out_[name] = x; }
+  void Number(const char* name, const std::optional<double>& x, const Rule& = {}, const char* = "") {
+    out_[name] = x ? Json(*x) : Json(nullptr);
+  }
+  template <class I>
+  void Integer(const char* name, const I& x, const Rule& = {}, const char* = "") { out_[name] = x; }
+  void Flag(const char* name, const bool& x) { out_[name] = x; }
+  void Text(const char* name, const std::string& x) { out_[name] = x; }
+  template <class E>
+  void Choice(const char* name, const E& x, const Choices<E>& choices) {
+    for (const auto& [text, value] : choices)
+      if (value == x) out_[name] = text;
+  }
+  void Numbers(const char* name, const std::vector<double>& x, const Rule& = {}, const char* = "") { out_[name] = x; }
+  template <class S>
+  void Group(const char* name, const S& sub) { out_[name] = WriteJson(sub); }
+  template <class S>
+  void Optional(const char* name, const std::optional<S>& sub) { out_[name] = sub ? WriteJson(*sub) : Json(nullptr); }
+  template <class S>
+  void List(const char* name, const std::vector<S>& items) {
+    Json array = Json::array();
+    for (const auto& item : items) array.push_back(WriteJson(item));
+    out_[name] = std::move(array);
+  }
+  Json Take() { return std::move(out_); }
+
+ private:
+  Json out_ = Json::object();
+};
+
+/// Visitor that checks every numeric field against its rule, then each struct's Check().
+class Validator {
+ public:
+  Validator(std::string path, const SourceMap& sources) : path_(std::move(path)), sources_(sources) {}
+
+  void Number(const char* name, const double& x, const Rule& rule = {}, const char* unit = "") {
+    Test(JoinPath(path_, name), x, rule, unit);
+  }
+  void Number(const char* name, const std::optional<double>& x, const Rule& rule = {}, const char* unit = "") {
+    if (x) Test(JoinPath(path_, name), *x, rule, unit);
+  }
+  template <class I>
+  void Integer(const char* name, const I& x, const Rule& rule = {}, const char* unit = "") {
+    Test(JoinPath(path_, name), static_cast<double>(x), rule, unit);
+  }
+  void Flag(const char*, const bool&) {}
+  void Text(const char*, const std::string&) {}
+  template <class E>
+  void Choice(const char*, const E&, const Choices<E>&) {}
+  void Numbers(const char* name, const std::vector<double>& x, const Rule& rule = {}, const char* unit = "") {
+    for (std::size_t i = 0; i < x.size(); ++i)
+      Test(JoinPath(path_, name) + "[" + std::to_string(i) + "]", x[i], rule, unit);
+  }
+  template <class S>
+  void Group(const char* name, const S& sub) { Validate(sub, JoinPath(path_, name), sources_); }
+  template <class S>
+  void Optional(const char* name, const std::optional<S>& sub) {
+    if (sub) Validate(*sub, JoinPath(path_, name), sources_);
+  }
+  template <class S>
+  void List(const char* name, const std::vector<S>& items) {
+    for (std::size_t i = 0; i < items.size(); ++i)
+      Validate(items[i], JoinPath(path_, name) + "[" + std::to_string(i) + "]", sources_);
+  }
+
+ private:
+  void Test(const std::string& path, double value, const Rule& rule, const char* unit) const {
+    if (rule.Admits(value)) return;
+    std::string text = FormatNumber(value);
+    if (unit && *unit) text += std::string(" ") + unit;
+    throw InputError(SourceOf(sources_, path) + ": " + path + " = " + text + "; " + rule.Describe());
+  }
+  std::string path_;
+  const SourceMap& sources_;
+};
+
+/// Overwrites the fields of `s` named in JSON object `j`; throws InputError on unknown keys or wrong types.
+template <class S>
+void ReadJson(const Json& j, S& s, const std::string& path, const std::string& source, SourceMap& sources) {
+  if (!j.is_object())
+    throw InputError(source + ": " + (path.empty() ? "<top level>" : path) + " = " + j.dump() + " (" +
+                     JsonTypeName(j) + "); expected an object");
+  JsonReader reader(j, path, source, sources);
+  S::Fields(s, reader);
+  reader.RejectUnknownKeys();
+}
+
+/// Returns every field of `s` as a JSON object.
+template <class S>
+Json WriteJson(const S& s) {
+  JsonWriter writer;
+  S::Fields(s, writer);
+  return writer.Take();
+}
+
+/// Checks every field rule and cross-field rule of `s`; throws InputError naming the first violation.
+template <class S>
+void Validate(const S& s, const std::string& path, const SourceMap& sources) {
+  Validator validator(path, sources);
+  S::Fields(s, validator);
+  if constexpr (HasCheck<S>) {
+    Checker checker(path, sources);
+    s.Check(checker);
+  }
+}
+
+}  // namespace dctsync::config

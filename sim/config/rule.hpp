@@ -1,0 +1,31 @@
+#pragma once
+// Value rules of numeric configuration fields: finiteness and optional (in)clusive bounds.
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+
+namespace dctsync::config {
+
+/// A numeric field's admissible set: always finite, optionally bounded below and above.
+struct Rule {
+  std::optional<double> lower;
+  bool lower_inclusive = true;
+  std::optional<double> upper;
+  bool upper_inclusive = true;
+
+  /// Returns true when `value` is finite and within the bounds.
+  bool Admits(double value) const;
+  /// Describes the rule for error messages, e.g. "must be > 0".
+  std::string Describe() const;
+
+  static Rule Any() { return {}; }
+  static Rule Positive() { return {0.0, false, std::nullopt, true}; }
+  static Rule NonNegative() { return {0.0, true, std::nullopt, true}; }
+  static Rule AtLeast(double v) { return {v, true, std::nullopt, true}; }
+  static Rule Between(double lo, double hi) { return {lo, true, hi, true}; }
+  static Rule Above(double lo, double hi) { return {lo, false, hi, true}; }  // lo < x <= hi
+};
+
+}  // namespace dctsync::config

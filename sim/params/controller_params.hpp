@@ -1,0 +1,160 @@
+#pragma once
+// Parameters of the control software (thesis chapter 4, appendices B–C).
+
+#include <string>
+#include <vector>
+
+#include "sim/config/fields.hpp"
+#include "sim/params/plant_params.hpp"
+
+namespace dctsync::sim {
+
+/// Transport PID of one state (eq. 4.8/4.10): u = K (e + K_i ∫e + K_d de/dt).
+struct StatePid {
+  // K = gain_factor · K̃ when the gains are derived from the model (section 5: 0.3; 0.05 engaging).
+  double gain_factor = 0.3;
+  double K_N_per_m = 0.0;
+  double Ki_per_s = 0.0;
+  double Kd_s = 0.0;
+  // The integral part is enabled this long after entering the state (CalcControlParams, table C.1).
+  double integral_delay_s = 0.05;
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Number("gain_factor", s.gain_factor, Rule::NonNegative());
+    v.Number("K_N_per_m", s.K_N_per_m, Rule::NonNegative(), "N/m");
+    v.Number("Ki_per_s", s.Ki_per_s, Rule::NonNegative(), "1/s");
+    v.Number("Kd_s", s.Kd_s, Rule::NonNegative(), "s");
+    v.Number("integral_delay_s", s.integral_delay_s, Rule::NonNegative(), "s");
+  }
+};
+
+/// Transport controller of states ±1, ±3, ±4 and 10 (section 4.3.1).
+struct TransportParams {
+  // When true, K, K_i, K_d of every state are computed from the controller's model by the
+  // Ziegler–Nichols step rule of table 4.5 (K = gain_factor·1.2/(bL), K_i = 1/(2L), K_d = L/2,
+  // erratum 1), and the K_N_per_m/Ki_per_s/Kd_s fields show the result; set false to give them.
+  bool derive_from_model = true;
+  StatePid before_sync{0.3};
+  StatePid after_sync{0.3};
+  StatePid engaging{0.05};
+  StatePid disengaging{0.3};
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Flag("derive_from_model", s.derive_from_model);
+    v.Group("before_sync", s.before_sync);
+    v.Group("after_sync", s.after_sync);
+    v.Group("engaging", s.engaging);
+    v.Group("disengaging", s.disengaging);
+  }
+};
+
+/// Synchronization-interval controller (section 4.3.2, appendix B).
+enum class SyncMode { kManual, kPid };
+
+/// The seven parameters of the manual synchronization controller (table 4.7) and its PID alternative.
+struct SyncControllerParams {
+  SyncMode mode = SyncMode::kManual;
+  double f_0_N = 15.0;            // section 5
+  double f_ss_N = 75.0;           // section 5
+  // Section 5 leaves f_max blank (erratum 7). 300 N on the positive side keeps line 1 below
+  // p_max with the back pressure and compensations (A_1 p_max = 471 N); the negative side
+  // uses f_max·A_2/A_1 (appendix B has f_maxPos, f_maxNeg; A_2 < A_1, section 5.1).
+  double f_max_N = 300.0;
+  double f_end_N = 35.0;          // section 5
+  double k_s_lo_N_per_s = 4.0e3;  // section 5
+  double k_s_hi_N_per_s = 2.0e4;  // section 5
+  double omega_end_rad_per_s = 5.0;  // section 5
+  // T_d = T_ad + T_cd + this: delay from requested force to synchronization force (4.3.2).
+  double force_dynamics_delay_s = 10.0e-3;
+  StatePid pid{0.0, 0.0, 0.0, 0.0, 0.0};
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Choice("mode", s.mode, config::Choices<SyncMode>{{"manual", SyncMode::kManual}, {"pid", SyncMode::kPid}});
+    v.Number("f_0_N", s.f_0_N, Rule::Positive(), "N");
+    v.Number("f_ss_N", s.f_ss_N, Rule::Positive(), "N");
+    v.Number("f_max_N", s.f_max_N, Rule::Positive(), "N");
+    v.Number("f_end_N", s.f_end_N, Rule::Positive(), "N");
+    v.Number("k_s_lo_N_per_s", s.k_s_lo_N_per_s, Rule::Positive(), "N/s");
+    v.Number("k_s_hi_N_per_s", s.k_s_hi_N_per_s, Rule::Positive(), "N/s");
+    v.Number("omega_end_rad_per_s", s.omega_end_rad_per_s, Rule::NonNegative(), "rad/s");
+    v.Number("force_dynamics_delay_s", s.force_dynamics_delay_s, Rule::NonNegative(), "s");
+    v.Group("pid", s.pid);
+  }
+  void Check(const config::Checker& c) const;
+};
+
+/// Detent compensation source (section 5.4).
+enum class DetentCompensation { kModel, kNone, kTable };
+
+/// Observer options (section 4.2).
+struct ObserverParams {
+  // Section 5.6: use the fork position prediction as the detent-estimation input.
+  bool prediction_for_detent = false;
+  // Section 4.2.1: use the prediction as controller feedback (not used in the thesis).
+  bool prediction_for_feedback = false;
+  DetentCompensation detent_compensation = DetentCompensation::kModel;
+  // Used when detent_compensation = "table" (section 5.4, fig. 5.7).
+  DetentTable detent_table;
+  bool friction_compensation = true;
+  bool drag_compensation = true;
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Flag("prediction_for_detent", s.prediction_for_detent);
+    v.Flag("prediction_for_feedback", s.prediction_for_feedback);
+    v.Choice("detent_compensation", s.detent_compensation,
+             config::Choices<DetentCompensation>{{"model", DetentCompensation::kModel},
+                                                 {"none", DetentCompensation::kNone},
+                                                 {"table", DetentCompensation::kTable}});
+    v.Group("detent_table", s.detent_table);
+    v.Flag("friction_compensation", s.friction_compensation);
+    v.Flag("drag_compensation", s.drag_compensation);
+  }
+};
+
+/// State machine (section 4.1, appendix C).
+struct StateMachineParams {
+  // Position reference ramp of ±4 and 10 (section 5: 0.1 mm/ms).
+  double ramp_rate_m_per_s = 0.1;
+  // HandleCounter(): band around the reference and the time to stay in it before StateShift.
+  double settle_band_m = 0.2e-3;
+  double settle_time_s = 10.0e-3;
+  // dω of fig. 4.2: |slip| below this ends the synchronization state.
+  double sync_done_slip_rad_per_s = 2.0;
+  // Idle-line pressure (CalcBackPressure): enough braking force without saturating the active line.
+  double back_pressure_Pa = 2.0e5;
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Number("ramp_rate_m_per_s", s.ramp_rate_m_per_s, Rule::Positive(), "m/s");
+    v.Number("settle_band_m", s.settle_band_m, Rule::Positive(), "m");
+    v.Number("settle_time_s", s.settle_time_s, Rule::NonNegative(), "s");
+    v.Number("sync_done_slip_rad_per_s", s.sync_done_slip_rad_per_s, Rule::Positive(), "rad/s");
+    v.Number("back_pressure_Pa", s.back_pressure_Pa, Rule::NonNegative(), "Pa");
+  }
+};
+
+/// The whole control software.
+struct ControllerParams {
+  double sample_time_s = 3.125e-3;   // T_s (section 5)
+  int control_delay_samples = 1;     // T_cd = T_s (chapter 4)
+  TransportParams transport;
+  SyncControllerParams sync;
+  ObserverParams observer;
+  StateMachineParams state_machine;
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Number("sample_time_s", s.sample_time_s, Rule::Above(0.0, 1.0), "s");
+    v.Integer("control_delay_samples", s.control_delay_samples, Rule::Between(0, 100), "samples");
+    v.Group("transport", s.transport);
+    v.Group("sync", s.sync);
+    v.Group("observer", s.observer);
+    v.Group("state_machine", s.state_machine);
+  }
+};
+
+}  // namespace dctsync::sim

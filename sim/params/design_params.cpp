@@ -1,0 +1,45 @@
+#include "sim/params/design_params.hpp"
+
+#include <cmath>
+#include <set>
+
+namespace dctsync::sim {
+
+void UserPlantParams::Check(const config::Checker& c) const {
+  c.RequireThat(!den.empty(), "den", "is empty; must have at least 2 coefficients (degree >= 1)");
+  c.RequireThat(!num.empty(), "num", "is empty; must have at least 1 coefficient");
+  for (std::size_t i = 0; i < num.size(); ++i)
+    c.Require(std::isfinite(num[i]), ("num[" + std::to_string(i) + "]").c_str(), num[i], "", "must be finite");
+  for (std::size_t i = 0; i < den.size(); ++i)
+    c.Require(std::isfinite(den[i]), ("den[" + std::to_string(i) + "]").c_str(), den[i], "", "must be finite");
+  c.Require(den.front() != 0.0, "den[0]", den.front(), "", "leading coefficient must be nonzero");
+  c.RequireThat(den.size() >= 2, "den",
+                "has degree 0; a plant needs a denominator of degree >= 1");
+  std::size_t first_nonzero = 0;
+  while (first_nonzero < num.size() && num[first_nonzero] == 0.0) ++first_nonzero;
+  c.RequireThat(first_nonzero < num.size(), "num", "is all zeros; the plant would be identically 0");
+  const std::size_t num_degree = num.size() - 1 - first_nonzero;
+  c.RequireThat(num_degree <= den.size() - 1, "num",
+                "has degree " + std::to_string(num_degree) + " > denominator degree " +
+                    std::to_string(den.size() - 1) + "; the plant must be proper");
+}
+
+void DesignControllerParams::Check(const config::Checker& c) const {
+  c.RequireThat(!name.empty(), "name", "must not be empty");
+}
+
+void DesignParams::Check(const config::Checker& c) const {
+  if (control_delay_samples)
+    c.Require(std::floor(*control_delay_samples) == *control_delay_samples, "control_delay_samples",
+              *control_delay_samples, "samples", "must be a whole number of samples");
+  c.RequireThat(!plant || !controllers.empty(), "controllers",
+                "is empty; with a user plant in design.plant, list the controllers to analyse");
+  c.RequireThat(!plant || domain == DesignDomain::kContinuous || sample_time_s.has_value(), "sample_time_s",
+                "is null; a discrete analysis of a user plant needs design.sample_time_s");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < controllers.size(); ++i)
+    c.RequireThat(names.insert(controllers[i].name).second, ("controllers[" + std::to_string(i) + "].name").c_str(),
+                  "'" + controllers[i].name + "' is used twice; names key the loops in design.json");
+}
+
+}  // namespace dctsync::sim

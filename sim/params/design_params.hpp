@@ -1,0 +1,91 @@
+#pragma once
+// The `design` section: linear analysis of the DCT transport loop or of any user plant.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/config/fields.hpp"
+
+namespace dctsync::sim {
+
+using config::Rule;
+
+/// A user's plant as a continuous transfer function, coefficients in descending powers.
+struct UserPlantParams {
+  std::vector<double> num = {1.0};
+  std::vector<double> den = {1.0, 1.0};
+  double input_delay_s = 0.0;
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Numbers("num", s.num);
+    v.Numbers("den", s.den);
+    v.Number("input_delay_s", s.input_delay_s, Rule::NonNegative(), "s");
+  }
+  void Check(const config::Checker& c) const;
+};
+
+/// Controller structure of a loop to analyse.
+enum class ControllerType { kGain, kPi, kPd, kPid };
+
+inline const config::Choices<ControllerType>& ControllerTypeChoices() {
+  static const config::Choices<ControllerType> choices = {{"gain", ControllerType::kGain},
+                                                          {"pi", ControllerType::kPi},
+                                                          {"pd", ControllerType::kPd},
+                                                          {"pid", ControllerType::kPid}};
+  return choices;
+}
+
+/// One controller K(1 + K_i/s + K_d s) to analyse (terms absent from `type` are ignored).
+struct DesignControllerParams {
+  std::string name = "P";
+  ControllerType type = ControllerType::kGain;
+  double K = 1.0;
+  double Ki_per_s = 0.0;
+  double Kd_s = 0.0;
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Text("name", s.name);
+    v.Choice("type", s.type, ControllerTypeChoices());
+    v.Number("K", s.K, Rule::Positive());
+    v.Number("Ki_per_s", s.Ki_per_s, Rule::NonNegative(), "1/s");
+    v.Number("Kd_s", s.Kd_s, Rule::NonNegative(), "s");
+  }
+  void Check(const config::Checker& c) const;
+};
+
+/// Analysis domain of the loops.
+enum class DesignDomain { kContinuous, kDiscrete };
+
+/// The `design` section (CONTRACTS.md, design.json).
+struct DesignParams {
+  // Absent: the transport model G_t(s) of the `plant` section; present: the user's plant.
+  std::optional<UserPlantParams> plant;
+  DesignDomain domain = DesignDomain::kDiscrete;
+  // Null: controller.sample_time_s for the DCT model; required for a discrete user plant.
+  std::optional<double> sample_time_s;
+  // Null: controller.control_delay_samples for the DCT model, 0 for a user plant.
+  std::optional<double> control_delay_samples;
+  // Empty for the DCT model: the thesis' PID and PD loops at K = gain_factor·K̃.
+  std::vector<DesignControllerParams> controllers;
+  double gain_factor = 0.3;
+  int frequency_points = 2000;
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Optional("plant", s.plant);
+    v.Choice("domain", s.domain,
+             config::Choices<DesignDomain>{{"continuous", DesignDomain::kContinuous},
+                                           {"discrete", DesignDomain::kDiscrete}});
+    v.Number("sample_time_s", s.sample_time_s, Rule::Above(0.0, 1.0e3), "s");
+    v.Number("control_delay_samples", s.control_delay_samples, Rule::Between(0.0, 100.0), "samples");
+    v.List("controllers", s.controllers);
+    v.Number("gain_factor", s.gain_factor, Rule::Positive());
+    v.Integer("frequency_points", s.frequency_points, Rule::Between(10, 100000));
+  }
+  void Check(const config::Checker& c) const;
+};
+
+}  // namespace dctsync::sim
