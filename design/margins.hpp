@@ -1,0 +1,55 @@
+#pragma once
+// Stability margins of unity-feedback loops: gain, phase and delay margins, Ms and Mt.
+
+#include <optional>
+#include <vector>
+
+#include "design/discrete_transfer_function.hpp"
+#include "design/frequency_function.hpp"
+#include "design/transfer_function.hpp"
+
+namespace dctsync::design {
+
+/// Search settings; the defaults suit loops whose dynamics lie inside NaturalRange().
+struct MarginOptions {
+  int grid_points = 2000;              ///< log-spaced bracketing points over the range
+  double max_phase_step_rad = 0.2;     ///< extra points so the delay phase moves at most this per step
+  std::optional<double> low_rad_per_s;   ///< default: NaturalRange().first / 10
+  std::optional<double> high_rad_per_s;  ///< default: NaturalRange().second (π/T for discrete)
+};
+
+/// One crossing: phase crossover (value = gain margin, absolute) or gain crossover
+/// (value = phase margin in degrees).
+struct Crossing {
+  double frequency_rad_per_s = 0.0;
+  double value = 0.0;
+};
+
+/// Margins of the loop; the top-level fields are the critical crossing (smallest |GM| in dB,
+/// smallest PM, smallest delay margin); every crossing found is listed. Missing = nullopt.
+struct Margins {
+  std::optional<double> gain_margin;                ///< absolute factor
+  std::optional<double> gain_margin_dB;
+  std::optional<double> phase_crossover_rad_per_s;  ///< where the critical GM is taken
+  std::optional<double> phase_margin_deg;           ///< wrapped to (−180, 180]
+  std::optional<double> gain_crossover_rad_per_s;   ///< where the critical PM is taken
+  std::optional<double> delay_margin_s;             ///< min over gain crossovers of (PM mod 360°)/ω
+  std::optional<double> delay_margin_samples;       ///< discrete loops only
+  double ms = 0.0;                                  ///< max |S| over the range
+  double ms_frequency_rad_per_s = 0.0;
+  double mt = 0.0;                                  ///< max |T| over the range
+  double mt_frequency_rad_per_s = 0.0;
+  std::vector<Crossing> phase_crossovers;           ///< all, ascending frequency
+  std::vector<Crossing> gain_crossovers;            ///< all, ascending frequency
+};
+
+/// Returns the bracketing grid (rad/s) used for a loop: log spacing plus delay-phase refinement.
+std::vector<double> MarginGrid(const FrequencyFunction& loop, const MarginOptions& options = {});
+/// Computes the margins of the loop by bracketing on MarginGrid and Brent refinement.
+Margins ComputeMargins(const FrequencyFunction& loop, const MarginOptions& options = {});
+/// Computes the margins of a continuous loop (input delay included); throws like ValidateStructure.
+Margins ComputeMargins(const TransferFunction& loop, const MarginOptions& options = {});
+/// Computes the margins of a discrete loop (delay_samples included); throws like ValidateStructure.
+Margins ComputeMargins(const DiscreteTransferFunction& loop, const MarginOptions& options = {});
+
+}  // namespace dctsync::design

@@ -1,0 +1,81 @@
+#include "design/margins.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "design/zoh.hpp"
+
+namespace dctsync::design {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Published reference (GNU Octave control package margin test), tolerance 0.5 %.
+TEST(Margins, ThirdOrderLoopMatchesOctaveReference) {
+  const TransferFunction l{{24.0}, {1.0, 6.0, 11.0, 6.0}, 0.0};
+  const Margins m = ComputeMargins(l);
+  ASSERT_TRUE(m.gain_margin && m.phase_margin_deg);
+  EXPECT_NEAR(*m.gain_margin, 2.50, 0.005 * 2.50);
+  EXPECT_NEAR(*m.phase_crossover_rad_per_s, 3.317, 0.005 * 3.317);
+  EXPECT_NEAR(*m.phase_margin_deg, 35.43, 0.005 * 35.43);
+  EXPECT_NEAR(*m.gain_crossover_rad_per_s, 2.064, 0.005 * 2.064);
+  // Exact: phase crossover at ω² = 11 where |L| = 24/60, so GM = 2.5 to machine precision.
+  EXPECT_NEAR(*m.phase_crossover_rad_per_s, std::sqrt(11.0), 1e-12);
+  EXPECT_NEAR(*m.gain_margin, 2.5, 1e-12);
+  EXPECT_NEAR(*m.gain_margin_dB, 20 * std::log10(2.5), 1e-11);
+}
+
+TEST(Margins, ZohDiscretisedThirdOrderLoopMatchesOctaveReference) {
+  const Margins m = ComputeMargins(Discretize({{24.0}, {1.0, 6.0, 11.0, 6.0}, 0.0}, 0.3));
+  ASSERT_TRUE(m.gain_margin && m.phase_margin_deg && m.delay_margin_samples);
+  EXPECT_NEAR(*m.gain_margin, 1.412, 0.005 * 1.412);
+  EXPECT_NEAR(*m.phase_margin_deg, 18.60, 0.005 * 18.60);
+  EXPECT_NEAR(*m.delay_margin_samples * 0.3, *m.delay_margin_s, 1e-15);
+}
+
+// Analytic: L = K·b/s·e^{−sL}: ω_c = Kb, PM = 90° − ω_c·L, ω_p = π/(2L), GM = π/(2LKb),
+// delay margin = PM_rad/ω_c.
+TEST(Margins, IntegratorWithDelayMatchesAnalyticMargins) {
+  const double K = 2.0, b = 1.5, L = 0.2;
+  const Margins m = ComputeMargins(TransferFunction{{K * b}, {1.0, 0.0}, L});
+  const double wc = K * b;
+  ASSERT_TRUE(m.gain_margin && m.phase_margin_deg && m.delay_margin_s);
+  EXPECT_NEAR(*m.gain_crossover_rad_per_s, wc, 1e-12 * wc);
+  EXPECT_NEAR(*m.phase_margin_deg, 90.0 - wc * L * 180 / kPi, 1e-10);
+  EXPECT_NEAR(*m.phase_crossover_rad_per_s, kPi / (2 * L), 1e-10);
+  EXPECT_NEAR(*m.gain_margin, kPi / (2 * L * K * b), 1e-10);
+  EXPECT_NEAR(*m.delay_margin_s, (kPi / 2 - wc * L) / wc, 1e-12);
+  // Further phase crossovers at (4k+1)π/(2L) have larger GMs; all are listed.
+  ASSERT_GE(m.phase_crossovers.size(), 3u);
+  EXPECT_NEAR(m.phase_crossovers[1].frequency_rad_per_s, 5 * kPi / (2 * L), 1e-9);
+  EXPECT_NEAR(m.phase_crossovers[1].value, 5 * kPi / (2 * L * K * b), 1e-8);
+}
+
+TEST(Margins, SensitivityPeaksMatchDenseSearch) {
+  const TransferFunction l{{24.0}, {1.0, 6.0, 11.0, 6.0}, 0.0};
+  const Margins m = ComputeMargins(l);
+  double ms = 0.0, mt = 0.0;
+  for (double w = 1e-3; w < 100.0; w *= 1.0001) {
+    const auto v = EvaluateAtFrequency(l, w);
+    ms = std::max(ms, 1.0 / std::abs(1.0 + v));
+    mt = std::max(mt, std::abs(v / (1.0 + v)));
+  }
+  EXPECT_NEAR(m.ms, ms, 1e-6 * ms);
+  EXPECT_NEAR(m.mt, mt, 1e-6 * mt);
+  EXPECT_GE(m.ms, ms);  // refined peak is at least the grid peak
+  EXPECT_GT(m.ms, 1.0 / (1.0 - 1.0 / *m.gain_margin) - 1e-9);  // |S(jω_p)| = 1/(1 − 1/GM)
+}
+
+TEST(Margins, MissingMarginsAreNullopt) {
+  // 1/(s + 1): |L| < 1 for ω > 0 and phase never reaches −180°.
+  const Margins m = ComputeMargins(TransferFunction{{0.5}, {1.0, 1.0}, 0.0});
+  EXPECT_FALSE(m.gain_margin);
+  EXPECT_FALSE(m.phase_margin_deg);
+  EXPECT_FALSE(m.delay_margin_s);
+  EXPECT_FALSE(m.delay_margin_samples);
+}
+
+}  // namespace
+}  // namespace dctsync::design
