@@ -17,6 +17,7 @@ option(DCTSYNC_WITH_MPI "Build MPI execution of sweeps (needs OpenMPI)" OFF)
 option(DCTSYNC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra)
+add_compile_definitions(DCTSYNC_VERSION="${PROJECT_VERSION}")
 if(DCTSYNC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -1,4 +1,3 @@
 file(GLOB_RECURSE app_sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/apps/*.cpp")
 add_executable(dctsync ${app_sources})
 target_link_libraries(dctsync PRIVATE dctsync_reports CLI11::CLI11)
-target_compile_definitions(dctsync PRIVATE DCTSYNC_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,49 @@
+#pragma once
+// Options every command shares (--config, --set, --out, --verbose) and the exit-status contract.
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "sim/config/config_loader.hpp"
+
+namespace dctsync::apps {
+
+/// Exit statuses of CONTRACTS.md.
+enum ExitStatus : int { kSuccess = 0, kResultFailure = 1, kBadInput = 2, kInternalError = 3 };
+
+/// The options shared by every command.
+struct CommonOptions {
+  std::optional<std::string> config_file;
+  std::vector<std::string> sets;
+  std::optional<std::string> out_dir;
+  bool verbose = false;
+};
+
+/// A command's body, run after parsing; returns an ExitStatus.
+using CommandBody = std::function<int()>;
+
+/// Adds --config, --set, --out and --verbose to `command`.
+void AddCommonOptions(CLI::App& command, CommonOptions& options);
+
+/// Resolves the configuration of a command (baseline, scenario, --config, --set); throws InputError.
+config::ResolvedConfig LoadConfig(const CommonOptions& options, const std::optional<std::string>& scenario = {});
+
+/// Returns --out, or ./dctsync-out/<command>.
+std::filesystem::path OutputFolder(const CommonOptions& options, const std::string& command);
+
+/// Returns true when progress should be shown on stderr (a terminal, or --verbose).
+bool ShowProgress(const CommonOptions& options);
+
+/// Registers one subcommand; `selected` is set to its body when the user names it.
+using CommandRegistrar = void (*)(CLI::App& app, CommandBody& selected);
+
+void RegisterConfigCommand(CLI::App& app, CommandBody& selected);
+void RegisterScenariosCommand(CLI::App& app, CommandBody& selected);
+void RegisterDesignCommand(CLI::App& app, CommandBody& selected);
+
+}  // namespace dctsync::apps
