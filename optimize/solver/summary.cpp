@@ -1,0 +1,17 @@
+#include "optimize/solver/summary.hpp"
+
+#include "optimize/solver/format.hpp"
+
+namespace dctsync::optimize {
+
+std::string Summary::BriefReport() const {
+  std::string out = algorithm + ": " + std::string(ToString(status)) + " (" + message + ")";
+  out += ", f = " + FormatNumber(objective);
+  out += feasible ? ", feasible" : ", infeasible (max violation " + FormatNumber(max_violation) + ")";
+  out += ", " + std::to_string(evaluations) + " evaluations";
+  if (failed_evaluations > 0) out += " (" + std::to_string(failed_evaluations) + " failed)";
+  out += ", " + FormatNumber(wall_s) + " s";
+  return out;
+}
+
+}  // namespace dctsync::optimize
