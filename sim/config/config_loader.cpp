@@ -19,6 +19,8 @@ Json ParseJsonText(const std::string& text, const std::string& source) {
     const auto colon = what.rfind(": ");
     throw InputError(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
                      ": malformed JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
+  } catch (const Json::out_of_range& e) {
+    throw InputError(source + ": a number is out of range (not finite): " + e.what());
   }
 }
 
@@ -78,6 +80,8 @@ void ApplySet(const std::string& assignment, ResolvedConfig& resolved) {
     value = Json::parse(text);
   } catch (const Json::parse_error&) {
     value = text;  // not JSON: a plain string such as a scenario name
+  } catch (const Json::out_of_range&) {
+    throw InputError(source + ": " + path + " = " + text + "; must be a finite number");
   }
   // The patch names only the assigned leaf; a list element patches a copy of its whole list,
   // because list elements are read onto defaults.

@@ -1,0 +1,134 @@
+// Configuration: defaults are valid, dump and load agree, and bad input is named precisely.
+
+#include "sim/config/config_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sim/scenarios/builtin_scenarios.hpp"
+
+namespace dctsync::config {
+namespace {
+
+ResolvedConfig Resolve(std::vector<std::string> sets, std::optional<std::string> file = {}) {
+  return ResolveConfig(ConfigRequest{std::nullopt, std::move(file), std::move(sets)}, sim::BuiltinScenarioPatch);
+}
+
+// Returns the InputError message of resolving with these --set arguments ("" if none is thrown).
+std::string ErrorOf(std::vector<std::string> sets) {
+  try {
+    Resolve(std::move(sets));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ConfigDefaults, AreValidAndRoundTripThroughJson) {
+  const ResolvedConfig resolved = Resolve({});
+  const Json dumped = WriteJson(resolved.config);
+  ResolvedConfig reloaded;
+  ApplyPatch(dumped, "dump", reloaded);
+  EXPECT_EQ(WriteJson(reloaded.config), dumped);
+  EXPECT_TRUE(dumped.contains("seed"));
+  // The fixed paths of CONTRACTS.md exist.
+  for (const char* pointer : {"/controller/sample_time_s", "/controller/control_delay_samples",
+                              "/plant/hydraulics/delay_s", "/plant/hydraulics/valve_time_constant_s",
+                              "/plant/hydraulics/max_pressure_Pa", "/plant/hydraulics/area_1_m2",
+                              "/plant/hydraulics/area_2_m2", "/plant/synchronizer/cone_friction",
+                              "/plant/synchronizer/cone_mean_radius_m", "/plant/synchronizer/cone_half_angle_deg",
+                              "/plant/synchronizer/friction_surfaces", "/plant/shafts/input_inertia_kg_m2",
+                              "/scenario/oil_temperature_C", "/simulation/max_step_s", "/seed"})
+    EXPECT_TRUE(dumped.contains(Json::json_pointer(pointer))) << pointer;
+}
+
+TEST(ConfigSet, OverridesNestedFieldsAndListElements) {
+  const auto resolved = Resolve({"plant.hydraulics.delay_s=0.008", "scenario.gear_requests[1].time_s=0.9",
+                                 "scenario.gear_requests[1].gear=positive", "controller.sync.mode=pid"});
+  EXPECT_DOUBLE_EQ(resolved.config.plant.hydraulics.delay_s, 0.008);
+  EXPECT_DOUBLE_EQ(resolved.config.scenario.gear_requests[1].time_s, 0.9);
+  EXPECT_EQ(resolved.config.scenario.gear_requests[1].gear, sim::Gear::kPositive);
+  EXPECT_DOUBLE_EQ(resolved.config.scenario.gear_requests[0].time_s, 0.1);  // the rest of the list is kept
+  EXPECT_EQ(resolved.config.controller.sync.mode, sim::SyncMode::kPid);
+  EXPECT_DOUBLE_EQ(resolved.config.plant.hydraulics.valve_time_constant_s, 1.0e-3);  // untouched
+}
+
+TEST(ConfigErrors, UnknownKeySuggestsTheClosestName) {
+  EXPECT_EQ(ErrorOf({"plant.fork.mas_kg=1"}),
+            "--set plant.fork.mas_kg=1: plant.fork.mas_kg: unknown key (did you mean 'mass_kg'?)");
+  EXPECT_NE(ErrorOf({"plant.hydraulic.delay_s=1"}).find("did you mean 'hydraulics'"), std::string::npos);
+}
+
+TEST(ConfigErrors, WrongTypeNamesFieldValueAndExpectedType) {
+  EXPECT_EQ(ErrorOf({"plant.fork.mass_kg=\"heavy\""}),
+            "--set plant.fork.mass_kg=\"heavy\": plant.fork.mass_kg = \"heavy\" (string); expected a number in kg");
+  EXPECT_NE(ErrorOf({"plant.synchronizer.friction_surfaces=1.5"}).find("expected an integer"), std::string::npos);
+  EXPECT_NE(ErrorOf({"controller.sync.mode=fuzzy"}).find("unknown value 'fuzzy'; expected one of 'manual', 'pid'"),
+            std::string::npos);
+}
+
+TEST(ConfigErrors, EachRuleIsReportedWithPathValueUnitAndRule) {
+  EXPECT_EQ(ErrorOf({"plant.fork.mass_kg=-0.4"}), "--set plant.fork.mass_kg=-0.4: plant.fork.mass_kg = -0.4 kg; must be > 0");
+  EXPECT_NE(ErrorOf({"plant.hydraulics.area_1_m2=0"}).find("plant.hydraulics.area_1_m2 = 0 m2; must be > 0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf({"plant.shafts.input_inertia_kg_m2=0"}).find("must be > 0"), std::string::npos);
+  EXPECT_NE(ErrorOf({"plant.hydraulics.max_pressure_Pa=-1"}).find("must be > 0"), std::string::npos);
+  EXPECT_NE(ErrorOf({"controller.sample_time_s=0"}).find("controller.sample_time_s = 0 s; must be finite, > 0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf({"plant.fork.coulomb_friction_N=9"}).find("must be <= static_friction_N (8 N)"), std::string::npos);
+  EXPECT_NE(ErrorOf({"plant.sleeve.sync_position_m=0.004"}).find("must be < dogging_start_m"), std::string::npos);
+  EXPECT_NE(ErrorOf({"plant.sleeve.dogging_end_m=0.009"}).find("must be < end_stop_m"), std::string::npos);
+  EXPECT_NE(ErrorOf({"scenario.gear_requests[1].time_s=0.05"}).find("schedule strictly increasing"), std::string::npos);
+  EXPECT_NE(ErrorOf({"scenario.pressure_profile.t_s=[0, 0.2, 0.1]"}).find("times strictly increasing"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf({"controller.sync.f_end_N=400"}).find("must be <= f_max_N"), std::string::npos);
+  EXPECT_NE(ErrorOf({"controller.sync.k_s_lo_N_per_s=0"}).find("must be > 0"), std::string::npos);
+  EXPECT_NE(ErrorOf({"controller.sync.omega_end_rad_per_s=-1"}).find("must be >= 0"), std::string::npos);
+}
+
+TEST(ConfigErrors, DetentTableMustIncreaseAndBeAntisymmetric) {
+  EXPECT_NE(ErrorOf({"plant.sleeve.detent.positions_m=[-1e-3, 1e-3, 0.5e-3]",
+                     "plant.sleeve.detent.forces_N=[1, -1, 0]"})
+                .find("strictly increasing"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf({"plant.sleeve.detent.positions_m=[-1e-3, 0, 1e-3]", "plant.sleeve.detent.forces_N=[5, 0, -4]"})
+                .find("antisymmetric"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf({"plant.sleeve.detent.forces_N=[1, 2]"}).find("must be the same length"), std::string::npos);
+}
+
+TEST(ConfigErrors, NonFiniteValuesAreRejected) {
+  // JSON has no infinity; a huge literal overflows to inf in the parser and must be refused.
+  EXPECT_NE(ErrorOf({"plant.fork.mass_kg=1e999"}).find("plant.fork.mass_kg"), std::string::npos);
+}
+
+TEST(ConfigErrors, MalformedFileReportsLineAndColumn) {
+  const auto path = std::filesystem::temp_directory_path() / "dctsync_malformed_config.json";
+  std::ofstream(path) << "{\n  \"plant\": {\n    \"fork\": {\"mass_kg\": 0.3,}\n  }\n}\n";
+  try {
+    Resolve({}, path.string());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path.string() + ":3:", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("malformed JSON"), std::string::npos);
+  }
+  std::filesystem::remove(path);
+  EXPECT_THROW(Resolve({}, "/nonexistent/dctsync.json"), InputError);
+}
+
+TEST(ConfigErrors, FileValuesAreAttributedToTheFile) {
+  const auto path = std::filesystem::temp_directory_path() / "dctsync_bad_value.json";
+  std::ofstream(path) << R"({"plant": {"sleeve": {"mass_kg": 0}}})";
+  try {
+    Resolve({}, path.string());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path.string() + ": plant.sleeve.mass_kg = 0 kg; must be > 0");
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace dctsync::config
