@@ -43,8 +43,10 @@ struct HydraulicsParams {
 
 /// Piston and fork as one mass with viscous, static and Coulomb friction (section 2.1.2).
 struct ForkParams {
-  // m_f: estimate, REFERENCE.md range 0.3–1.0 kg for fork + piston.
-  double mass_kg = 0.35;
+  // m_f: REFERENCE.md range 0.3–1.0 kg for fork + piston. With m_s = 0.25 kg, a_h = 1 ms and
+  // k_fs = 1e5 N/m the discrete loop of 4.3.1 has k_max = 3.13e4 (PID) and 3.47e4 (PD),
+  // against the thesis' 3.1e4 (fig. 4.6) and 3.5e4.
+  double mass_kg = 0.30;
   // μ_a,vf: table 4.5 gives b = 1/(μ_a,vf + μ_s,df) = 3.33e-3 m/(N s), so the two add to 300;
   // the thesis says μ_s,df is the smaller one (2.2.1).
   double viscous_friction_N_s_per_m = 200.0;
