@@ -16,6 +16,8 @@ namespace dctsync::design {
 
 namespace {
 
+constexpr double kEndAngle = 1e-4;  // rad: Q roots this close to z = ±1 are left to the exact check
+
 struct Boundary {
   double gain;
   double frequency_rad_per_s;
@@ -115,9 +117,13 @@ GainLimit LargestStableGain(const DiscreteTransferFunction& loop_shape) {
   const Polynomial N = f.num.Trimmed();
   const double T = f.sample_time_s;
   std::vector<Boundary> candidates;
+  double d_norm = 0.0;
+  for (double c : D.Ascending()) d_norm += std::abs(c);
   auto add = [&](std::complex<double> z, double w) {
     const std::complex<double> n = N(z);
-    if (std::abs(n) == 0.0) return;
+    // D(z) ≈ 0: an open-loop pole on the unit circle (e.g. an integrator at z = 1 computed as
+    // 1 − 1e-16), i.e. K = 0 rather than a crossing at a positive gain.
+    if (std::abs(n) == 0.0 || std::abs(D(z)) <= 1e-10 * d_norm) return;
     const std::complex<double> k = -D(z) / n;
     if (k.real() > 0.0 && std::abs(k.imag()) <= 1e-7 * std::abs(k)) candidates.push_back({k.real(), w});
   };
@@ -131,6 +137,9 @@ GainLimit LargestStableGain(const DiscreteTransferFunction& loop_shape) {
     for (const auto& z : Q.Trimmed(1e-14).Roots()) {
       if (std::abs(std::abs(z) - 1.0) > 1e-6 || z.imag() <= 0.0) continue;  // one of each conjugate pair
       double theta = std::arg(z);
+      // z = ±1 are handled exactly above; Q's roots clustered there (multiple roots when D has
+      // poles at z = 1, e.g. integrators) are ill-conditioned and would add spurious tiny gains.
+      if (theta < kEndAngle || theta > std::numbers::pi - kEndAngle) continue;
       const double d = 1e-7;
       if (theta - d > 0 && theta + d < std::numbers::pi && (im(theta - d) > 0) != (im(theta + d) > 0)) {
         theta = FindRootBrent(im, theta - d, theta + d);

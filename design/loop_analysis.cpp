@@ -1,0 +1,52 @@
+#include "design/loop_analysis.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "design/stability.hpp"
+
+namespace dctsync::design {
+
+namespace {
+
+// Fills the parts common to both domains from the loop at K and the shape at K = 1.
+template <typename Model>
+LoopAnalysis Analyze(const PidController& controller, const Model& c, const Model& loop, const Model& shape,
+                     const LoopAnalysisOptions& o) {
+  LoopAnalysis a;
+  a.controller = controller;
+  a.controller_tf = c;
+  a.open_loop = loop;
+  a.gain_limit = LargestStableGain(shape);
+  a.closed_loop_stable = IsClosedLoopStable(loop);
+  a.margins = ComputeMargins(loop, o.margins);
+  a.step = ClosedLoopStep(loop, o.step);
+  const FrequencyFunction f = ToFrequencyFunction(loop);
+  const std::vector<double> grid = DefaultGrid(f, o.frequency_points);
+  a.open_loop_response = ComputeFrequencyResponse(f, grid);
+  a.sensitivities = ComputeSensitivities(f, grid);
+  return a;
+}
+
+}  // namespace
+
+LoopAnalysis AnalyzeLoop(const TransferFunction& plant, const PidController& controller,
+                         const LoopAnalysisOptions& options) {
+  ValidatePlant(plant);
+  const TransferFunction c = ContinuousPid(controller);
+  return Analyze(controller, c, Series(c, plant), Series(ContinuousPid(WithGain(controller, 1.0)), plant), options);
+}
+
+LoopAnalysis AnalyzeLoop(const DiscreteTransferFunction& plant, const PidController& controller,
+                         int control_delay_samples, const LoopAnalysisOptions& options) {
+  ValidatePlant(plant);
+  if (control_delay_samples < 0) {
+    throw std::invalid_argument("control_delay_samples = " + std::to_string(control_delay_samples) + "; must be >= 0");
+  }
+  const double T = plant.sample_time_s;
+  const DiscreteTransferFunction c = DiscretePid(controller, T);
+  const DiscreteTransferFunction path = Series(plant, PureDelay(control_delay_samples, T));
+  return Analyze(controller, c, Series(c, path), Series(DiscretePid(WithGain(controller, 1.0), T), path), options);
+}
+
+}  // namespace dctsync::design
