@@ -1,0 +1,100 @@
+// Benchmarks of the design/ toolkit on a representative stiff 5th-order integrating plant with
+// delay (m_f = 0.35, m_s = 0.25, k = 1e5, c = 100, μa = 200, μs = 100, a = 1e-3, τ = 6.5 ms),
+// T = 3.125 ms, one sample of control delay, PID K = 0.3·3.74e4, Ki = 52 1/s, Kd = 4.81 ms.
+
+#include <benchmark/benchmark.h>
+
+#include "design/frequency_response.hpp"
+#include "design/loop_analysis.hpp"
+#include "design/margins.hpp"
+#include "design/pid.hpp"
+#include "design/root_locus.hpp"
+#include "design/step_response.hpp"
+#include "design/zoh.hpp"
+
+namespace {
+
+using namespace dctsync::design;
+
+constexpr double kT = 3.125e-3;
+const PidController kPid{0.3 * 3.74e4, 52.0, 4.81e-3};
+const PidController kPd{0.3 * 3.74e4, 0.0, 4.81e-3};
+
+TransferFunction Plant() {
+  const double mf = 0.35, ms = 0.25, k = 1e5, c = 100, mua = 200, mus = 100, a = 1e-3;
+  const Polynomial cubic{mf * ms, c * (mf + ms) + mf * mus + ms * mua,
+                         k * (ms + mf) + c * (mua + mus) + mus * mua, k * (mua + mus)};
+  return {{ms, c + mus, k}, Polynomial{a, 1.0} * Polynomial{1.0, 0.0} * cubic, 6.5e-3};
+}
+
+const DiscreteTransferFunction& DiscretePlant() {
+  static const DiscreteTransferFunction p = Discretize(Plant(), kT);
+  return p;
+}
+
+DiscreteTransferFunction Loop(const PidController& c) {
+  return Series(Series(DiscretePid(c, kT), DiscretePlant()), PureDelay(1, kT));
+}
+
+void BM_Discretize(benchmark::State& state) {
+  const TransferFunction g = Plant();
+  for (auto _ : state) benchmark::DoNotOptimize(Discretize(g, kT));
+}
+BENCHMARK(BM_Discretize)->Unit(benchmark::kMicrosecond);
+
+void BM_KmaxPid(benchmark::State& state) {
+  const DiscreteTransferFunction shape = Loop(WithGain(kPid, 1.0));
+  for (auto _ : state) benchmark::DoNotOptimize(LargestStableGain(shape));
+}
+BENCHMARK(BM_KmaxPid)->Unit(benchmark::kMicrosecond);
+
+void BM_KmaxPd(benchmark::State& state) {
+  const DiscreteTransferFunction shape = Loop(WithGain(kPd, 1.0));
+  for (auto _ : state) benchmark::DoNotOptimize(LargestStableGain(shape));
+}
+BENCHMARK(BM_KmaxPd)->Unit(benchmark::kMicrosecond);
+
+void BM_KmaxContinuousWithDelay(benchmark::State& state) {
+  const TransferFunction shape = Series(ContinuousPid(WithGain(kPid, 1.0)), Plant());
+  for (auto _ : state) benchmark::DoNotOptimize(LargestStableGain(shape));
+}
+BENCHMARK(BM_KmaxContinuousWithDelay)->Unit(benchmark::kMicrosecond);
+
+void BM_MarginsDiscrete(benchmark::State& state) {
+  const DiscreteTransferFunction loop = Loop(kPid);
+  for (auto _ : state) benchmark::DoNotOptimize(ComputeMargins(loop));
+}
+BENCHMARK(BM_MarginsDiscrete)->Unit(benchmark::kMicrosecond);
+
+void BM_FrequencyResponse2000(benchmark::State& state) {
+  const DiscreteTransferFunction loop = Loop(kPid);
+  const FrequencyFunction f = ToFrequencyFunction(loop);
+  const std::vector<double> grid = DefaultGrid(f, 2000);
+  for (auto _ : state) benchmark::DoNotOptimize(ComputeFrequencyResponse(f, grid));
+}
+BENCHMARK(BM_FrequencyResponse2000)->Unit(benchmark::kMicrosecond);
+
+void BM_StepDiscretePid(benchmark::State& state) {
+  const DiscreteTransferFunction loop = Loop(kPid);
+  for (auto _ : state) benchmark::DoNotOptimize(ClosedLoopStep(loop));
+}
+BENCHMARK(BM_StepDiscretePid)->Unit(benchmark::kMicrosecond);
+
+void BM_StepDiscretePd(benchmark::State& state) {
+  const DiscreteTransferFunction loop = Loop(kPd);
+  for (auto _ : state) benchmark::DoNotOptimize(ClosedLoopStep(loop));
+}
+BENCHMARK(BM_StepDiscretePd)->Unit(benchmark::kMicrosecond);
+
+void BM_StepContinuousWithDelay(benchmark::State& state) {
+  const TransferFunction loop = Series(ContinuousPid(kPd), Plant());
+  for (auto _ : state) benchmark::DoNotOptimize(ClosedLoopStep(loop));
+}
+BENCHMARK(BM_StepContinuousWithDelay)->Unit(benchmark::kMillisecond);
+
+void BM_AnalyzeLoopDiscretePid(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(AnalyzeLoop(DiscretePlant(), kPid, 1));
+}
+BENCHMARK(BM_AnalyzeLoopDiscretePid)->Unit(benchmark::kMillisecond);
+
+}  // namespace
