@@ -30,8 +30,8 @@
 //    and its kinks do not hurt these derivative-free global methods.
 //  Whatever the route, the reported best point is chosen by our own bookkeeping (feasible first,
 //  then lowest f; see IsBetter), not from NLopt's return value.
-// Failed evaluations (NaN/inf or a thrown callback) are shown to NLopt as Options::failure_penalty
-// in the objective and in each failed constraint, so the search moves away and keeps going.
+// Failed evaluations (NaN/inf) are shown to NLopt as a value worse than any seen so far (see
+// Options::failure_penalty), so the search moves away and keeps going; a thrown callback stops it.
 
 namespace dctsync::optimize {
 
@@ -64,6 +64,20 @@ struct CallbackContext {
   bool have_cache = false;
   std::vector<double> cache_u;
   PointValue cache;
+  double worst_objective = -INFINITY;  // largest finite value returned to NLopt so far
+  double largest_constraint = 0.0;     // largest finite |g_i| so far
+
+  // Returns the objective NLopt sees at a failed point (see Options::failure_penalty).
+  double FailedObjective() const {
+    if (options->failure_penalty > 0) return options->failure_penalty;
+    if (!std::isfinite(worst_objective)) return 1.0;
+    return worst_objective + 0.1 * std::fabs(worst_objective) + 1.0;
+  }
+  // Returns the value NLopt sees for a failed constraint.
+  double FailedConstraint() const {
+    if (options->failure_penalty > 0) return options->failure_penalty;
+    return std::fmax(1.0, 2.0 * largest_constraint);
+  }
 
   // Returns the values at u, evaluating once per distinct point (NLopt asks for f and then g at
   // the same point); nullptr if the run must stop.
@@ -87,17 +101,18 @@ double ObjectiveThunk(unsigned n, const double* u, double* /*grad: derivative-fr
   auto* ctx = static_cast<CallbackContext*>(data);
   try {
     const PointValue* v = ctx->At(n, u);
-    if (v == nullptr || v->failed) return ctx->options->failure_penalty;
+    if (v == nullptr || v->failed) return ctx->FailedObjective();
     double f = v->objective;
     if (ctx->route == ConstraintRoute::penalty) {
       double violation = 0.0;
       for (double g : v->constraints) violation += g > 0 ? g : 0.0;
       f += ctx->options->penalty_weight * violation;
     }
+    ctx->worst_objective = std::fmax(ctx->worst_objective, f);
     return f;
   } catch (...) {
     nlopt_force_stop(ctx->opt);
-    return ctx->options->failure_penalty;
+    return 0.0;  // ignored: the run is stopping
   }
 }
 
@@ -108,10 +123,14 @@ void ConstraintThunk(unsigned m, double* result, unsigned n, const double* u, do
     const PointValue* v = ctx->At(n, u);
     for (unsigned i = 0; i < m; ++i) {
       const double g = v != nullptr ? v->constraints[i] : NAN;
-      result[i] = std::isfinite(g) ? g : ctx->options->failure_penalty;
+      if (std::isfinite(g)) ctx->largest_constraint = std::fmax(ctx->largest_constraint, std::fabs(g));
+    }
+    for (unsigned i = 0; i < m; ++i) {
+      const double g = v != nullptr ? v->constraints[i] : NAN;
+      result[i] = std::isfinite(g) ? g : ctx->FailedConstraint();
     }
   } catch (...) {
-    for (unsigned i = 0; i < m; ++i) result[i] = ctx->options->failure_penalty;
+    for (unsigned i = 0; i < m; ++i) result[i] = 0.0;  // ignored: the run is stopping
     nlopt_force_stop(ctx->opt);
   }
 }

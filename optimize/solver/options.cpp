@@ -44,7 +44,7 @@ void ValidateOptions(const Options& o) {
   if (o.threads < 0)
     throw std::invalid_argument("options.threads = " + std::to_string(o.threads) +
                                 "; must be >= 0 (0 = hardware_concurrency)");
-  Positive("failure_penalty", o.failure_penalty, false);
+  NonNegativeFinite("failure_penalty", o.failure_penalty);
   Positive("penalty_weight", o.penalty_weight, false);
   NonNegativeFinite("fd_relative_step", o.fd_relative_step);
 }

@@ -36,7 +36,11 @@ struct Options {
   int multi_start = 1;         ///< >= 1; number of starts; the first is Problem::start.
   StartSampling start_sampling = StartSampling::latin_hypercube;  ///< how starts 2..k are drawn.
   int threads = 0;             ///< >= 0; 0 = hardware_concurrency. Results never depend on it.
-  double failure_penalty = 1e10;  ///< > 0; objective (and constraint) value NLopt sees at a failed point.
+  /// >= 0; objective value NLopt sees at a failed point (NaN/inf); 0 = automatic: the largest
+  /// finite value seen so far in this start plus 10% of its magnitude plus 1 (a huge constant
+  /// ruins the models of BOBYQA/COBYLA). A failed constraint is shown as max(1, 2 * largest |g_i|
+  /// seen so far).
+  double failure_penalty = 0.0;
   /// > 0; exact-penalty weight w in f + w*sum(max(0, g_i)) for the global NLopt algorithms without
   /// native constraints. Exact once w exceeds the largest Lagrange multiplier; much larger values
   /// stall DIRECT (on the test quadratic with multipliers 2/3, w = 100 stalls, w = 1..10 converge),
