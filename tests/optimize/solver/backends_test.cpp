@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "optimize/solver/optimizer.hpp"
+#include "optimize/solver/solver.hpp"
 #include "tests/optimize/solver/test_problems.hpp"
 
 namespace dctsync::optimize {
@@ -103,7 +103,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"nlopt:GN_ISRES", 50000, kGlobalTolerance},
                       Case{"nlopt:GN_DIRECT_L", 10000, kGlobalTolerance},
                       Case{"nlopt:GN_ESCH", 20000, kGlobalTolerance},
-                      Case{"nlopt:G_MLSL_LDS+LN_BOBYQA", 10000, kGlobalTolerance}),
+                      Case{"nlopt:G_MLSL_LDS+LN_BOBYQA", 5000, kGlobalTolerance}),
     CaseName);
 
 }  // namespace
