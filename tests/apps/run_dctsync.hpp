@@ -1,0 +1,28 @@
+#pragma once
+// Runs the built dctsync executable as a user would and captures its exit status and output.
+
+#include <string>
+#include <vector>
+
+namespace dctsync::testing {
+
+/// What one run of the executable produced.
+struct RunResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs `dctsync <arguments>` (each argument passed verbatim) in `working_dir`; stdin is empty.
+RunResult RunDctsync(const std::vector<std::string>& arguments, const std::string& working_dir = ".");
+
+/// Returns a fresh empty temporary folder whose name starts with `stem`.
+std::string MakeTempFolder(const std::string& stem);
+
+/// Writes `content` to `path`.
+void WriteText(const std::string& path, const std::string& content);
+
+/// Reads the whole file at `path`.
+std::string ReadText(const std::string& path);
+
+}  // namespace dctsync::testing
