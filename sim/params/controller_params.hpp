@@ -89,6 +89,32 @@ struct SyncControllerParams {
 /// Detent compensation source (section 5.4).
 enum class DetentCompensation { kModel, kNone, kTable };
 
+/// Grid over which the observer fits the affine-in-speed, quartic-in-temperature drag model
+/// (section 4.2.3, eq. 4.6) to the drag it believes (the nominal plant's drag model).
+struct DragFitParams {
+  // Temperatures: the scenarios of chapter 5 run at 10 and 60 degC; fig. 4.3 spans the range of
+  // an oil sump; a quartic over -20..120 degC (15 points) is well determined.
+  double temperature_min_C = -20.0;
+  double temperature_max_C = 120.0;
+  int temperature_points = 15;
+  // Speeds: the input shaft runs between about 75 and 350 rad/s in chapter 5; the fit starts
+  // clear of the smoothed sign of the drag model near standstill (fig. 2.11 is affine there too).
+  double speed_min_rad_per_s = 20.0;
+  double speed_max_rad_per_s = 400.0;
+  int speed_points = 20;
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Number("temperature_min_C", s.temperature_min_C, Rule::Between(-60.0, 200.0), "degC");
+    v.Number("temperature_max_C", s.temperature_max_C, Rule::Between(-60.0, 200.0), "degC");
+    v.Integer("temperature_points", s.temperature_points, Rule::Between(5, 1000));
+    v.Number("speed_min_rad_per_s", s.speed_min_rad_per_s, Rule::NonNegative(), "rad/s");
+    v.Number("speed_max_rad_per_s", s.speed_max_rad_per_s, Rule::Positive(), "rad/s");
+    v.Integer("speed_points", s.speed_points, Rule::Between(2, 10000));
+  }
+  void Check(const config::Checker& c) const;
+};
+
 /// Observer options (section 4.2).
 struct ObserverParams {
   // Section 5.6: use the fork position prediction as the detent-estimation input.
@@ -100,6 +126,11 @@ struct ObserverParams {
   DetentTable detent_table;
   bool friction_compensation = true;
   bool drag_compensation = true;
+  // Eq. 2.3 in the observer: a fork speed estimate below this counts as standstill (static
+  // friction). One count of the 0.01 mm sensor per sample is 3.2 mm/s at T_s = 3.125 ms, so a
+  // zero backward difference (eq. 4.5) is standstill and any movement of one count is not.
+  double standstill_speed_m_per_s = 1.0e-3;
+  DragFitParams drag_fit;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -112,6 +143,8 @@ struct ObserverParams {
     v.Group("detent_table", s.detent_table);
     v.Flag("friction_compensation", s.friction_compensation);
     v.Flag("drag_compensation", s.drag_compensation);
+    v.Number("standstill_speed_m_per_s", s.standstill_speed_m_per_s, Rule::Positive(), "m/s");
+    v.Group("drag_fit", s.drag_fit);
   }
 };
 
@@ -126,6 +159,16 @@ struct StateMachineParams {
   double sync_done_slip_rad_per_s = 2.0;
   // Idle-line pressure (CalcBackPressure): enough braking force without saturating the active line.
   double back_pressure_Pa = 2.0e5;
+  // Position reference of ±1 (Before Synchronization): l_synch + this, stepped. The fork leads
+  // the sleeve by F_fs/k_fs while it pushes (0.3 mm at 30 N of detent with the nominal k_fs), so
+  // a reference of exactly l_synch would leave the sleeve short of the synchronization position.
+  double before_sync_reference_offset_m = 0.5e-3;
+  // ±1 -> ±2 when direction·y1 >= l_synch + this (fig. 4.2: the fork has reached the
+  // synchronization position), or on StateShift.
+  double sync_entry_offset_m = 0.0;
+  // ±3 -> ±4 on StateShift (settled at l_dogg,start), or when direction·y1 > l_dogg,start + this:
+  // the sleeve has passed the dogging start without stabilising there (section 5, ±3 text).
+  double engage_transition_offset_m = 0.5e-3;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -134,6 +177,9 @@ struct StateMachineParams {
     v.Number("settle_time_s", s.settle_time_s, Rule::NonNegative(), "s");
     v.Number("sync_done_slip_rad_per_s", s.sync_done_slip_rad_per_s, Rule::Positive(), "rad/s");
     v.Number("back_pressure_Pa", s.back_pressure_Pa, Rule::NonNegative(), "Pa");
+    v.Number("before_sync_reference_offset_m", s.before_sync_reference_offset_m, Rule::Between(-2.0e-3, 5.0e-3), "m");
+    v.Number("sync_entry_offset_m", s.sync_entry_offset_m, Rule::Between(-2.0e-3, 2.0e-3), "m");
+    v.Number("engage_transition_offset_m", s.engage_transition_offset_m, Rule::Between(0.0, 5.0e-3), "m");
   }
 };
 
@@ -156,5 +202,16 @@ struct ControllerParams {
     v.Group("state_machine", s.state_machine);
   }
 };
+
+/// Checks the controller parameters that depend on the plant the controller believes; throws
+/// config::InputError naming the field under `path` (e.g. "controller").
+///
+/// Rules: the synchronization force on each side must be reachable with the idle line at its back
+/// pressure (appendix B, erratum 7: f_max is chosen so that the active line does not saturate):
+///   f_max <= A_1 p_max - A_2 back_pressure            (positive side, line 1 active)
+///   f_max A_2/A_1 <= A_2 p_max - A_1 back_pressure    (negative side, line 2 active)
+/// and the back pressure itself must not exceed p_max.
+void CheckAgainstPlant(const ControllerParams& controller, const PlantParams& plant,
+                       const std::string& path = "controller", const config::SourceMap& sources = {});
 
 }  // namespace dctsync::sim

@@ -1,0 +1,84 @@
+#include "sim/control/observer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dctsync::sim {
+
+double ForkModel::Friction(double velocity, double other) const {
+  if (std::abs(velocity) < standstill_speed_m_per_s) {
+    const double sign = other > 0 ? 1.0 : (other < 0 ? -1.0 : 0.0);
+    return -sign * std::min(static_friction_N, std::abs(other));
+  }
+  return velocity > 0 ? -coulomb_friction_N : coulomb_friction_N;
+}
+
+ForkMotion PredictForkMotion(const ForkModel& m, ForkMotion x, const RingBuffer<PressureRequest>& requests) {
+  const double ts = m.sample_time_s;
+  for (std::size_t i = 0; i < requests.capacity(); ++i) {
+    const PressureRequest& p = requests.Oldest(i);
+    const double other = m.area_1_m2 * p.p1_Pa - m.area_2_m2 * p.p2_Pa - m.viscous_N_s_per_m * x.velocity_m_per_s +
+                         m.Detent(x.position_m);
+    const double f_sigma = (other + m.Friction(x.velocity_m_per_s, other)) / m.mass_kg;  // eq. 4.2
+    x.position_m += ts * x.velocity_m_per_s + 0.5 * ts * ts * f_sigma;                    // eq. 4.4
+    x.velocity_m_per_s += f_sigma * ts;                                                   // eq. 4.3
+  }
+  return x;
+}
+
+namespace {
+std::size_t HorizonSamples(const PlantParams& nominal, const ControllerParams& p) {
+  // n = round(T_ad/T_s) (eq. 4.2) plus the control delay: the request computed now acts on the
+  // fork T_cd + T_ad later, and every request in between is stored (4.2.1, fig. 5.11).
+  const long n = std::lround(nominal.hydraulics.delay_s / p.sample_time_s);
+  return static_cast<std::size_t>(std::max(0L, n) + std::max(0, p.control_delay_samples));
+}
+}  // namespace
+
+Observer::Observer(const PlantParams& nominal, const ControllerParams& params)
+    : params_(params), requests_(HorizonSamples(nominal, params)) {
+  switch (params.observer.detent_compensation) {
+    case DetentCompensation::kModel: model_.detent = nominal.sleeve.detent; break;
+    case DetentCompensation::kTable: model_.detent = params.observer.detent_table; break;
+    case DetentCompensation::kNone: break;
+  }
+  model_.mass_kg = nominal.fork.mass_kg + nominal.sleeve.mass_kg;
+  model_.viscous_N_s_per_m = nominal.fork.viscous_friction_N_s_per_m + nominal.sleeve.dynamic_friction_N_s_per_m;
+  model_.static_friction_N = nominal.fork.static_friction_N;
+  model_.coulomb_friction_N = nominal.fork.coulomb_friction_N;
+  model_.area_1_m2 = nominal.hydraulics.area_1_m2;
+  model_.area_2_m2 = nominal.hydraulics.area_2_m2;
+  model_.standstill_speed_m_per_s = params.observer.standstill_speed_m_per_s;
+  model_.sample_time_s = params.sample_time_s;
+  drag_ = FitDragModel(nominal.shafts.drag, params.observer.drag_fit);
+}
+
+ObserverOutputs Observer::Estimate(double y1, double y2, double temperature_C) {
+  ObserverOutputs out;
+  const double ts = params_.sample_time_s;
+  out.velocity_estimate_m_per_s = has_last_y1_ ? (y1 - last_y1_) / ts : 0.0;  // eq. 4.5
+  last_y1_ = y1;
+  has_last_y1_ = true;
+
+  const ForkMotion measured{y1, out.velocity_estimate_m_per_s};
+  out.prediction = PredictForkMotion(model_, measured, requests_);
+  out.feedback_position_m = params_.observer.prediction_for_feedback ? out.prediction.position_m : y1;
+
+  // 4.2.2: detent and static/Coulomb friction at the measured or the predicted fork motion.
+  const ForkMotion& at = params_.observer.prediction_for_detent ? out.prediction : measured;
+  out.detent_estimate_N = model_.Detent(at.position_m);
+  if (params_.observer.friction_compensation) {
+    // Eq. 2.3 at standstill needs F_a,r: the controller's last force plus the detent estimate
+    // (the force the fork is being asked to move against static friction).
+    out.friction_estimate_N = model_.Friction(at.velocity_m_per_s, last_controller_force_N_ + out.detent_estimate_N);
+  }
+  out.drag_estimate_N_m = drag_.TorqueAt(y2, temperature_C);
+  return out;
+}
+
+void Observer::Record(double p1, double p2, double controller_force_N) {
+  requests_.Push({p1, p2});
+  last_controller_force_N_ = controller_force_N;
+}
+
+}  // namespace dctsync::sim
