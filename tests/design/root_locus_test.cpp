@@ -97,5 +97,17 @@ TEST(RootLocus, BranchesAreContinuousAndIncludeKmax) {
   EXPECT_THROW(ComputeRootLocus(TransferFunction{{1.0}, {1.0, 1.0}, 0.1}), std::invalid_argument);
 }
 
+TEST(RootLocus, ContinuousLocusCrossesTheAxisAtKmax) {
+  // 1/(s + 1)³: at K = 8 the pair sits at ±j√3; the third pole at −3.
+  const RootLocus r = ComputeRootLocus(TransferFunction{{1.0}, {1.0, 3.0, 3.0, 1.0}, 0.0});
+  const auto at = std::find(r.gains.begin(), r.gains.end(), 8.0);
+  ASSERT_NE(at, r.gains.end());
+  double max_real = -1e9;
+  for (auto p : r.poles[static_cast<std::size_t>(at - r.gains.begin())]) max_real = std::max(max_real, p.real());
+  EXPECT_NEAR(max_real, 0.0, 1e-9);
+  EXPECT_NEAR(r.gains.front(), 8e-3, 1e-12);  // default range starts 1e-3·k_max
+  EXPECT_NEAR(r.gains.back(), 80.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace dctsync::design
