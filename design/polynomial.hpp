@@ -61,10 +61,15 @@ class Polynomial {
   /// the zero polynomial.
   std::vector<std::complex<double>> Roots() const;
 
+  /// Returns the sum (exactly cancelled highest-power coefficients are dropped).
   friend Polynomial operator+(const Polynomial& a, const Polynomial& b);
+  /// Returns the difference (exactly cancelled highest-power coefficients are dropped).
   friend Polynomial operator-(const Polynomial& a, const Polynomial& b);
+  /// Returns the product (the zero polynomial if either factor has no coefficients).
   friend Polynomial operator*(const Polynomial& a, const Polynomial& b);
+  /// Returns the polynomial scaled by k (the zero polynomial for k = 0).
   friend Polynomial operator*(double k, const Polynomial& p);
+  /// Compares the stored coefficients exactly.
   friend bool operator==(const Polynomial& a, const Polynomial& b) = default;
 
  private:
