@@ -92,9 +92,11 @@ enum class DetentCompensation { kModel, kNone, kTable };
 /// Grid over which the observer fits the affine-in-speed, quartic-in-temperature drag model
 /// (section 4.2.3, eq. 4.6) to the drag it believes (the nominal plant's drag model).
 struct DragFitParams {
-  // Temperatures: the scenarios of chapter 5 run at 10 and 60 degC; fig. 4.3 spans the range of
-  // an oil sump; a quartic over -20..120 degC (15 points) is well determined.
-  double temperature_min_C = -20.0;
+  // Temperatures: the scenarios of chapter 5 run at 10 and 60 degC. Over 0..120 degC the quartic
+  // of eq. 4.6 follows the per-temperature coefficients within a few per cent; it cannot follow
+  // the Walther viscosity's steep rise below 0 degC (from -20 degC the fit is 70 % off at 60 degC),
+  // so colder oil is an extrapolation of the fit.
+  double temperature_min_C = 0.0;
   double temperature_max_C = 120.0;
   int temperature_points = 15;
   // Speeds: the input shaft runs between about 75 and 350 rad/s in chapter 5; the fit starts
