@@ -1,9 +1,31 @@
 // `dctsync design`: linear analysis of the transport loop (or a user plant).
 
+#include <iostream>
+#include <memory>
+
 #include "apps/cli_common.hpp"
+#include "reports/design/design_report.hpp"
+#include "reports/io/atomic_file.hpp"
 
 namespace dctsync::apps {
 
-void RegisterDesignCommand(CLI::App&, CommandBody&) {}
+void RegisterDesignCommand(CLI::App& app, CommandBody& selected) {
+  auto options = std::make_shared<CommonOptions>();
+  CLI::App* command = app.add_subcommand(
+      "design", "Linear analysis: G_t(s), ZOH with delays, root locus and k_max, margins, S/T, step, tuning rules");
+  AddCommonOptions(*command, *options);
+  command->callback([options, &selected] {
+    selected = [options] {
+      const auto resolved = LoadConfig(*options);
+      const auto study = sim::RunDesignStudy(resolved.config);
+      const auto folder = OutputFolder(*options, "design");
+      reports::WriteOutputs(folder, {{"design.json", reports::DesignJson(study, resolved.config).dump(2) + "\n"},
+                                     {"design.md", reports::DesignMarkdown(study)}});
+      std::cerr << "dctsync design: wrote " << (folder / "design.json").string() << " and "
+                << (folder / "design.md").string() << "\n";
+      return kSuccess;
+    };
+  });
+}
 
 }  // namespace dctsync::apps

@@ -26,6 +26,12 @@ void UserPlantParams::Check(const config::Checker& c) const {
 
 void DesignControllerParams::Check(const config::Checker& c) const {
   c.RequireThat(!name.empty(), "name", "must not be empty");
+  const bool integral = type == ControllerType::kPi || type == ControllerType::kPid;
+  const bool derivative = type == ControllerType::kPd || type == ControllerType::kPid;
+  c.Require(integral || Ki_per_s == 0.0, "Ki_per_s", Ki_per_s, "1/s",
+            "must be 0 for a controller without integral action (type 'gain' or 'pd')");
+  c.Require(derivative || Kd_s == 0.0, "Kd_s", Kd_s, "s",
+            "must be 0 for a controller without derivative action (type 'gain' or 'pi')");
 }
 
 void DesignParams::Check(const config::Checker& c) const {

@@ -1,0 +1,216 @@
+#include "reports/design/design_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "reports/io/envelope.hpp"
+#include "reports/io/markdown.hpp"
+
+namespace dctsync::reports {
+namespace {
+
+using config::Json;
+
+Json Coefficients(const design::Polynomial& p) { return Json(p.Descending()); }
+
+const char* LimitStatus(design::GainLimitStatus s) {
+  switch (s) {
+    case design::GainLimitStatus::kLimited: return "limited";
+    case design::GainLimitStatus::kUnlimited: return "unlimited";
+    case design::GainLimitStatus::kUnstableForSmallGain: return "unstable_for_small_gain";
+  }
+  return "unknown";
+}
+
+const char* StepStatusName(design::StepStatus s) {
+  switch (s) {
+    case design::StepStatus::kSettled: return "settled";
+    case design::StepStatus::kNotSettled: return "not_settled";
+    case design::StepStatus::kUnstable: return "unstable";
+    case design::StepStatus::kUnbounded: return "unbounded";
+  }
+  return "unknown";
+}
+
+Json MarginsJson(const design::Margins& m) {
+  return {{"gain_margin", OrNull(m.gain_margin)},
+          {"gain_margin_dB", OrNull(m.gain_margin_dB)},
+          {"phase_margin_deg", OrNull(m.phase_margin_deg)},
+          {"delay_margin_s", OrNull(m.delay_margin_s)},
+          {"delay_margin_samples", OrNull(m.delay_margin_samples)},
+          {"Ms", m.ms},
+          {"Mt", m.mt},
+          {"Ms_frequency_rad_per_s", m.ms_frequency_rad_per_s},
+          {"Mt_frequency_rad_per_s", m.mt_frequency_rad_per_s},
+          {"gain_crossover_rad_per_s", OrNull(m.gain_crossover_rad_per_s)},
+          {"phase_crossover_rad_per_s", OrNull(m.phase_crossover_rad_per_s)}};
+}
+
+Json LoopJson(const sim::LoopStudy& loop) {
+  const auto& a = loop.analysis;
+  const auto& info = a.step.info;
+  Json out = {{"type", design::Kind(a.controller)},
+              {"K", a.controller.K},
+              {"Ki_per_s", a.controller.Ki_per_s},
+              {"Kd_s", a.controller.Kd_s},
+              {"k_max", OrNull(a.gain_limit.k_max)},
+              {"k_max_status", LimitStatus(a.gain_limit.status)},
+              {"closed_loop_stable", a.closed_loop_stable},
+              {"margins", MarginsJson(a.margins)},
+              {"step",
+               {{"status", StepStatusName(info.status)},
+                {"overshoot_pct", OrNull(info.overshoot_pct)},
+                {"rise_time_s", OrNull(info.rise_time_s)},
+                {"settling_time_s", OrNull(info.settling_time_s)},
+                {"final_value", OrNull(info.final_value)},
+                {"peak_value", OrNull(info.peak_value)}}}};
+  out["frequency_response"] = {{"frequency_rad_per_s", a.open_loop_response.frequency_rad_per_s},
+                               {"L_magnitude_dB", a.open_loop_response.magnitude_dB},
+                               {"L_phase_deg", a.open_loop_response.phase_deg},
+                               {"S_magnitude_dB", a.sensitivities.sensitivity.magnitude_dB},
+                               {"T_magnitude_dB", a.sensitivities.complementary.magnitude_dB}};
+  out["step_response"] = {{"t_s", a.step.response.time_s}, {"y", a.step.response.output}};
+  return out;
+}
+
+double MaxOver(const design::FrequencyResponse& r, double low, double high) {
+  double best = 0.0;
+  for (std::size_t i = 0; i < r.frequency_rad_per_s.size(); ++i)
+    if (r.frequency_rad_per_s[i] >= low && r.frequency_rad_per_s[i] <= high) best = std::max(best, r.magnitude[i]);
+  return best;
+}
+
+std::string Num(const std::optional<double>& v, int digits = 4) { return v ? FormatSignificant(*v, digits) : "—"; }
+
+}  // namespace
+
+std::vector<SensitivityBand> CompareSensitivities(const sim::LoopStudy& first, const sim::LoopStudy& second) {
+  const auto& grid = first.analysis.sensitivities.sensitivity.frequency_rad_per_s;
+  const double wc = first.analysis.margins.gain_crossover_rad_per_s.value_or(std::sqrt(grid.front() * grid.back()));
+  std::vector<SensitivityBand> bands = {{"low", wc / 20.0, wc / 2.0},
+                                        {"crossover", wc / 2.0, 2.0 * wc},
+                                        {"high", 2.0 * wc, grid.back()}};
+  for (auto& b : bands) {
+    b.first_max_s = MaxOver(first.analysis.sensitivities.sensitivity, b.low_rad_per_s, b.high_rad_per_s);
+    b.second_max_s = MaxOver(second.analysis.sensitivities.sensitivity, b.low_rad_per_s, b.high_rad_per_s);
+    b.first_max_t = MaxOver(first.analysis.sensitivities.complementary, b.low_rad_per_s, b.high_rad_per_s);
+    b.second_max_t = MaxOver(second.analysis.sensitivities.complementary, b.low_rad_per_s, b.high_rad_per_s);
+  }
+  return bands;
+}
+
+Json DesignJson(const sim::DesignStudy& s, const config::Config& config) {
+  Json out = Envelope(config);
+  out["sample_time_s"] = s.sample_time_s > 0.0 ? Json(s.sample_time_s) : Json(nullptr);
+  out["domain"] = s.domain == sim::DesignDomain::kDiscrete ? "discrete" : "continuous";
+  out["model"] = s.transport_model ? "transport_model_eq_3_5" : "user_plant";
+  Json plant = {{"continuous",
+                 {{"num", Coefficients(s.continuous.num)},
+                  {"den", Coefficients(s.continuous.den)},
+                  {"input_delay_s", s.continuous.input_delay_s}}}};
+  if (s.discrete)
+    plant["discrete"] = {{"num", Coefficients(s.discrete->num)},
+                         {"den", Coefficients(s.discrete->den)},
+                         {"sample_time_s", s.discrete->sample_time_s},
+                         {"delay_samples", s.discrete->delay_samples}};
+  out["plant"] = plant;
+  out["control_delay_samples"] = s.control_delay_samples;
+  out["integrating_model"] =
+      s.integrating ? Json{{"b_m_per_N_s", s.integrating->model.b},
+                           {"L_s", s.integrating->model.L_s},
+                           {"residence_time_s", s.integrating->residence_time_s},
+                           {"apparent_lag_s", s.integrating->apparent_lag_s}}
+                    : Json(nullptr);
+  out["ultimate_cycle"] = s.ultimate ? Json{{"Ku", s.ultimate->Ku}, {"Tu_s", s.ultimate->Tu_s}} : Json(nullptr);
+  Json tuning = Json::object();
+  for (const auto& row : s.tuning)
+    tuning[row.id] = {{"K", row.setting.K}, {"Ti_s", row.setting.Ti_s}, {"Td_s", row.setting.Td_s},
+                      {"name", row.name}, {"reference", row.reference}};
+  out["tuning"] = tuning;
+  Json loops = Json::object();
+  for (const auto& loop : s.loops) loops[loop.name] = LoopJson(loop);
+  out["loops"] = loops;
+  return out;
+}
+
+std::string DesignMarkdown(const sim::DesignStudy& s) {
+  std::ostringstream md;
+  md << "# dctsync design — stability-margin report\n\n";
+  md << (s.transport_model ? "Plant: the transport model G_t(s) of thesis eq. 3.5 (requested force in N to fork position in m), "
+                             "built from the `plant` section.\n\n"
+                           : "Plant: the user's transfer function from `design.plant`.\n\n");
+  md << "## Plant\n\n";
+  md << "- continuous: num = " << FormatVector(s.continuous.num.Descending()) << ", den = "
+     << FormatVector(s.continuous.den.Descending()) << " (descending powers of s), input delay "
+     << FormatSignificant(s.continuous.input_delay_s * 1e3, 4) << " ms\n";
+  if (s.discrete)
+    md << "- ZOH at T_s = " << FormatSignificant(s.sample_time_s * 1e3, 4) << " ms (fractional delay exact): num = "
+       << FormatVector(s.discrete->num.Descending()) << ", den = " << FormatVector(s.discrete->den.Descending())
+       << ", extra delay z^-" << s.discrete->delay_samples << "\n";
+  md << "- analysis domain: " << (s.domain == sim::DesignDomain::kDiscrete ? "discrete" : "continuous")
+     << ", control delay " << s.control_delay_samples << " sample(s)\n";
+  if (s.integrating)
+    md << "- integrating approximation (eq. 4.9) b/s·e^{-sL}: b = " << FormatSignificant(s.integrating->model.b, 4)
+       << ", L = " << FormatSignificant(s.integrating->model.L_s * 1e3, 4) << " ms (delays only; with the lags the "
+       << "asymptote's apparent lag is " << FormatSignificant(s.integrating->apparent_lag_s * 1e3, 4) << " ms)\n";
+  if (s.ultimate)
+    md << "- ultimate cycle of P control: Ku = " << FormatSignificant(s.ultimate->Ku, 4)
+       << ", Tu = " << FormatSignificant(s.ultimate->Tu_s * 1e3, 4) << " ms\n";
+  md << "\n## Tuning rules (standard form K(1 + 1/(T_i s) + T_d s); the controller uses K_i = 1/T_i, K_d = T_d)\n\n";
+  MarkdownTable rules({"rule", "K", "T_i [s]", "T_d [s]", "reference"});
+  for (const auto& row : s.tuning)
+    rules.Row({row.name, FormatSignificant(row.setting.K, 4), FormatSignificant(row.setting.Ti_s, 4),
+               FormatSignificant(row.setting.Td_s, 4), row.reference});
+  md << rules.Render() << "\n## Loops\n\n";
+  MarkdownTable loops({"loop", "K", "K_i [1/s]", "K_d [s]", "k_max", "GM [dB]", "PM [deg]", "delay margin [ms]", "Ms",
+                       "Mt", "overshoot [%]", "rise [ms]", "settling [ms]"});
+  auto ms = [](const std::optional<double>& v) { return v ? std::optional<double>(*v * 1e3) : std::nullopt; };
+  for (const auto& loop : s.loops) {
+    const auto& a = loop.analysis;
+    loops.Row({loop.name, FormatSignificant(a.controller.K, 4), FormatSignificant(a.controller.Ki_per_s, 4),
+               FormatSignificant(a.controller.Kd_s, 4), Num(a.gain_limit.k_max), Num(a.margins.gain_margin_dB, 3),
+               Num(a.margins.phase_margin_deg, 3), Num(ms(a.margins.delay_margin_s), 3), FormatSignificant(a.margins.ms, 3),
+               FormatSignificant(a.margins.mt, 3), Num(a.step.info.overshoot_pct, 3), Num(ms(a.step.info.rise_time_s), 3),
+               Num(ms(a.step.info.settling_time_s), 3)});
+  }
+  md << loops.Render() << "\n";
+  md << "k_max is the largest K (controller zeros fixed) for which the closed loop is stable, found from the exact "
+        "stability-boundary crossings (unit circle / imaginary axis), not by scanning. — marks a margin that does not exist.\n\n";
+  md << "## Verdict\n\n";
+  for (const auto& loop : s.loops) {
+    const auto& a = loop.analysis;
+    md << "- **" << loop.name << "**: ";
+    if (!a.closed_loop_stable) {
+      md << "closed loop UNSTABLE at K = " << FormatSignificant(a.controller.K, 4) << ".\n";
+      continue;
+    }
+    const bool gm_ok = !a.margins.gain_margin_dB || *a.margins.gain_margin_dB >= 6.0;
+    const bool pm_ok = !a.margins.phase_margin_deg || *a.margins.phase_margin_deg >= 45.0;
+    const bool ms_ok = a.margins.ms <= 2.0;
+    md << "stable";
+    if (a.gain_limit.k_max) md << ", " << FormatSignificant(*a.gain_limit.k_max / a.controller.K, 3) << "× gain headroom to k_max";
+    md << "; GM " << (gm_ok ? "meets" : "is below") << " 6 dB, PM " << (pm_ok ? "meets" : "is below") << " 45°, Ms "
+       << (ms_ok ? "is within" : "exceeds") << " 2 (common robustness guidelines, Åström & Hägglund 2006).\n";
+  }
+  if (s.loops.size() >= 2) {
+    const auto& a = s.loops[1];
+    const auto& b = s.loops[0];
+    md << "\n## S and T of " << a.name << " against " << b.name << " (thesis fig. 4.8)\n\n"
+       << "Peak |S| and |T| of each loop over bands relative to " << a.name << "'s gain crossover ω_c = "
+       << Num(a.analysis.margins.gain_crossover_rad_per_s, 3) << " rad/s, each on its own frequency grid:\n\n";
+    MarkdownTable bands({"band", "rad/s", "peak S " + a.name, "peak S " + b.name, "peak T " + a.name,
+                         "peak T " + b.name});
+    for (const auto& band : CompareSensitivities(a, b))
+      bands.Row({band.name, FormatSignificant(band.low_rad_per_s, 3) + "–" + FormatSignificant(band.high_rad_per_s, 3),
+                 FormatSignificant(band.first_max_s, 3), FormatSignificant(band.second_max_s, 3),
+                 FormatSignificant(band.first_max_t, 3), FormatSignificant(band.second_max_t, 3)});
+    md << bands.Render()
+       << "\nA loop with integral action has |S| ~ ω² instead of ~ω well below crossover, so it must win the low "
+          "band on |S|; the thesis' statement that PD has the lower S at low frequency can only hold from the "
+          "crossover region up.\n";
+  }
+  return md.str();
+}
+
+}  // namespace dctsync::reports

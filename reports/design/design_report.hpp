@@ -1,0 +1,31 @@
+#pragma once
+// design.json and design.md of `dctsync design` (CONTRACTS.md).
+
+#include <string>
+#include <vector>
+
+#include "sim/analysis/design_study.hpp"
+#include "sim/config/config.hpp"
+
+namespace dctsync::reports {
+
+/// Peak |S| and |T| of two loops over one frequency band.
+struct SensitivityBand {
+  std::string name;
+  double low_rad_per_s = 0.0, high_rad_per_s = 0.0;
+  double first_max_s = 0.0, second_max_s = 0.0;
+  double first_max_t = 0.0, second_max_t = 0.0;
+};
+
+/// Compares loop `first` with loop `second` (thesis fig. 4.8, REFERENCE.md T7): peak |S| and |T|
+/// over three bands relative to `first`'s gain crossover ω_c — low [ω_c/20, ω_c/2], crossover
+/// [ω_c/2, 2ω_c], high [2ω_c, top of the grid] — each loop on its own frequency grid.
+std::vector<SensitivityBand> CompareSensitivities(const sim::LoopStudy& first, const sim::LoopStudy& second);
+
+/// Returns design.json: envelope, plant models, integrating model, tuning rules, loops.
+config::Json DesignJson(const sim::DesignStudy& study, const config::Config& config);
+
+/// Returns design.md: a readable stability-margin report of the same content with a verdict.
+std::string DesignMarkdown(const sim::DesignStudy& study);
+
+}  // namespace dctsync::reports

@@ -1,0 +1,47 @@
+#pragma once
+// The linear analysis behind `dctsync design`: the transport loop of chapter 3 / section 4.3.1,
+// or any user plant, with tuning-rule seeds and one LoopAnalysis per controller.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "design/loop_analysis.hpp"
+#include "design/tuning_rules.hpp"
+#include "sim/config/config.hpp"
+
+namespace dctsync::sim {
+
+/// One tuning rule's result with its literature reference.
+struct TuningRow {
+  std::string id;         // JSON key, e.g. "ziegler_nichols_step"
+  std::string name;       // e.g. "Ziegler–Nichols step response"
+  std::string reference;  // literature
+  design::PidSetting setting;
+};
+
+/// One analysed loop.
+struct LoopStudy {
+  std::string name;
+  design::LoopAnalysis analysis;
+};
+
+/// Everything `dctsync design` reports.
+struct DesignStudy {
+  bool transport_model = true;  // true: G_t(s) of the plant section; false: design.plant
+  DesignDomain domain = DesignDomain::kDiscrete;
+  double sample_time_s = 0.0;   // 0 for a continuous user analysis without a sample time
+  int control_delay_samples = 0;
+  design::TransferFunction continuous;                      // the plant, its input delay included
+  std::optional<design::DiscreteTransferFunction> discrete; // ZOH of `continuous`, no control delay
+  std::optional<design::IntegratingFit> integrating;        // when the plant has one free integrator
+  std::optional<design::UltimateCycle> ultimate;            // of P control on the analysed loop
+  std::vector<TuningRow> tuning;
+  std::vector<LoopStudy> loops;
+};
+
+/// Runs the analysis that `config.design` asks for; throws config::InputError for a plant or
+/// controller the analysis cannot take (naming the design.* field).
+DesignStudy RunDesignStudy(const config::Config& config);
+
+}  // namespace dctsync::sim
