@@ -45,5 +45,6 @@ using CommandRegistrar = void (*)(CLI::App& app, CommandBody& selected);
 void RegisterConfigCommand(CLI::App& app, CommandBody& selected);
 void RegisterScenariosCommand(CLI::App& app, CommandBody& selected);
 void RegisterDesignCommand(CLI::App& app, CommandBody& selected);
+void RegisterSimulateCommand(CLI::App& app, CommandBody& selected);
 
 }  // namespace dctsync::apps

@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "dctsync " DCTSYNC_VERSION);
   app.require_subcommand(1);
   CommandBody selected;
-  for (CommandRegistrar add : {RegisterConfigCommand, RegisterScenariosCommand, RegisterDesignCommand})
+  for (CommandRegistrar add : {RegisterConfigCommand, RegisterScenariosCommand, RegisterDesignCommand, RegisterSimulateCommand})
     add(app, selected);
   try {
     app.parse(argc, argv);

@@ -63,12 +63,23 @@ double DragParams::ViscosityAt(double temperature_C) const {
   return std::pow(10.0, std::pow(10.0, w)) - 0.7;
 }
 
-double DragParams::TorqueAt(double speed_rad_per_s, double temperature_C) const {
-  const double r = ViscosityAt(temperature_C) / viscosity_40C_mm2_per_s;
+double DragCoefficients::TorqueAt(double speed_rad_per_s) const {
   const double w = std::abs(speed_rad_per_s);
-  const double magnitude = static_torque_N_m * std::sqrt(r) + viscous_coefficient_N_m_s * r * w +
-                           churning_coefficient * std::pow(r, 0.25) * std::pow(w, 1.5);
-  return -std::tanh(speed_rad_per_s / smoothing_speed_rad_per_s) * magnitude;
+  const double magnitude = static_N_m + viscous_N_m_s * w + churning * w * std::sqrt(w);
+  // tanh saturates to ±1 in double precision beyond 20 smoothing speeds; skip it there.
+  const double x = speed_rad_per_s / smoothing_speed_rad_per_s;
+  const double direction = std::abs(x) > 20.0 ? (x > 0.0 ? 1.0 : -1.0) : std::tanh(x);
+  return -direction * magnitude;
+}
+
+DragCoefficients DragParams::CoefficientsAt(double temperature_C) const {
+  const double r = ViscosityAt(temperature_C) / viscosity_40C_mm2_per_s;
+  return {static_torque_N_m * std::sqrt(r), viscous_coefficient_N_m_s * r, churning_coefficient * std::pow(r, 0.25),
+          smoothing_speed_rad_per_s};
+}
+
+double DragParams::TorqueAt(double speed_rad_per_s, double temperature_C) const {
+  return CoefficientsAt(temperature_C).TorqueAt(speed_rad_per_s);
 }
 
 }  // namespace dctsync::sim

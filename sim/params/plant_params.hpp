@@ -124,9 +124,18 @@ struct DetentTable {
 };
 
 /// Dogging between the sleeve and gear-wheel teeth (eqs. 2.11–2.12).
+///
+/// Model (sim/plant/dogging.hpp): from the seeded start l̃ of eq. 2.11 to l_dogg,end the sleeve
+/// teeth slide along a gear-tooth chamfer, which forces the input shaft to turn relative to the
+/// gear by dφ = k·dl, k = 1/(r·tan β). The chamfer contact is kinematic (plastic at first touch)
+/// and one-sided: the axial dogging force is what it takes to turn J_i against the drag, so it
+/// depends on sleeve speed (the entry impulse), position (the zone) and slip (eq. 2.12).
 struct DoggingParams {
-  // Effective radius of the sleeve splines and the chamfer angle of the teeth (estimates).
+  // r: effective radius of the sleeve splines (estimate, of the order of the cone radius).
   double spline_radius_m = 0.04;
+  // β: angle between a chamfer flank and the circumferential direction (the tooth's end face);
+  // 90° = a knife edge (no turning), small = a blunt tooth (hard dogging). 60° (a 60° roof) is
+  // an estimate; with r and J_i it reflects J_i·k² ≈ 0.6 kg onto the sleeve while in contact.
   double chamfer_angle_deg = 60.0;
 
   template <class Self, class V>
@@ -150,6 +159,9 @@ struct SleeveParams {
   // End stop just beyond the detent's counteracting zone (4.5–7.5 mm, fig. 5.3).
   double end_stop_m = 8.0e-3;
   // One-sided end-stop contact (never pulls): REFERENCE.md ranges 1e6–1e9 N/m, 1e3–1e5 N s/m.
+  // The plant resolves the impact of the sleeve on this spring–damper in closed form (its
+  // duration, ≈0.15 ms, is far below every other time scale): the contact parameters give the
+  // coefficient of restitution (≈0.5 here) and the peak penetration per m/s of impact speed.
   double end_stop_stiffness_N_per_m = 1.0e8;
   double end_stop_damping_N_s_per_m = 2.0e3;
   // Thesis' plant (5.2): no blocking force if |slip| < 20 rad/s when the sleeve arrives.
@@ -196,6 +208,17 @@ struct SynchronizerParams {
   void Check(const config::Checker& c) const;
 };
 
+/// The drag law at one oil temperature: M = −tanh(ω/ω_s)·(m_0' + c_1'·|ω| + c_2'·|ω|^1.5).
+struct DragCoefficients {
+  double static_N_m = 0.0;            // m_0·r^0.5
+  double viscous_N_m_s = 0.0;         // c_1·r
+  double churning = 0.0;              // c_2·r^0.25, N m per (rad/s)^1.5
+  double smoothing_speed_rad_per_s = 1.0;
+
+  /// Returns the drag torque in N m at input-shaft speed `speed_rad_per_s`.
+  double TorqueAt(double speed_rad_per_s) const;
+};
+
 /// Input-shaft drag truth model: oil viscosity (Walther law) × speed terms plus a static part.
 ///
 /// M_drag = −sign(ω)·[m_0·r^0.5 + c_1·r·|ω| + c_2·r^0.25·|ω|^1.5], r = ν(τ)/ν(40 °C), with
@@ -227,6 +250,8 @@ struct DragParams {
   }
   /// Returns the kinematic viscosity in mm²/s at oil temperature `temperature_C` (Walther law).
   double ViscosityAt(double temperature_C) const;
+  /// Returns the drag law at oil temperature `temperature_C` (viscosity ratio folded into the coefficients).
+  DragCoefficients CoefficientsAt(double temperature_C) const;
   /// Returns the drag torque in N m on the input shaft at speed `speed_rad_per_s` and `temperature_C`.
   double TorqueAt(double speed_rad_per_s, double temperature_C) const;
 };

@@ -17,6 +17,9 @@ struct SimulationParams {
   // A state leaving these bounds is reported as status "diverged".
   double max_abs_position_m = 0.05;
   double max_abs_speed_rad_per_s = 5000.0;
+  // A sleeve rebounding from an end stop slower than this comes to rest against it (ends the
+  // geometric series of ever smaller bounces; 1 mm/s rebounds for < 0.1 ms under 10 N).
+  double contact_rest_speed_m_per_s = 1.0e-3;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -24,6 +27,7 @@ struct SimulationParams {
     v.Number("trace_interval_s", s.trace_interval_s, Rule::NonNegative(), "s");
     v.Number("max_abs_position_m", s.max_abs_position_m, Rule::Positive(), "m");
     v.Number("max_abs_speed_rad_per_s", s.max_abs_speed_rad_per_s, Rule::Positive(), "rad/s");
+    v.Number("contact_rest_speed_m_per_s", s.contact_rest_speed_m_per_s, Rule::Positive(), "m/s");
   }
 };
 

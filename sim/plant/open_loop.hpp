@@ -1,0 +1,48 @@
+#pragma once
+// The open-loop simulator: the plant alone, driven by scenario.pressure_profile (requests held
+// between points, CONTRACTS.md), e.g. to replay rig pressures. Also the event-log summary into
+// engagements that metrics.json reports.
+
+#include <optional>
+#include <vector>
+
+#include "sim/config/config.hpp"
+#include "sim/plant/plant.hpp"
+#include "sim/plant/trace_recorder.hpp"
+
+namespace dctsync::sim::plant {
+
+/// One attempt to engage a gear, read off the event log (NaN where it did not happen).
+struct EngagementSummary {
+  int side = 0;  // +1 positive gear, −1 negative gear
+  bool blocked = false;  // the sleeve was held at the synchronization position
+  double sync_start_s;
+  double sync_end_s;
+  double slip_at_sync_start_rad_per_s;
+  double sleeve_speed_at_sync_m_per_s;
+  double peak_sync_force_N;
+  double engaged_at_s;
+  double sleeve_speed_at_end_stop_m_per_s;
+  EngagementSummary();
+};
+
+/// Returns one summary per arrival at a synchronization position in `events`, in time order.
+std::vector<EngagementSummary> SummarizeEngagements(const std::vector<PlantEvent>& events);
+
+/// Result of an open-loop run.
+struct OpenLoopResult {
+  AdvanceSummary summary;
+  std::vector<PlantEvent> events;
+  std::optional<TraceRecorder> trace;
+  PlantState final_state;
+  double max_end_stop_penetration_m = 0.0;
+};
+
+/// Returns the input-shaft speed at t = 0: the first requested gear's reference plus the initial slip.
+double InitialInputSpeed(const config::Config& config, const Plant& plant);
+
+/// Runs the true plant of `config` under its pressure profile to scenario.duration_s, recording
+/// a trace (every simulation.trace_interval_s, or every controller sample when 0) if asked.
+OpenLoopResult RunOpenLoop(const config::Config& config, bool record_trace);
+
+}  // namespace dctsync::sim::plant

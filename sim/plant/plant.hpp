@@ -1,0 +1,135 @@
+#pragma once
+// The synchronizer plant of thesis chapter 2 (figs. 2.1–2.2) and its integrator.
+//
+// A Plant is const: parameters (the *true* plant), the operating point and the numerics. All
+// that changes lives in a PlantState the caller owns. The closed loop calls, per controller
+// sample k at t_k:
+//   Measurement y = plant.Measure(state.x, &rng);                 // y1, y2, y3
+//   ... control software computes p1_req, p2_req ...
+//   plant.CommandPressures(state, t_k, p1_req, p2_req);        // reaches the valves at t_k + T_ad
+//   plant.Advance(state, t_k + T_s, &events, recorder);         // integrate to the next sample
+// (the control delay T_cd is the caller's: it issues at t_k what it computed from earlier samples).
+//
+// Advance integrates with classical RK4 and a step bounded by SimulationParams::max_step_s. The
+// valve lag is solved exactly inside each step, and steps end exactly at the arrival instants
+// of delayed pressure requests. Every other discontinuity is located by root finding on a guard
+// function (to ≈1e-13 s) and handled there: fork stick↔slip, arrival at ±l_synch (blocking or
+// passing), synchronization and release, dogging entry/separation/exit, gear lock/unlock at
+// l_dogg,end / l_dogg,start, end-stop impact/rest/release. Each is appended to the event log.
+// No allocation happens per step unless a recorder allocates; the event log grows only on events.
+
+#include <array>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "sim/config/config.hpp"
+#include "sim/params/plant_params.hpp"
+#include "sim/params/simulation_params.hpp"
+#include "sim/plant/coupling.hpp"
+#include "sim/plant/dogging.hpp"
+#include "sim/plant/fork.hpp"
+#include "sim/plant/hydraulics.hpp"
+#include "sim/plant/plant_state.hpp"
+#include "sim/plant/position_sensor.hpp"
+#include "sim/plant/shafts.hpp"
+#include "sim/plant/sleeve.hpp"
+#include "sim/plant/synchronizer.hpp"
+
+namespace dctsync::sim::plant {
+
+class Plant;
+
+/// Receives every integration step of Plant::Advance (e.g. to record a trace).
+class PlantRecorder {
+ public:
+  virtual ~PlantRecorder() = default;
+  /// Receives one step from `before` to `after.x`; `after.mode` held throughout the step.
+  virtual void OnStep(const Plant& plant, const Kinematics& before, const PlantState& after) = 0;
+};
+
+/// The operating point and numerics a plant runs with.
+struct PlantSetup {
+  double oil_temperature_C = 60.0;
+  double output_speed_rad_per_s = 100.0;  // ω_o ≥ 0 forward, held constant (the vehicle dominates)
+  std::uint64_t seed = 0;                 // dogging draws
+  SimulationParams simulation;
+};
+
+/// Returns the plant as it really is: `config.scenario.truth` factors and detent applied to `config.plant`.
+PlantParams TruePlantParams(const config::Config& config);
+
+/// Returns the operating point and numerics of `config` (scenario temperature and speed, seed, simulation).
+PlantSetup PlantSetupOf(const config::Config& config);
+
+/// The physical system of chapter 2.
+class Plant {
+ public:
+  /// Builds the plant from validated true parameters `params` and `setup`.
+  Plant(const PlantParams& params, const PlantSetup& setup);
+
+  /// Returns the state at t = 0: fork and sleeve at rest in neutral, lines empty, ω_i given (rad/s).
+  PlantState InitialState(double input_speed_rad_per_s) const;
+
+  /// Issues pressure requests (Pa) at time `t_s`; they reach the valves at t_s + T_ad, clamped to
+  /// [0, p_max]. Requests must be issued in time order and not before the state's time minus T_ad;
+  /// throws std::logic_error otherwise.
+  void CommandPressures(PlantState& state, double t_s, double p1_request_Pa, double p2_request_Pa) const;
+
+  /// Integrates `state` to `t_end_s`, appending located events to `events` and passing every step to
+  /// `recorder` (both optional). Returns kDiverged (state left where it failed) if a value becomes
+  /// non-finite or leaves the simulation bounds; never throws for numerical outcomes.
+  AdvanceSummary Advance(PlantState& state, double t_end_s, std::vector<PlantEvent>* events = nullptr,
+                         PlantRecorder* recorder = nullptr) const;
+
+  /// Makes the modes of `state` consistent with its continuous part (stick/slip, contacts), logging to `events`.
+  void Settle(PlantState& state, std::vector<PlantEvent>* events) const;
+
+  /// Returns y1 (eq. 2.7, quantised), y2 = ω_i and y3 = ω_o at `x`; adds seeded sensor noise when `rng` is given.
+  Measurement Measure(const Kinematics& x, std::mt19937_64* rng) const;
+
+  /// Returns the forces and torques acting at the instant `x` in `mode`.
+  PlantSignals Signals(const PlantModes& mode, const Kinematics& x) const;
+
+  /// Returns the slip ω_i − i·ω_o in rad/s to the gear on `side` (+1 positive, −1 negative).
+  double Slip(const Kinematics& x, int side) const { return shafts_.Slip(x.input_speed_rad_per_s, side); }
+
+  const Hydraulics& hydraulics() const { return hydraulics_; }
+  const Sleeve& sleeve() const { return sleeve_; }
+  const Shafts& shafts() const { return shafts_; }
+  const Synchronizer& synchronizer() const { return synchronizer_; }
+  const SimulationParams& simulation() const { return simulation_; }
+
+ private:
+  struct Evaluation;
+  enum Guard : int;
+  static constexpr int kGuardCount = 13;
+  using GuardValues = std::array<double, kGuardCount>;
+
+  Evaluation Evaluate(const PlantModes& mode, const Kinematics& x) const;
+  void Step(const PlantState& s, const Evaluation& k1, double dt, Kinematics& out, Evaluation& out_eval) const;
+  void Guards(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& g) const;
+  double Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo, double g_hi) const;
+  void Transition(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
+  void Redraw(PlantState& s, int side) const;
+  void Log(std::vector<PlantEvent>* events, PlantEventKind kind, const Kinematics& x, int side, double value) const;
+  bool Healthy(const Kinematics& x) const;
+  static void ApplyArrivedRequests(PlantState& s);
+
+  Hydraulics hydraulics_;
+  Fork fork_;
+  Coupling coupling_;
+  PositionSensor sensor_;
+  Sleeve sleeve_;
+  Dogging dogging_;
+  Synchronizer synchronizer_;
+  Shafts shafts_;
+  SimulationParams simulation_;
+  double speed_noise_rad_per_s_;
+  std::uint64_t seed_;
+  // exp(−h/(2 a_h)) and exp(−h/a_h) for the full step h = max_step_s.
+  double decay_half_;
+  double decay_full_;
+};
+
+}  // namespace dctsync::sim::plant

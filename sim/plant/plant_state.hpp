@@ -1,0 +1,151 @@
+#pragma once
+// State, events and per-instant signals of the synchronizer plant (thesis chapter 2).
+//
+// Slip convention (DESIGN.md erratum 5): slip = ω_i − RotSpeedReference with
+// RotSpeedReference = i·ω_o and ω_o ≥ 0 when driving forward. The thesis' eq. 2.14 writes
+// ω_i + i·ω_o with ω_o negative forward; both give the same number, this form is used everywhere.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "sim/params/scenario_params.hpp"
+
+namespace dctsync::sim::plant {
+
+/// Fork friction mode of eq. 2.3: held by static friction, or sliding against Coulomb friction.
+enum class ForkMode : std::uint8_t { kStuck, kSliding };
+
+/// Sleeve contact mode.
+enum class SleeveMode : std::uint8_t {
+  kFree,       // moving; only the fork, friction and detent act (and the splines, when locked)
+  kBlocked,    // held at ±l_synch by the blocker ring while the slip is not synchronized (eq. 2.9)
+  kDogging,    // sliding along a gear-tooth chamfer, turning the input shaft (eqs. 2.11–2.12)
+  kAtEndStop,  // resting against an end stop
+};
+
+/// The continuously evolving part of the state, SI.
+struct Kinematics {
+  double t_s = 0.0;
+  double p1_Pa = 0.0;
+  double p2_Pa = 0.0;
+  double fork_position_m = 0.0;
+  double fork_velocity_m_per_s = 0.0;
+  double sleeve_position_m = 0.0;
+  double sleeve_velocity_m_per_s = 0.0;
+  double input_speed_rad_per_s = 0.0;
+  // ∫ (sync + dogging + drag torque) dt while the input shaft is not locked to a gear, N m s.
+  double shaft_impulse_N_m_s = 0.0;
+};
+
+/// The discrete modes; constant between located events.
+struct PlantModes {
+  ForkMode fork = ForkMode::kStuck;
+  int fork_direction = 0;    // ±1 while sliding: the sign of the fork velocity
+  SleeveMode sleeve = SleeveMode::kFree;
+  int side = 0;              // ±1 while blocked, dogging or at an end stop: the gear side
+  int slip_sign_at_block = 0;  // sign of the slip when the blocking began
+  int flank = 0;             // ±1 while dogging: the direction the chamfer turns the input shaft
+  int passed_sync_side = 0;  // ±1 after synchronizing on that side, until the sleeve is back inside
+  Gear locked_gear = Gear::kNeutral;  // the gear the input shaft is locked to (splines meshed)
+};
+
+/// A pressure request on its way to the valve (actuator delay T_ad).
+struct PendingRequest {
+  double arrival_s = 0.0;  // issue time + T_ad
+  double p1_Pa = 0.0;
+  double p2_Pa = 0.0;
+};
+
+/// Everything the plant needs to continue from an instant. Plain data; a Plant advances it.
+struct PlantState {
+  Kinematics x;
+  PlantModes mode;
+  // The requests now acting on the valves (issued T_ad ago, clamped to [0, p_max]).
+  double p1_valve_request_Pa = 0.0;
+  double p2_valve_request_Pa = 0.0;
+  // The most recent requests issued (for traces).
+  double p1_request_Pa = 0.0;
+  double p2_request_Pa = 0.0;
+  // Requests not yet at the valve, in arrival order, from index pending_head on.
+  std::vector<PendingRequest> pending;
+  std::size_t pending_head = 0;
+  // Dogging start |l̃_dogg,start| (eq. 2.11) and chamfer flank (±1) per side [positive, negative],
+  // redrawn from `rng_state` each time the sleeve arrives at that side's synchronization position.
+  std::array<double, 2> dogging_start_m{};
+  std::array<int, 2> dogging_flank{};
+  // The chamfer on that side was passed without contact or separated: no contact until redrawn.
+  std::array<bool, 2> dogging_done{};
+  std::uint64_t rng_state = 0;
+  // Running peaks: pressure over the run; sync force over the current blocking.
+  double peak_pressure_Pa = 0.0;
+  double peak_sync_force_N = 0.0;
+  std::uint64_t steps = 0;  // integration steps taken
+};
+
+/// What happened at a located discontinuity.
+enum class PlantEventKind : std::uint8_t {
+  kForkStick,         // the fork stopped and static friction holds it
+  kForkSlip,          // static friction broke away
+  kSyncArrival,       // the sleeve reached ±l_synch with |slip| ≥ the blocking limit: blocked
+  kSyncPassed,        // it reached ±l_synch with a smaller slip: no blocking (thesis' plant, 5.2)
+  kSynchronized,      // the slip reached zero: the blocker ring lets the sleeve pass
+  kSyncReleased,      // the net force pulled the sleeve back from the synchronization position
+  kDoggingEntry,      // first chamfer contact (value: sleeve speed after the contact impulse)
+  kDoggingSeparation, // the input shaft ran ahead of the chamfer: contact lost
+  kDoggingExit,       // the sleeve withdrew out of the chamfer zone
+  kGearLocked,        // the sleeve passed l_dogg,end: input shaft locked to the gear
+  kGearUnlocked,      // the sleeve withdrew below l_dogg,start: input shaft free
+  kEndStopImpact,     // the sleeve hit an end stop (value: peak penetration, m)
+  kEndStopRest,       // it came to rest against the end stop
+  kEndStopRelease,    // the net force pulled it off the end stop
+};
+
+/// Returns the snake_case name of an event kind as written in metrics.json.
+const char* EventKindName(PlantEventKind kind);
+
+/// One located event. Speeds are those just before the event's velocity jump.
+struct PlantEvent {
+  PlantEventKind kind = PlantEventKind::kForkStick;
+  double t_s = 0.0;
+  int side = 0;  // ±1 gear side, 0 for fork events
+  double sleeve_position_m = 0.0;
+  double sleeve_velocity_m_per_s = 0.0;
+  double slip_rad_per_s = 0.0;  // to the gear on `side` (the positive gear for fork events)
+  double value = 0.0;           // kind-specific, see PlantEventKind
+};
+
+/// The forces and torques at one instant, for traces (signs: positive towards +l / accelerating ω_i).
+struct PlantSignals {
+  double actuator_force_N = 0.0;    // A_1·p_1 − A_2·p_2 (eq. 2.2)
+  double coupling_force_N = 0.0;    // F_fs (eq. 2.5), on the fork with a minus sign
+  double fork_friction_N = 0.0;     // F_a,sc + F_a,vf (eqs. 2.3–2.4)
+  double sync_force_N = 0.0;        // F_s,s (eq. 2.9), acting on the sleeve with a minus sign
+  double detent_force_N = 0.0;      // F_s,det (eq. 2.10)
+  double dogging_force_N = 0.0;     // F_s,dogg (eq. 2.12), acting on the sleeve
+  double end_stop_force_N = 0.0;    // resting-contact force, acting on the sleeve
+  double sync_torque_Nm = 0.0;      // M_a (eq. 2.15)
+  double dogging_torque_Nm = 0.0;   // chamfer torque turning the input shaft
+  double drag_torque_Nm = 0.0;      // M_drag (truth model)
+  double slip_positive_rad_per_s = 0.0;
+  double slip_negative_rad_per_s = 0.0;
+};
+
+/// The three measurements the control software sees (figure 2.1).
+struct Measurement {
+  double y1_fork_position_m = 0.0;
+  double y2_input_speed_rad_per_s = 0.0;
+  double y3_output_speed_rad_per_s = 0.0;
+};
+
+/// Why an Advance stopped.
+enum class AdvanceStatus : std::uint8_t { kNotRun, kOk, kDiverged };
+
+/// Summary of one Advance call.
+struct AdvanceSummary {
+  AdvanceStatus status = AdvanceStatus::kNotRun;
+  const char* message = "not run";  // static text
+};
+
+}  // namespace dctsync::sim::plant

@@ -1,0 +1,110 @@
+#include "sim/plant/trace_recorder.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+namespace dctsync::sim::plant {
+
+namespace {
+// The plant's own columns, after t_s and the extra columns.
+const char* const kPlantColumns[] = {
+    "fork_position_m",   "measured_position_m",     "fork_velocity_m_per_s",   "sleeve_position_m",
+    "sleeve_velocity_m_per_s", "p1_Pa",             "p2_Pa",                   "p1_req_Pa",
+    "p2_req_Pa",         "actuator_force_N",        "coupling_force_N",        "fork_friction_N",
+    "sync_force_N",      "detent_force_N",          "dogging_force_N",         "end_stop_force_N",
+    "input_speed_rad_per_s", "slip_rad_per_s",      "slip_positive_rad_per_s", "slip_negative_rad_per_s",
+    "sync_torque_Nm",    "dogging_torque_Nm",       "drag_torque_Nm",          "sleeve_mode",
+    "locked_gear"};
+}  // namespace
+
+TraceRecorder::TraceRecorder(double interval_s, std::vector<std::string> extra_columns)
+    : interval_s_(interval_s), extras_(extra_columns.size(), 0.0) {
+  if (!(interval_s > 0.0)) throw std::invalid_argument("TraceRecorder: the interval must be > 0 s");
+  columns_.push_back("t_s");
+  for (auto& name : extra_columns) columns_.push_back(std::move(name));
+  for (const char* name : kPlantColumns) columns_.emplace_back(name);
+}
+
+void TraceRecorder::SetExtra(std::size_t index, double value) { extras_.at(index) = value; }
+
+void TraceRecorder::Record(const Plant& plant, const PlantState& state) {
+  if (next_index_ * interval_s_ > state.x.t_s) return;
+  Append(plant, state, state.x);
+  next_index_ = static_cast<std::size_t>(state.x.t_s / interval_s_) + 1;
+}
+
+void TraceRecorder::OnStep(const Plant& plant, const Kinematics& before, const PlantState& after) {
+  const double span = after.x.t_s - before.t_s;
+  for (double t = next_index_ * interval_s_; t <= after.x.t_s; t = ++next_index_ * interval_s_) {
+    const double w = span > 0.0 ? std::clamp((t - before.t_s) / span, 0.0, 1.0) : 1.0;
+    auto mix = [w](double a, double b) { return a + w * (b - a); };
+    Kinematics x;
+    x.t_s = t;
+    x.p1_Pa = mix(before.p1_Pa, after.x.p1_Pa);
+    x.p2_Pa = mix(before.p2_Pa, after.x.p2_Pa);
+    x.fork_position_m = mix(before.fork_position_m, after.x.fork_position_m);
+    x.fork_velocity_m_per_s = mix(before.fork_velocity_m_per_s, after.x.fork_velocity_m_per_s);
+    x.sleeve_position_m = mix(before.sleeve_position_m, after.x.sleeve_position_m);
+    x.sleeve_velocity_m_per_s = mix(before.sleeve_velocity_m_per_s, after.x.sleeve_velocity_m_per_s);
+    x.input_speed_rad_per_s = mix(before.input_speed_rad_per_s, after.x.input_speed_rad_per_s);
+    x.shaft_impulse_N_m_s = mix(before.shaft_impulse_N_m_s, after.x.shaft_impulse_N_m_s);
+    Append(plant, after, x);
+  }
+}
+
+void TraceRecorder::Append(const Plant& plant, const PlantState& state, const Kinematics& x) {
+  const PlantSignals f = plant.Signals(state.mode, x);
+  const double y1 = plant.Measure(x, nullptr).y1_fork_position_m;
+  const int side = x.sleeve_position_m > 0.0 ? 1 : x.sleeve_position_m < 0.0 ? -1 : neutral_side_;
+  values_.push_back(x.t_s);
+  values_.insert(values_.end(), extras_.begin(), extras_.end());
+  const double plant_values[] = {x.fork_position_m,
+                                 y1,
+                                 x.fork_velocity_m_per_s,
+                                 x.sleeve_position_m,
+                                 x.sleeve_velocity_m_per_s,
+                                 x.p1_Pa,
+                                 x.p2_Pa,
+                                 state.p1_request_Pa,
+                                 state.p2_request_Pa,
+                                 f.actuator_force_N,
+                                 f.coupling_force_N,
+                                 f.fork_friction_N,
+                                 f.sync_force_N,
+                                 f.detent_force_N,
+                                 f.dogging_force_N,
+                                 f.end_stop_force_N,
+                                 x.input_speed_rad_per_s,
+                                 side > 0 ? f.slip_positive_rad_per_s : f.slip_negative_rad_per_s,
+                                 f.slip_positive_rad_per_s,
+                                 f.slip_negative_rad_per_s,
+                                 f.sync_torque_Nm,
+                                 f.dogging_torque_Nm,
+                                 f.drag_torque_Nm,
+                                 static_cast<double>(state.mode.sleeve),
+                                 static_cast<double>(static_cast<int>(state.mode.locked_gear))};
+  static_assert(std::size(plant_values) == std::size(kPlantColumns));
+  values_.insert(values_.end(), std::begin(plant_values), std::end(plant_values));
+}
+
+double TraceRecorder::Value(std::size_t row, const std::string& column) const {
+  const auto it = std::find(columns_.begin(), columns_.end(), column);
+  if (it == columns_.end()) throw std::out_of_range("TraceRecorder: no column '" + column + "'");
+  return values_.at(row * columns_.size() + static_cast<std::size_t>(it - columns_.begin()));
+}
+
+std::string TraceRecorder::ToCsv() const {
+  std::string out;
+  for (std::size_t c = 0; c < columns_.size(); ++c) out += (c ? "," : "") + columns_[c];
+  out += "\n";
+  char buffer[32];
+  for (std::size_t i = 0; i < values_.size(); ++i) {
+    std::snprintf(buffer, sizeof buffer, "%.10g", values_[i]);
+    out += buffer;
+    out += (i + 1) % columns_.size() == 0 ? "\n" : ",";
+  }
+  return out;
+}
+
+}  // namespace dctsync::sim::plant
