@@ -1,6 +1,8 @@
 #include "design/state_space.hpp"
 
 #include <cmath>
+#include <complex>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
@@ -78,17 +80,50 @@ Polynomial CharacteristicPolynomial(const Eigen::MatrixXd& M) {
   return Polynomial::FromRoots({eig.data(), eig.data() + eig.size()});
 }
 
+namespace {
+
+// Returns the numerator of den(x)·C(xI − A)^{−1}B (degree < n) by interpolation at n points
+// on a circle enclosing the eigenvalues: the values are exact resolvent solves, and the
+// inverse DFT on a circle is well conditioned. (Differencing two characteristic polynomials
+// cancels catastrophically when the numerator is small against den, as for ZOH models.)
+Polynomial StrictlyProperNumerator(const StateSpace& ss, const Polynomial& den, const Eigen::VectorXcd& eigenvalues) {
+  const Eigen::Index n = ss.A.rows();
+  double radius = 0.0;
+  for (const auto& e : eigenvalues) radius = std::max(radius, std::abs(e));
+  radius = radius > 0.0 ? 1.5 * radius : 1.0;
+  const std::complex<double> unit(0.0, 1.0);
+  const Eigen::MatrixXcd A = ss.A.cast<std::complex<double>>();
+  const Eigen::VectorXcd B = ss.B.cast<std::complex<double>>();
+  const Eigen::RowVectorXcd C = ss.C.cast<std::complex<double>>();
+  const double offset = 0.3183 * 2.0 * M_PI / static_cast<double>(n);  // keeps points off the real axis
+  std::vector<std::complex<double>> values(static_cast<std::size_t>(n));
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const std::complex<double> z = radius * std::exp(unit * (2.0 * M_PI * static_cast<double>(k) / n + offset));
+    const Eigen::MatrixXcd resolvent = z * Eigen::MatrixXcd::Identity(n, n) - A;
+    const std::complex<double> h = (C * resolvent.partialPivLu().solve(B))(0);
+    values[static_cast<std::size_t>(k)] = den(z) * h;
+  }
+  std::vector<double> ascending(static_cast<std::size_t>(n));
+  for (Eigen::Index m = 0; m < n; ++m) {
+    std::complex<double> sum = 0.0;
+    for (Eigen::Index k = 0; k < n; ++k)
+      sum += values[static_cast<std::size_t>(k)] * std::exp(-unit * (2.0 * M_PI * static_cast<double>(k * m) / n));
+    const std::complex<double> scale = std::pow(radius, static_cast<double>(m)) * std::exp(unit * (offset * m));
+    ascending[static_cast<std::size_t>(m)] = (sum / (static_cast<double>(n) * scale)).real();
+  }
+  return Polynomial::FromAscending(ascending);
+}
+
+}  // namespace
+
 RationalFunction ToRational(const StateSpace& ss) {
-  const Polynomial den = CharacteristicPolynomial(ss.A);
-  const double bc = ss.B.norm() * ss.C.norm();
-  if (bc == 0.0) return {ss.D * den, den};
-  // alpha makes the rank-one update as large as A itself, so the difference of the two
-  // characteristic polynomials does not cancel to rounding noise.
-  const double a_norm = ss.A.norm();
-  const double alpha = a_norm > 0.0 ? a_norm / bc : 1.0;
-  const Polynomial updated = CharacteristicPolynomial(ss.A - alpha * ss.B * ss.C);
-  const Polynomial strictly_proper = (1.0 / alpha) * (updated - den);
-  return {strictly_proper + ss.D * den, den};
+  if (ss.A.rows() == 0) return {Polynomial{ss.D}, Polynomial{1.0}};
+  const Eigen::VectorXd d = BalancingScales(ss.A);
+  const Eigen::MatrixXd balanced = d.cwiseInverse().asDiagonal() * ss.A * d.asDiagonal();
+  const Eigen::VectorXcd eig = balanced.eigenvalues();
+  const Polynomial den = Polynomial::FromRoots({eig.data(), eig.data() + eig.size()});
+  if (ss.B.norm() * ss.C.norm() == 0.0) return {ss.D * den, den};
+  return {StrictlyProperNumerator(Balanced(ss), den, eig) + ss.D * den, den};
 }
 
 TransferFunction ToTransferFunction(const StateSpace& ss, double input_delay_s) {

@@ -22,7 +22,7 @@ struct HydraulicsParams {
   double delay_s = 6.5e-3;
   // a_h. Thesis: below the sample time (5.5). Chosen with the masses so that the discrete loop's
   // largest stable gains land on fig. 4.6 (PID ≈ 3.1e4) and 4.3.1 (PD ≈ 3.5e4).
-  double valve_time_constant_s = 1.0e-3;
+  double valve_time_constant_s = 1.5e-3;
   // p_max. Typical gear-actuator line pressure 10–20 bar (REFERENCE.md); 15 bar leaves the
   // chosen f_max unsaturated on both sides (erratum 7).
   double max_pressure_Pa = 15.0e5;
@@ -43,8 +43,8 @@ struct HydraulicsParams {
 
 /// Piston and fork as one mass with viscous, static and Coulomb friction (section 2.1.2).
 struct ForkParams {
-  // m_f: REFERENCE.md range 0.3–1.0 kg for fork + piston. With m_s = 0.25 kg, a_h = 1 ms and
-  // k_fs = 1e5 N/m the discrete loop of 4.3.1 has k_max = 3.13e4 (PID) and 3.47e4 (PD),
+  // m_f: REFERENCE.md range 0.3–1.0 kg for fork + piston. With m_s = 0.25 kg, a_h = 1.5 ms and
+  // k_fs = 1e5 N/m the discrete loop of 4.3.1 has k_max = 3.14e4 (PID) and 3.59e4 (PD),
   // against the thesis' 3.1e4 (fig. 4.6) and 3.5e4.
   double mass_kg = 0.30;
   // μ_a,vf: table 4.5 gives b = 1/(μ_a,vf + μ_s,df) = 3.33e-3 m/(N s), so the two add to 300;

@@ -52,7 +52,7 @@ TEST(ConfigSet, OverridesNestedFieldsAndListElements) {
   EXPECT_EQ(resolved.config.scenario.gear_requests[1].gear, sim::Gear::kPositive);
   EXPECT_DOUBLE_EQ(resolved.config.scenario.gear_requests[0].time_s, 0.1);  // the rest of the list is kept
   EXPECT_EQ(resolved.config.controller.sync.mode, sim::SyncMode::kPid);
-  EXPECT_DOUBLE_EQ(resolved.config.plant.hydraulics.valve_time_constant_s, 1.0e-3);  // untouched
+  EXPECT_DOUBLE_EQ(resolved.config.plant.hydraulics.valve_time_constant_s, 1.5e-3);  // untouched
 }
 
 TEST(ConfigErrors, UnknownKeySuggestsTheClosestName) {

@@ -1,0 +1,104 @@
+// The thesis' linear results (REFERENCE.md T1–T6) and the public reference loops, through the
+// same analysis `dctsync design` runs.
+
+#include "sim/analysis/design_study.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/config/config_loader.hpp"
+
+namespace dctsync::sim {
+namespace {
+
+const LoopStudy& Loop(const DesignStudy& s, const std::string& name) {
+  for (const auto& loop : s.loops)
+    if (loop.name == name) return loop;
+  throw std::runtime_error("no loop " + name);
+}
+
+const TuningRow& Rule(const DesignStudy& s, const std::string& id) {
+  for (const auto& row : s.tuning)
+    if (row.id == id) return row;
+  throw std::runtime_error("no rule " + id);
+}
+
+TEST(DesignStudyThesis, ZieglerNicholsSeedMatchesTable45) {
+  const auto s = RunDesignStudy(config::Config{});
+  const auto& zn = Rule(s, "ziegler_nichols_step").setting;
+  EXPECT_NEAR(zn.K, 3.74e4, 0.02 * 3.74e4);       // T1
+  EXPECT_NEAR(zn.Ti_s, 1.93e-2, 0.02 * 1.93e-2);  // T2 (erratum 1: the table's K_i column is T_i)
+  EXPECT_NEAR(zn.Td_s, 4.81e-3, 0.02 * 4.81e-3);  // T3
+}
+
+TEST(DesignStudyThesis, LargestStableGainsMatchFigure46AndSection431) {
+  const auto s = RunDesignStudy(config::Config{});
+  const auto& pid = Loop(s, "PID").analysis;
+  const auto& pd = Loop(s, "PD").analysis;
+  ASSERT_TRUE(pid.gain_limit.k_max && pd.gain_limit.k_max);
+  EXPECT_NEAR(*pid.gain_limit.k_max, 3.1e4, 0.05 * 3.1e4);  // T4
+  EXPECT_NEAR(*pd.gain_limit.k_max, 3.5e4, 0.05 * 3.5e4);   // T5
+  EXPECT_LT(*pid.gain_limit.k_max, *pd.gain_limit.k_max);
+  // Both loops run at K = 0.3·K̃ with K_i = 1/T_i for the PID and the same K_d.
+  EXPECT_DOUBLE_EQ(pid.controller.K, pd.controller.K);
+  EXPECT_DOUBLE_EQ(pid.controller.Kd_s, pd.controller.Kd_s);
+  EXPECT_DOUBLE_EQ(pd.controller.Ki_per_s, 0.0);
+  EXPECT_NEAR(pid.controller.Ki_per_s, 1.0 / 1.925e-2, 1e-9);
+  EXPECT_TRUE(pid.closed_loop_stable && pd.closed_loop_stable);
+}
+
+TEST(DesignStudyThesis, PidOvershootsFarMoreThanPd) {
+  const auto s = RunDesignStudy(config::Config{});
+  const auto& pid = Loop(s, "PID").analysis.step.info;
+  const auto& pd = Loop(s, "PD").analysis.step.info;
+  ASSERT_TRUE(pid.overshoot_pct && pd.overshoot_pct);
+  EXPECT_GT(*pid.overshoot_pct, *pd.overshoot_pct + 30.0);  // T6, fig. 4.7
+}
+
+TEST(DesignStudyThesis, DiscretePlantIsTheZohOfTheDelayedModel) {
+  const auto s = RunDesignStudy(config::Config{});
+  ASSERT_TRUE(s.discrete.has_value());
+  // T_ad = 6.5 ms = 2 samples + 0.08·T_s: two whole samples of extra delay, the fraction in num.
+  EXPECT_EQ(s.discrete->delay_samples, 2);
+  EXPECT_EQ(s.control_delay_samples, 1);
+  // DC: the ZOH model keeps the free integrator with the same slope b·T_s per sample.
+  const double b = s.integrating->model.b;
+  const auto& d = *s.discrete;
+  const double residue = d.num(1.0) / d.den.Derivative()(1.0);  // lim (z−1)G(z) at z = 1
+  EXPECT_NEAR(residue, b * s.sample_time_s, 1e-6 * b * s.sample_time_s);
+}
+
+config::Config UserLoops(const std::string& domain) {
+  config::ResolvedConfig r;
+  config::ApplyPatch(config::Json::parse(R"({"design": {"plant": {"num": [24], "den": [1, 6, 11, 6]},
+      "sample_time_s": 0.3, "domain": ")" + domain + R"(",
+      "controllers": [{"name": "P", "type": "gain", "K": 1.0}]}})"),
+                     "test", r);
+  config::Validate(r.config, "", r.sources);
+  return r.config;
+}
+
+TEST(DesignStudyUserPlant, OctaveMarginReferences) {
+  // GNU Octave control package margin test (REFERENCE.md), within 0.5%.
+  const auto continuous = RunDesignStudy(UserLoops("continuous"));
+  const auto& mc = Loop(continuous, "P").analysis.margins;
+  EXPECT_NEAR(*mc.gain_margin, 2.50, 0.005 * 2.50);
+  EXPECT_NEAR(*mc.phase_crossover_rad_per_s, 3.317, 0.005 * 3.317);
+  EXPECT_NEAR(*mc.phase_margin_deg, 35.43, 0.005 * 35.43);
+  EXPECT_NEAR(*mc.gain_crossover_rad_per_s, 2.064, 0.005 * 2.064);
+  const auto discrete = RunDesignStudy(UserLoops("discrete"));
+  const auto& md = Loop(discrete, "P").analysis.margins;
+  EXPECT_NEAR(*md.gain_margin, 1.412, 0.005 * 1.412);
+  EXPECT_NEAR(*md.phase_margin_deg, 18.60, 0.005 * 18.60);
+  // P control: k_max equals the gain margin.
+  EXPECT_NEAR(*Loop(discrete, "P").analysis.gain_limit.k_max, *md.gain_margin, 1e-6);
+  // No free integrator: only the ultimate-cycle rule applies.
+  EXPECT_FALSE(discrete.integrating.has_value());
+  ASSERT_EQ(discrete.tuning.size(), 1u);
+  EXPECT_EQ(discrete.tuning[0].id, "ziegler_nichols_ultimate");
+  EXPECT_NEAR(discrete.ultimate->Ku, 1.412, 0.005 * 1.412);
+}
+
+}  // namespace
+}  // namespace dctsync::sim
