@@ -20,6 +20,8 @@ class ControlSoftware {
  public:
   /// Builds the four blocks; throws config::InputError when the parameters are inconsistent with
   /// the nominal plant (CheckAgainstPlant), std::invalid_argument for a non-positive model.
+  /// `oil_temperature_C` is the temperature at start (oil_temperature_C()); the drag estimate of
+  /// each Step uses the temperature in its ControlInputs, as the real controller reads it.
   ControlSoftware(const PlantParams& nominal, const ControllerParams& params, double oil_temperature_C);
 
   /// Computes one sample: the pressure requests for lines 1 and 2 and the diagnostics.
@@ -28,6 +30,7 @@ class ControlSoftware {
   void Reset();
 
   double sample_time_s() const { return params_.sample_time_s; }
+  double oil_temperature_C() const { return oil_temperature_C_; }
   /// Returns the parameters in use, transport gains filled in when derived from the model.
   const ControllerParams& params() const { return params_; }
   const Observer& observer() const { return observer_; }
