@@ -5,7 +5,7 @@ cd "$(dirname "$0")/.."
 flavour=${1:-release}
 case "$flavour" in
   release) flags=(-DCMAKE_BUILD_TYPE=Release) ;;
-  asan)    flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DDCTSYNC_SANITIZE=ON -DDCTSYNC_BUILD_BENCH=OFF) ;;
+  asan)    flags=(-DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1" -DDCTSYNC_SANITIZE=ON -DDCTSYNC_BUILD_BENCH=OFF) ;;
   *) echo "build.sh: unknown flavour '$flavour' (release|asan)" >&2; exit 2 ;;
 esac
 cmake -S . -B "build/$flavour" "${flags[@]}" >/dev/null

@@ -9,6 +9,7 @@
 #include "sim/params/plant_params.hpp"
 #include "sim/params/scenario_params.hpp"
 #include "sim/params/simulation_params.hpp"
+#include "sim/params/tune_params.hpp"
 
 namespace dctsync::config {
 
@@ -20,6 +21,7 @@ struct Config {
   sim::SimulationParams simulation;
   std::uint64_t seed = 20090101;  // the one seed every random draw derives from
   sim::DesignParams design;
+  sim::TuneParams tune;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -29,6 +31,7 @@ struct Config {
     v.Group("simulation", s.simulation);
     v.Integer("seed", s.seed);
     v.Group("design", s.design);
+    v.Group("tune", s.tune);
   }
 };
 

@@ -1,5 +1,8 @@
 #include "sim/config/config_loader.hpp"
 
+#include "sim/control/transport_gains.hpp"
+
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -132,7 +135,37 @@ ResolvedConfig ResolveConfig(const ConfigRequest& request,
   if (request.config_file) ApplyPatch(ReadJsonFile(*request.config_file), *request.config_file, resolved);
   for (const auto& assignment : request.sets) ApplySet(assignment, resolved);
   Validate(resolved.config, "", resolved.sources);
+  ResolveDerivedFields(resolved);
   return resolved;
+}
+
+void ResolveDerivedFields(ResolvedConfig& resolved) {
+  auto& controller = resolved.config.controller;
+  const sim::ControllerParams derived = sim::WithDerivedTransportGains(controller, resolved.config.plant);
+  // A given gain that disagrees with the derived one is a contradiction; an equal one (a
+  // re-run from a result file's own "config") is fine.
+  const std::pair<const char*, std::pair<const sim::StatePid*, const sim::StatePid*>> states[] = {
+      {"before_sync", {&controller.transport.before_sync, &derived.transport.before_sync}},
+      {"after_sync", {&controller.transport.after_sync, &derived.transport.after_sync}},
+      {"engaging", {&controller.transport.engaging, &derived.transport.engaging}},
+      {"disengaging", {&controller.transport.disengaging, &derived.transport.disengaging}}};
+  for (const auto& [name, pair] : states) {
+    const auto& [given, computed] = pair;
+    const std::pair<const char*, std::pair<double, double>> gains[] = {
+        {"K_N_per_m", {given->K_N_per_m, computed->K_N_per_m}},
+        {"Ki_per_s", {given->Ki_per_s, computed->Ki_per_s}},
+        {"Kd_s", {given->Kd_s, computed->Kd_s}}};
+    for (const auto& [field, values] : gains) {
+      const std::string path = std::string("controller.transport.") + name + "." + field;
+      const bool given_by_user = resolved.sources.count(path) > 0;
+      const bool differs = std::abs(values.first - values.second) > 1e-9 * std::abs(values.second);
+      if (controller.transport.derive_from_model && given_by_user && differs)
+        throw InputError(SourceOf(resolved.sources, path) + ": " + path + " = " + FormatNumber(values.first) +
+                         " contradicts controller.transport.derive_from_model = true (derived: " +
+                         FormatNumber(values.second) + "); set derive_from_model to false to give the gains");
+    }
+  }
+  controller = derived;
 }
 
 }  // namespace dctsync::config

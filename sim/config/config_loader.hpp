@@ -35,7 +35,11 @@ void ApplyPatch(const Json& patch, const std::string& source, ResolvedConfig& re
 /// Applies one "PATH=VALUE" override; VALUE is JSON, or a plain string when it is not JSON.
 void ApplySet(const std::string& assignment, ResolvedConfig& resolved);
 
-/// Returns the configuration for `request`, validated; throws InputError on any bad input.
+/// Fills the fields derived from others (the transport gains of table 4.5 when
+/// controller.transport.derive_from_model); throws InputError when a given value contradicts them.
+void ResolveDerivedFields(ResolvedConfig& resolved);
+
+/// Returns the configuration for `request`, validated and with derived fields filled in; throws InputError on any bad input.
 /// `scenario_patch` maps a scenario name to its JSON patch (nullopt: unknown name).
 ResolvedConfig ResolveConfig(const ConfigRequest& request,
                              const std::function<std::optional<Json>(const std::string&)>& scenario_patch);

@@ -155,6 +155,17 @@ class JsonReader {
       x = std::move(values);
     }
   }
+  void Strings(const char* name, std::vector<std::string>& x) {
+    if (const Json* j = Take(name)) {
+      if (!j->is_array()) Fail(name, "expected an array of strings", *j);
+      std::vector<std::string> values;
+      for (std::size_t i = 0; i < j->size(); ++i) {
+        if (!(*j)[i].is_string()) Fail(name, "element [" + std::to_string(i) + "]: expected a string", (*j)[i]);
+        values.push_back((*j)[i].get<std::string>());
+      }
+      x = std::move(values);
+    }
+  }
   template <class S>
   void Group(const char* name, S& sub) {
     if (const Json* j = Take(name)) ReadJson(*j, sub, JoinPath(path_, name), source_, sources_);
@@ -236,6 +247,7 @@ class JsonWriter {
       if (value == x) out_[name] = text;
   }
   void Numbers(const char* name, const std::vector<double>& x, const Rule& = {}, const char* = "") { out_[name] = x; }
+  void Strings(const char* name, const std::vector<std::string>& x) { out_[name] = x; }
   template <class S>
   void Group(const char* name, const S& sub) { out_[name] = WriteJson(sub); }
   template <class S>
@@ -275,6 +287,7 @@ class Validator {
     for (std::size_t i = 0; i < x.size(); ++i)
       Test(JoinPath(path_, name) + "[" + std::to_string(i) + "]", x[i], rule, unit);
   }
+  void Strings(const char*, const std::vector<std::string>&) {}
   template <class S>
   void Group(const char* name, const S& sub) { Validate(sub, JoinPath(path_, name), sources_); }
   template <class S>

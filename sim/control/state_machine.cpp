@@ -18,8 +18,7 @@ StateMachineGeometry MakeStateMachineGeometry(const PlantParams& nominal) {
 StateMachine::StateMachine(const StateMachineGeometry& geometry, const ControllerParams& params,
                            const PlantParams& nominal)
     : geo_(geometry), sm_(params.state_machine), ts_(params.sample_time_s) {
-  const IntegratingModel model =
-      TransportIntegratingModel(nominal, params.sample_time_s, params.control_delay_samples);
+  const IntegratingApproximation model = TransportIntegratingModel(nominal, params);
   const bool derive = params.transport.derive_from_model;
   before_sync_ = StateGains(params.transport.before_sync, model, derive);
   after_sync_ = StateGains(params.transport.after_sync, model, derive);

@@ -5,15 +5,10 @@
 // (section 5.3: "the PID parameters are recalculated ... using equation 4.9 and table 4.5").
 
 #include "sim/params/controller_params.hpp"
+#include "sim/model/transport_model.hpp"
 #include "sim/params/plant_params.hpp"
 
 namespace dctsync::sim {
-
-/// The integrating approximation b/s·e^{-sL} of the transport model (eq. 4.9).
-struct IntegratingModel {
-  double b_m_per_N_s = 0.0;  // b = 1/(μ_a,vf + μ_s,df): slope of the step response
-  double L_s = 0.0;          // L = T_ad + T_cd, T_cd = control_delay_samples·T_s
-};
 
 /// PID gains of eq. 4.8/4.10: u = K (e + K_i ∫e + K_d de/dt).
 struct PidGains {
@@ -23,15 +18,14 @@ struct PidGains {
 };
 
 /// Returns b and L of eq. 4.9 for the nominal plant and the controller's T_s and T_cd.
-IntegratingModel TransportIntegratingModel(const PlantParams& nominal, double sample_time_s,
-                                           int control_delay_samples);
+IntegratingApproximation TransportIntegratingModel(const PlantParams& nominal, const ControllerParams& controller);
 
 /// Returns the Ziegler–Nichols step-response gains of table 4.5 with erratum 1:
 /// K̃ = 1.2/(bL), K_i = 1/T_i = 1/(2L), K_d = T_d = L/2. Throws std::invalid_argument if b or L <= 0.
-PidGains ZieglerNicholsStepGains(const IntegratingModel& model);
+PidGains ZieglerNicholsStepGains(const IntegratingApproximation& model);
 
 /// Returns the gains of one state: gain_factor·K̃, 1/(2L), L/2 when `derive`, else the state's own.
-PidGains StateGains(const StatePid& state, const IntegratingModel& model, bool derive);
+PidGains StateGains(const StatePid& state, const IntegratingApproximation& model, bool derive);
 
 /// Returns `controller` with K_N_per_m, Ki_per_s, Kd_s of every transport state filled in from the
 /// model when transport.derive_from_model is true (unchanged otherwise).

@@ -132,3 +132,34 @@ TEST(ConfigErrors, FileValuesAreAttributedToTheFile) {
 
 }  // namespace
 }  // namespace dctsync::config
+
+namespace dctsync::config {
+namespace {
+
+TEST(ConfigDerived, TransportGainsFollowTable45AndTheSampleTime) {
+  const auto baseline = Resolve({});
+  const auto& before = baseline.config.controller.transport.before_sync;
+  const double L = 6.5e-3 + 3.125e-3;
+  EXPECT_NEAR(before.K_N_per_m, 0.3 * 1.2 * 300.0 / L, 1e-6);  // 0.3·K̃ with b = 1/300 m/(N s)
+  EXPECT_NEAR(before.Ki_per_s, 1.0 / (2.0 * L), 1e-9);
+  EXPECT_NEAR(before.Kd_s, L / 2.0, 1e-12);
+  EXPECT_NEAR(baseline.config.controller.transport.engaging.K_N_per_m, 0.05 * 1.2 * 300.0 / L, 1e-6);
+  // Section 5.3: the gains are recomputed for another sample time (L = T_ad + T_s).
+  const auto half = Resolve({"controller.sample_time_s=0.0015625"});
+  EXPECT_NEAR(half.config.controller.transport.before_sync.Kd_s, (6.5e-3 + 1.5625e-3) / 2.0, 1e-12);
+}
+
+TEST(ConfigDerived, GivenGainsMustAgreeOrDerivationBeOff) {
+  EXPECT_NE(ErrorOf({"controller.transport.after_sync.K_N_per_m=5000"}).find("contradicts"), std::string::npos);
+  const auto explicit_gains =
+      Resolve({"controller.transport.derive_from_model=false", "controller.transport.after_sync.K_N_per_m=5000"});
+  EXPECT_DOUBLE_EQ(explicit_gains.config.controller.transport.after_sync.K_N_per_m, 5000.0);
+  // A dump re-loads: its gains equal the derived ones.
+  ResolvedConfig again;
+  ApplyPatch(WriteJson(Resolve({}).config), "dump.json", again);
+  ResolveDerivedFields(again);
+  EXPECT_EQ(WriteJson(again.config), WriteJson(Resolve({}).config));
+}
+
+}  // namespace
+}  // namespace dctsync::config

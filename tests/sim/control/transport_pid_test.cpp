@@ -48,7 +48,7 @@ TEST(TransportPid, NoDerivativeKickAfterReset) {
 // Table 4.5 (erratum 1) from the nominal plant: b = 1/(200 + 100) m/(N s), L = 6.5 ms + 3.125 ms.
 TEST(TransportGains, ZieglerNicholsOfTable45) {
   PlantParams plant;
-  const IntegratingModel m = TransportIntegratingModel(plant, 3.125e-3, 1);
+  const IntegratingApproximation m = TransportIntegratingModel(plant, ControllerParams{});
   EXPECT_NEAR(m.b_m_per_N_s, 1.0 / 300.0, 1e-15);
   EXPECT_NEAR(m.L_s, 9.625e-3, 1e-15);
   const PidGains g = ZieglerNicholsStepGains(m);
