@@ -1,0 +1,97 @@
+#pragma once
+// The `tune` section: design vector, tuning set, objective weights, constraints, solver budget.
+
+#include <string>
+#include <vector>
+
+#include "sim/config/fields.hpp"
+
+namespace dctsync::sim {
+
+/// One tuned configuration field (any numeric path of `dctsync config --dump`).
+struct TuneVariableParams {
+  std::string path;
+  double lower = 0.0;
+  double upper = 0.0;
+  double scale = 0.0;  // 0: upper − lower
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Text("path", s.path);
+    v.Number("lower", s.lower);
+    v.Number("upper", s.upper);
+    v.Number("scale", s.scale, Rule::NonNegative());
+  }
+};
+
+/// How the per-scenario objectives are combined.
+enum class Aggregation { kMean, kWorst, kCvar };
+
+/// Weights of the objective terms; each term is made dimensionless by its reference value.
+struct TuneWeights {
+  double engagement_time = 1.0;        // per 0.4 s (section 5.1's positive-gear engagement)
+  double sync_time = 0.5;              // per 0.24 s (section 5.1)
+  double sleeve_speed_at_sync = 0.5;   // per 0.1 m/s (fig. 5.1 bound)
+  double sleeve_speed_at_end_stop = 1.0;  // per 0.4 m/s (fig. 5.1)
+  double not_engaged_penalty = 10.0;   // per gear that does not engage
+  double saturation_penalty = 0.5;     // per 0.1 s with an active line at p_max
+  double line_switch_penalty = 0.2;    // per switch of the active line during synchronization
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Number("engagement_time", s.engagement_time, Rule::NonNegative());
+    v.Number("sync_time", s.sync_time, Rule::NonNegative());
+    v.Number("sleeve_speed_at_sync", s.sleeve_speed_at_sync, Rule::NonNegative());
+    v.Number("sleeve_speed_at_end_stop", s.sleeve_speed_at_end_stop, Rule::NonNegative());
+    v.Number("not_engaged_penalty", s.not_engaged_penalty, Rule::NonNegative());
+    v.Number("saturation_penalty", s.saturation_penalty, Rule::NonNegative());
+    v.Number("line_switch_penalty", s.line_switch_penalty, Rule::NonNegative());
+  }
+};
+
+/// The `tune` section.
+struct TuneParams {
+  std::string solver = "nlopt:LN_BOBYQA";
+  int max_evaluations = 300;
+  double max_time_s = 240.0;
+  int multi_start = 1;
+  int threads = 0;  // 0: all cores
+  // Empty: the default design vector (transport PID per state and the seven manual parameters).
+  std::vector<TuneVariableParams> variables;
+  std::vector<std::string> scenarios = {"normal", "cold_positive_slip", "cold_negative_slip"};
+  int monte_carlo_draws = 4;           // plant draws with table 5.1 parameters × U[0.5, 1.5]
+  double monte_carlo_factor_low = 0.5;
+  double monte_carlo_factor_high = 1.5;
+  Aggregation aggregation = Aggregation::kMean;
+  double cvar_level = 0.8;             // CVaR: mean of the worst (1 − level) share
+  TuneWeights weights;
+  double min_gain_margin_dB = 6.0;
+  double min_phase_margin_deg = 45.0;
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Text("solver", s.solver);
+    v.Integer("max_evaluations", s.max_evaluations, Rule::AtLeast(1));
+    v.Number("max_time_s", s.max_time_s, Rule::Positive(), "s");
+    v.Integer("multi_start", s.multi_start, Rule::AtLeast(1));
+    v.Integer("threads", s.threads, Rule::NonNegative());
+    v.List("variables", s.variables);
+    v.Strings("scenarios", s.scenarios);
+    v.Integer("monte_carlo_draws", s.monte_carlo_draws, Rule::NonNegative());
+    v.Number("monte_carlo_factor_low", s.monte_carlo_factor_low, Rule::Positive());
+    v.Number("monte_carlo_factor_high", s.monte_carlo_factor_high, Rule::Positive());
+    v.Choice("aggregation", s.aggregation,
+             config::Choices<Aggregation>{{"mean", Aggregation::kMean}, {"worst", Aggregation::kWorst},
+                                          {"cvar", Aggregation::kCvar}});
+    v.Number("cvar_level", s.cvar_level, Rule::Between(0.0, 0.99));
+    v.Group("weights", s.weights);
+    v.Number("min_gain_margin_dB", s.min_gain_margin_dB, Rule::Any(), "dB");
+    v.Number("min_phase_margin_deg", s.min_phase_margin_deg, Rule::Any(), "deg");
+  }
+  void Check(const config::Checker& c) const {
+    c.Require(monte_carlo_factor_low <= monte_carlo_factor_high, "monte_carlo_factor_low", monte_carlo_factor_low, "",
+              "must be <= monte_carlo_factor_high (" + config::FormatNumber(monte_carlo_factor_high) + ")");
+  }
+};
+
+}  // namespace dctsync::sim
