@@ -1,0 +1,78 @@
+#include "optimize/tuning/design_vector.hpp"
+
+#include <cmath>
+
+#include "sim/config/config_loader.hpp"
+#include "sim/config/format.hpp"
+#include "sim/config/input_error.hpp"
+
+namespace dctsync::optimize {
+
+using config::FormatNumber;
+using config::InputError;
+using config::Json;
+
+Json::json_pointer PointerOfPath(const std::string& path) {
+  std::string pointer;
+  for (char c : path) {
+    if (c == '.' || c == '[') pointer += '/';
+    else if (c != ']') pointer += c;
+  }
+  return Json::json_pointer("/" + pointer);
+}
+
+DesignVector::DesignVector(std::vector<DesignVariable> variables, const config::Config& base, const std::string& field)
+    : variables_(std::move(variables)), base_json_(config::WriteJson(base)) {
+  for (std::size_t i = 0; i < variables_.size(); ++i) {
+    auto& v = variables_[i];
+    const std::string where = field + "[" + std::to_string(i) + "]";
+    Json::json_pointer pointer;
+    try {
+      pointer = PointerOfPath(v.path);
+    } catch (const Json::exception&) {
+      throw InputError(where + ".path = \"" + v.path + "\"; is not a configuration path");
+    }
+    if (!base_json_.contains(pointer))
+      throw InputError(where + ".path = \"" + v.path + "\"; no such configuration field (see `dctsync config --dump`)");
+    const Json& value = base_json_.at(pointer);
+    if (!value.is_number_float() && !value.is_number_integer())
+      throw InputError(where + ".path = \"" + v.path + "\"; the field is not numeric (" + value.dump() + ")");
+    if (!std::isfinite(v.lower) || !std::isfinite(v.upper))
+      throw InputError(where + ": bounds [" + FormatNumber(v.lower) + ", " + FormatNumber(v.upper) + "]; must be finite");
+    if (v.lower > v.upper)
+      throw InputError(where + ".lower = " + FormatNumber(v.lower) + " > upper = " + FormatNumber(v.upper) +
+                       "; must be <= upper");
+    const double start = value.get<double>();
+    if (start < v.lower || start > v.upper)
+      throw InputError(where + ": the start value of " + v.path + " = " + FormatNumber(start) + " is outside [" +
+                       FormatNumber(v.lower) + ", " + FormatNumber(v.upper) + "]");
+    if (v.scale == 0.0) v.scale = v.upper - v.lower;
+    pointers_.push_back(pointer);
+    start_.push_back(start);
+  }
+}
+
+config::Config DesignVector::Apply(const std::vector<double>& x) const {
+  Json j = base_json_;
+  for (std::size_t i = 0; i < pointers_.size(); ++i) {
+    if (j.at(pointers_[i]).is_number_integer()) j[pointers_[i]] = static_cast<long long>(std::llround(x[i]));
+    else j[pointers_[i]] = x[i];
+  }
+  config::ResolvedConfig resolved;
+  config::ApplyPatch(j, "design vector", resolved);
+  // Only the variables count as given: derived fields (e.g. the transport gains) follow them.
+  resolved.sources.clear();
+  for (const auto& v : variables_) resolved.sources[v.path] = "design vector";
+  config::Validate(resolved.config, "", resolved.sources);
+  config::ResolveDerivedFields(resolved);
+  return resolved.config;
+}
+
+std::vector<double> DesignVector::Read(const config::Config& config) const {
+  const Json j = config::WriteJson(config);
+  std::vector<double> x;
+  for (const auto& p : pointers_) x.push_back(j.at(p).get<double>());
+  return x;
+}
+
+}  // namespace dctsync::optimize
