@@ -1,0 +1,35 @@
+#include "sim/analysis/transport_margins.hpp"
+
+#include "design/margins.hpp"
+#include "design/pid.hpp"
+#include "design/stability.hpp"
+#include "design/zoh.hpp"
+#include "sim/model/transport_model.hpp"
+
+namespace dctsync::sim {
+
+std::vector<StateLoopMargins> TransportLoopMargins(const PlantParams& plant, const ControllerParams& controller) {
+  const double ts = controller.sample_time_s;
+  design::DiscreteTransferFunction loop_plant = design::Discretize(TransportModel(plant), ts);
+  loop_plant.delay_samples += controller.control_delay_samples;
+  const std::pair<const char*, const StatePid*> states[] = {{"before_sync", &controller.transport.before_sync},
+                                                            {"after_sync", &controller.transport.after_sync},
+                                                            {"engaging", &controller.transport.engaging},
+                                                            {"disengaging", &controller.transport.disengaging}};
+  std::vector<StateLoopMargins> out;
+  for (const auto& [name, pid] : states) {
+    StateLoopMargins m{name, pid->K_N_per_m, pid->Ki_per_s, pid->Kd_s};
+    if (pid->K_N_per_m > 0.0) {
+      const auto open_loop =
+          design::Series(design::DiscretePid({pid->K_N_per_m, pid->Ki_per_s, pid->Kd_s}, ts), loop_plant);
+      m.stable = design::IsClosedLoopStable(open_loop);
+      const auto margins = design::ComputeMargins(open_loop);
+      m.gain_margin_dB = margins.gain_margin_dB;
+      m.phase_margin_deg = margins.phase_margin_deg;
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace dctsync::sim

@@ -1,0 +1,27 @@
+#pragma once
+// Stability margins of every transport state's loop (states ±1, ±3, ±4, 10): the discrete PID of
+// eq. 4.10 with the state's gains on the ZOH model of G_t(s) with the control delay.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/params/controller_params.hpp"
+#include "sim/params/plant_params.hpp"
+
+namespace dctsync::sim {
+
+/// Margins of one state's loop; missing margins are nullopt (e.g. K = 0 has no crossover).
+struct StateLoopMargins {
+  std::string state;  // "before_sync", "after_sync", "engaging", "disengaging"
+  double K_N_per_m = 0.0, Ki_per_s = 0.0, Kd_s = 0.0;
+  bool stable = false;
+  std::optional<double> gain_margin_dB;
+  std::optional<double> phase_margin_deg;
+};
+
+/// Returns the loop margins of each transport state with its integral part enabled (the
+/// controller's gains as resolved in `controller`, on the nominal `plant`).
+std::vector<StateLoopMargins> TransportLoopMargins(const PlantParams& plant, const ControllerParams& controller);
+
+}  // namespace dctsync::sim
