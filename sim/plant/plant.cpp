@@ -11,6 +11,7 @@ namespace {
 constexpr double kInactive = -1.0;         // guard value of a guard that cannot fire in this mode
 constexpr double kLocateTolerance_s = 2e-13;
 constexpr std::size_t kPendingReserve = 64;
+constexpr std::uint64_t kStallSteps = 20000;  // steps beyond the regular ones before an Advance is stalled
 
 // A guard fires when it reaches zero from below, or leaves zero upwards (a contact that was
 // released exactly at its boundary and is pushed back into it).
@@ -347,6 +348,7 @@ void Plant::Transition(PlantState& s, int guard, std::vector<PlantEvent>* events
       Redraw(s, side);
       if (std::abs(slip) < sleeve_.min_blocking_slip_rad_per_s()) {
         Log(events, PlantEventKind::kSyncPassed, x, side, 0.0);
+        m.passed_sync_side = side;
         return;
       }
       Log(events, PlantEventKind::kSyncArrival, x, side, 0.0);
@@ -465,7 +467,12 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
   Guards(s, s.x, k1, g0);
   Kinematics x1;
   Evaluation e1;
+  // Regular motion needs one step per max_step_s plus a few per located event; far more means the
+  // located events chatter (a Zeno sequence) and time no longer advances.
+  const double span_steps = std::max(0.0, t_end_s - s.x.t_s) / simulation_.max_step_s;
+  const std::uint64_t step_budget = s.steps + static_cast<std::uint64_t>(16.0 * span_steps) + kStallSteps;
   while (s.x.t_s < t_end_s) {
+    if (s.steps > step_budget) return {AdvanceStatus::kStalled, "the integrator stalled: located events chatter"};
     ApplyArrivedRequests(s);
     double t_next = std::min(t_end_s, s.x.t_s + simulation_.max_step_s);
     if (s.pending_head < s.pending.size()) t_next = std::min(t_next, s.pending[s.pending_head].arrival_s);

@@ -47,7 +47,7 @@ struct PlantModes {
   int side = 0;              // ±1 while blocked, dogging or at an end stop: the gear side
   int slip_sign_at_block = 0;  // sign of the slip when the blocking began
   int flank = 0;             // ±1 while dogging: the direction the chamfer turns the input shaft
-  int passed_sync_side = 0;  // ±1 after synchronizing on that side, until the sleeve is back inside
+  int passed_sync_side = 0;  // ±1 once let through on that side, until the sleeve is back inside
   Gear locked_gear = Gear::kNeutral;  // the gear the input shaft is locked to (splines meshed)
 };
 
@@ -140,7 +140,12 @@ struct Measurement {
 };
 
 /// Why an Advance stopped.
-enum class AdvanceStatus : std::uint8_t { kNotRun, kOk, kDiverged };
+enum class AdvanceStatus : std::uint8_t {
+  kNotRun,
+  kOk,
+  kDiverged,  // a value became non-finite or left the simulation bounds
+  kStalled,   // more integration steps than any regular motion over the interval needs (event chatter)
+};
 
 /// Summary of one Advance call.
 struct AdvanceSummary {

@@ -1,0 +1,38 @@
+// One simulated second of the plant under a pressure profile (issue #3 target: ≤ 0.5 ms on one
+// core at the default step). Requests are issued every controller sample, as the closed loop does.
+
+#include <benchmark/benchmark.h>
+
+#include "sim/config/config.hpp"
+#include "sim/plant/open_loop.hpp"
+#include "sim/plant/plant.hpp"
+
+namespace {
+
+using namespace dctsync::sim::plant;
+
+void BM_PlantOneSecond(benchmark::State& bench) {
+  const dctsync::config::Config config;
+  const Plant plant(TruePlantParams(config), PlantSetupOf(config));
+  const double ts = config.controller.sample_time_s;
+  std::vector<PlantEvent> events;
+  events.reserve(256);
+  for (auto _ : bench) {
+    PlantState s = plant.InitialState(InitialInputSpeed(config, plant));
+    events.clear();
+    for (int k = 0; k * ts < 1.0; ++k) {
+      const double t = k * ts;
+      // Engage the positive gear, release, engage the negative one.
+      const double p1 = t >= 0.02 && t < 0.45 ? 6.0e5 : 0.0;
+      const double p2 = t >= 0.5 && t < 0.95 ? 9.0e5 : 1.0e5;
+      plant.CommandPressures(s, t, p1, p2);
+      plant.Advance(s, t + ts, &events);
+    }
+    benchmark::DoNotOptimize(s.x.sleeve_position_m);
+    bench.counters["steps"] = static_cast<double>(s.steps);
+    bench.counters["events"] = static_cast<double>(events.size());
+  }
+}
+BENCHMARK(BM_PlantOneSecond)->Unit(benchmark::kMillisecond);
+
+}  // namespace

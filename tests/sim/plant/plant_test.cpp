@@ -1,0 +1,291 @@
+// Physics of sim/plant against closed forms, invariants over traces, convergence, and bad input.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+#include "sim/config/config_loader.hpp"
+#include "sim/plant/open_loop.hpp"
+#include "sim/plant/plant.hpp"
+#include "sim/plant/trace_recorder.hpp"
+
+namespace dctsync::sim::plant {
+namespace {
+
+config::Config Baseline() { return config::Config{}; }
+
+// A profile that synchronizes and engages the positive gear: 6 bar on line 1 from 20 ms to 0.4 s.
+config::Config EngagingPositive() {
+  config::Config c = Baseline();
+  c.scenario.pressure_profile.t_s = {0.0, 0.02, 0.4};
+  c.scenario.pressure_profile.p1_req_Pa = {0.0, 6.0e5, 0.0};
+  c.scenario.pressure_profile.p2_req_Pa = {0.0, 0.0, 0.0};
+  c.scenario.duration_s = 0.6;
+  return c;
+}
+
+// The same for the negative gear (line 2, smaller area A_2), cold oil.
+config::Config EngagingNegativeCold() {
+  config::Config c = EngagingPositive();
+  c.scenario.oil_temperature_C = 10.0;
+  c.scenario.gear_requests = {{0.0, Gear::kNegative}};
+  c.scenario.initial_slip_rad_per_s = 100.0;
+  c.scenario.pressure_profile.p1_req_Pa = {0.0, 0.0, 0.0};
+  c.scenario.pressure_profile.p2_req_Pa = {0.0, 9.0e5, 0.0};
+  return c;
+}
+
+const PlantEvent* Find(const std::vector<PlantEvent>& events, PlantEventKind kind) {
+  for (const auto& e : events)
+    if (e.kind == kind) return &e;
+  return nullptr;
+}
+
+// (a) Sleeve held at the blocking position by a constant force: t_sync = J_i·Δω/(M_a − M_drag).
+TEST(PlantClosedForm, BlockedSynchronizationTime) {
+  PlantParams p;
+  p.fork.static_friction_N = 0.0;
+  p.fork.coulomb_friction_N = 0.0;
+  p.shafts.drag.viscous_coefficient_N_m_s = 0.0;  // drag constant in ω (static part only)
+  p.shafts.drag.churning_coefficient = 0.0;
+  PlantSetup setup;
+  const Plant plant(p, setup);
+  const double slip0 = 150.0;
+  PlantState s = plant.InitialState(plant.shafts().Reference(1) + slip0);
+  const double pressure = 5.0e5, force = p.hydraulics.area_1_m2 * pressure;
+  s.p1_valve_request_Pa = pressure;
+  s.x.p1_Pa = pressure;
+  const double l = p.sleeve.sync_position_m;
+  s.x.sleeve_position_m = l;
+  s.x.fork_position_m = l + force / p.coupling.stiffness_N_per_m;  // fork in equilibrium on the spring
+  s.mode.sleeve = SleeveMode::kBlocked;
+  s.mode.side = 1;
+  s.mode.slip_sign_at_block = 1;
+  plant.Settle(s, nullptr);
+  ASSERT_EQ(s.mode.sleeve, SleeveMode::kBlocked);
+  std::vector<PlantEvent> events;
+  plant.Advance(s, 1.0, &events);
+  const PlantEvent* done = Find(events, PlantEventKind::kSynchronized);
+  ASSERT_NE(done, nullptr);
+  const double sync_force = force + p.sleeve.detent.ForceAt(l);  // F_s,r with the fork at rest
+  const double m_a = plant.synchronizer().gain_m() * sync_force;
+  const double m_drag = plant.shafts().Drag(1.0e3);  // the static part, < 0
+  const double expected = p.shafts.input_inertia_kg_m2 * slip0 / (m_a - m_drag);
+  EXPECT_NEAR(done->t_s, expected, 1e-3 * expected);
+}
+
+// (b) Fork + sleeve under a constant net force reach the terminal speed F/(μ_a,vf + μ_s,df).
+TEST(PlantClosedForm, TerminalSpeed) {
+  PlantParams p;
+  p.fork.static_friction_N = 0.0;
+  p.fork.coulomb_friction_N = 0.0;
+  p.sleeve.detent.positions_m = {-0.01, 0.01};
+  p.sleeve.detent.forces_N = {0.0, 0.0};
+  p.sleeve.sync_position_m = 0.02;  // out of reach: the sleeve moves freely
+  p.sleeve.dogging_start_m = 0.021;
+  p.sleeve.dogging_end_m = 0.022;
+  p.sleeve.end_stop_m = 0.03;
+  const Plant plant(p, PlantSetup{});
+  PlantState s = plant.InitialState(200.0);
+  plant.CommandPressures(s, 0.0, 1.0e5, 0.0);
+  plant.Advance(s, 0.04);
+  const double force = p.hydraulics.area_1_m2 * 1.0e5;
+  const double terminal = force / (p.fork.viscous_friction_N_s_per_m + p.sleeve.dynamic_friction_N_s_per_m);
+  EXPECT_NEAR(s.x.sleeve_velocity_m_per_s, terminal, 1e-6 * terminal);
+  EXPECT_NEAR(s.x.fork_velocity_m_per_s, terminal, 1e-6 * terminal);
+}
+
+// (c) A pressure step appears exactly T_ad later and follows the first-order lag.
+TEST(PlantClosedForm, PressureDelayAndLag) {
+  PlantParams p;
+  p.hydraulics.delay_s = 4.321e-3;  // not a multiple of any step
+  const Plant plant(p, PlantSetup{});
+  PlantState s = plant.InitialState(200.0);
+  plant.Advance(s, 0.01);
+  plant.CommandPressures(s, 0.01, 7.0e5, 2.0e5);
+  const double t_arrive = 0.01 + p.hydraulics.delay_s;
+  plant.Advance(s, t_arrive);
+  EXPECT_EQ(s.x.p1_Pa, 0.0);
+  for (double t : {t_arrive + 0.2e-3, t_arrive + 1.0e-3, t_arrive + 3.7e-3}) {
+    plant.Advance(s, t);
+    const double f = 1.0 - std::exp(-(t - t_arrive) / p.hydraulics.valve_time_constant_s);
+    EXPECT_NEAR(s.x.p1_Pa, 7.0e5 * f, 1e-6);
+    EXPECT_NEAR(s.x.p2_Pa, 2.0e5 * f, 1e-6);
+  }
+  // Requests above p_max saturate.
+  plant.CommandPressures(s, s.x.t_s, 1.0e7, 0.0);
+  plant.Advance(s, s.x.t_s + 0.1);
+  EXPECT_LE(s.x.p1_Pa, p.hydraulics.max_pressure_Pa);
+  EXPECT_NEAR(s.x.p1_Pa, p.hydraulics.max_pressure_Pa, 1.0);
+}
+
+// (d) A force below f_static leaves a resting fork exactly still.
+TEST(PlantClosedForm, StaticFrictionHoldsExactly) {
+  PlantParams p;
+  const Plant plant(p, PlantSetup{});
+  PlantState s = plant.InitialState(200.0);
+  const double p1 = 0.9 * p.fork.static_friction_N / p.hydraulics.area_1_m2;
+  plant.CommandPressures(s, 0.0, p1, 0.0);
+  std::vector<PlantEvent> events;
+  plant.Advance(s, 0.2, &events);
+  EXPECT_EQ(s.x.fork_position_m, 0.0);
+  EXPECT_EQ(s.x.sleeve_position_m, 0.0);
+  EXPECT_EQ(s.mode.fork, ForkMode::kStuck);
+  EXPECT_EQ(Find(events, PlantEventKind::kForkSlip), nullptr);
+  // Just above f_static it breaks away.
+  plant.CommandPressures(s, 0.2, 1.2 * p.fork.static_friction_N / p.hydraulics.area_1_m2, 0.0);
+  plant.Advance(s, 0.3, &events);
+  EXPECT_NE(Find(events, PlantEventKind::kForkSlip), nullptr);
+}
+
+// Runs the open loop of `c` with a fine trace and checks the invariants on every row.
+OpenLoopResult RunChecked(config::Config c) {
+  c.simulation.trace_interval_s = 1.0e-4;
+  OpenLoopResult r = RunOpenLoop(c, true);
+  EXPECT_EQ(r.summary.status, AdvanceStatus::kOk);
+  const PlantParams p = TruePlantParams(c);
+  const TraceRecorder& t = *r.trace;
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    for (const auto& column : t.columns()) EXPECT_TRUE(std::isfinite(t.Value(i, column))) << column;
+    const double x = t.Value(i, "sleeve_position_m");
+    if (t.Value(i, "sleeve_mode") == static_cast<double>(SleeveMode::kBlocked)) {
+      EXPECT_LE(std::abs(x), p.sleeve.sync_position_m + 1e-12);
+    }
+    EXPECT_LE(std::abs(x), p.sleeve.end_stop_m + 1e-12);
+    for (const char* line : {"p1_Pa", "p2_Pa"}) {
+      EXPECT_GE(t.Value(i, line), 0.0);
+      EXPECT_LE(t.Value(i, line), p.hydraulics.max_pressure_Pa);
+    }
+  }
+  EXPECT_LT(r.max_end_stop_penetration_m, 0.05e-3);
+  return r;
+}
+
+TEST(PlantInvariants, PositiveGearEngages) {
+  const OpenLoopResult r = RunChecked(EngagingPositive());
+  const auto engagements = SummarizeEngagements(r.events);
+  ASSERT_EQ(engagements.size(), 1u);
+  EXPECT_TRUE(engagements[0].blocked);
+  EXPECT_TRUE(std::isfinite(engagements[0].engaged_at_s));
+  EXPECT_TRUE(std::isfinite(engagements[0].sleeve_speed_at_end_stop_m_per_s));
+  EXPECT_EQ(r.final_state.mode.locked_gear, Gear::kPositive);
+}
+
+TEST(PlantInvariants, NegativeGearEngagesCold) {
+  const OpenLoopResult r = RunChecked(EngagingNegativeCold());
+  EXPECT_NE(Find(r.events, PlantEventKind::kSynchronized), nullptr);
+  EXPECT_EQ(r.final_state.mode.locked_gear, Gear::kNegative);
+}
+
+TEST(PlantInvariants, BaselineProfile) { RunChecked(Baseline()); }
+
+// (e) Along a trace, J_i·Δω equals the integral of sync, dogging and drag torque (until locked).
+TEST(PlantConservation, ShaftMomentum) {
+  config::Config c = EngagingPositive();
+  c.simulation.trace_interval_s = 2.0e-5;
+  const OpenLoopResult r = RunOpenLoop(c, true);
+  const PlantEvent* locked = Find(r.events, PlantEventKind::kGearLocked);
+  ASSERT_NE(locked, nullptr);
+  const TraceRecorder& t = *r.trace;
+  const double j = c.plant.shafts.input_inertia_kg_m2;
+  double integral = 0.0;
+  std::size_t last = 0;
+  for (std::size_t i = 1; i < t.rows() && t.Value(i, "t_s") < Find(r.events, PlantEventKind::kDoggingEntry)->t_s; ++i) {
+    const double dt = t.Value(i, "t_s") - t.Value(i - 1, "t_s");
+    auto torque = [&](std::size_t k) { return t.Value(k, "sync_torque_Nm") + t.Value(k, "drag_torque_Nm"); };
+    integral += 0.5 * dt * (torque(i) + torque(i - 1));
+    last = i;
+  }
+  const double momentum = j * (t.Value(last, "input_speed_rad_per_s") - t.Value(0, "input_speed_rad_per_s"));
+  EXPECT_NEAR(integral, momentum, 1e-3 * std::abs(momentum));
+}
+
+// Halving max_step_s changes the sync time and both impact speeds by less than 0.2 %.
+TEST(PlantConvergence, HalvingTheStep) {
+  for (const config::Config& base : {EngagingPositive(), EngagingNegativeCold()}) {
+    std::optional<EngagementSummary> previous;
+    for (double factor : {1.0, 0.5}) {
+      config::Config c = base;
+      c.simulation.max_step_s *= factor;
+      const auto engagements = SummarizeEngagements(RunOpenLoop(c, false).events);
+      ASSERT_EQ(engagements.size(), 1u);
+      const EngagementSummary& e = engagements[0];
+      if (previous) {
+        const double sync_time = e.sync_end_s - e.sync_start_s, sync_time0 = previous->sync_end_s - previous->sync_start_s;
+        EXPECT_NEAR(sync_time, sync_time0, 2e-3 * sync_time0);
+        EXPECT_NEAR(e.sleeve_speed_at_sync_m_per_s, previous->sleeve_speed_at_sync_m_per_s,
+                    2e-3 * previous->sleeve_speed_at_sync_m_per_s);
+        EXPECT_NEAR(e.sleeve_speed_at_end_stop_m_per_s, previous->sleeve_speed_at_end_stop_m_per_s,
+                    2e-3 * previous->sleeve_speed_at_end_stop_m_per_s);
+      }
+      previous = e;
+    }
+  }
+}
+
+TEST(PlantMeasurement, BacklashAndResolution) {
+  PlantParams p;
+  p.sensor.backlash_m = 0.2e-3;
+  const Plant plant(p, PlantSetup{});
+  Kinematics x;
+  x.fork_position_m = 1.234567e-3;
+  x.fork_velocity_m_per_s = 0.1;
+  EXPECT_NEAR(plant.Measure(x, nullptr).y1_fork_position_m, 1.33e-3, 1e-12);  // +L_b/2, to 0.01 mm
+  x.fork_velocity_m_per_s = -0.1;
+  EXPECT_NEAR(plant.Measure(x, nullptr).y1_fork_position_m, 1.13e-3, 1e-12);
+  x.input_speed_rad_per_s = 321.0;
+  EXPECT_EQ(plant.Measure(x, nullptr).y2_input_speed_rad_per_s, 321.0);
+}
+
+TEST(PlantEndStop, RestitutionOfKelvinVoigtContact) {
+  PlantParams p;
+  const Plant plant(p, PlantSetup{});
+  const double m = p.sleeve.mass_kg, k = p.sleeve.end_stop_stiffness_N_per_m, c = p.sleeve.end_stop_damping_N_s_per_m;
+  const double zeta = c / (2.0 * std::sqrt(k * m)), wn = std::sqrt(k / m);
+  // Peak penetration of the linear contact: (v/ω_n)·exp(−ζ·acos ζ/√(1−ζ²)).
+  EXPECT_NEAR(plant.sleeve().penetration_per_speed_s(),
+              std::exp(-zeta * std::acos(zeta) / std::sqrt(1.0 - zeta * zeta)) / wn, 1e-6 / wn);
+  // The one-sided contact lets go when k·x + c·ẋ = 0, before the two-sided one would have pulled
+  // the sleeve back: its restitution exceeds exp(−ζπ/√(1−ζ²)) but stays below 1.
+  EXPECT_GT(plant.sleeve().restitution(), std::exp(-zeta * M_PI / std::sqrt(1.0 - zeta * zeta)));
+  EXPECT_LT(plant.sleeve().restitution(), 1.0);
+}
+
+TEST(PlantDeterminism, SameSeedSameResult) {
+  config::Config c = EngagingPositive();
+  const auto a = RunOpenLoop(c, false), b = RunOpenLoop(c, false);
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) EXPECT_EQ(a.events[i].t_s, b.events[i].t_s);
+}
+
+// Bad input exits through the config loader, naming the field.
+void ExpectRejected(const std::string& assignment, const std::string& field) {
+  config::ConfigRequest request{std::nullopt, std::nullopt, {assignment}};
+  try {
+    config::ResolveConfig(request, [](const std::string&) { return std::nullopt; });
+    ADD_FAILURE() << assignment << " was accepted";
+  } catch (const config::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+  }
+}
+
+TEST(PlantBadInput, RejectedNamingTheField) {
+  ExpectRejected("plant.fork.mass_kg=-0.4", "plant.fork.mass_kg");
+  ExpectRejected("plant.sleeve.mass_kg=0", "plant.sleeve.mass_kg");
+  ExpectRejected("plant.hydraulics.area_1_m2=0", "plant.hydraulics.area_1_m2");
+  ExpectRejected("plant.shafts.input_inertia_kg_m2=-1", "plant.shafts.input_inertia_kg_m2");
+  ExpectRejected("plant.hydraulics.max_pressure_Pa=0", "plant.hydraulics.max_pressure_Pa");
+  ExpectRejected("plant.sleeve.detent.positions_m=[-8e-3,-7.5e-3,-7e-3,-5.5e-3,-4.5e-3,-3.5e-3,-3e-3,-0.8e-3,"
+                 "-0.3e-3,0,0.8e-3,0.3e-3,3e-3,3.5e-3,4.5e-3,5.5e-3,7e-3,7.5e-3,8e-3]",
+                 "plant.sleeve.detent.positions_m[11]");
+  ExpectRejected("plant.sleeve.detent.forces_N=[-20,-30,-50,-50,0,40,30,30,40,0,-40,-30,-30,-40,0,50,50,30,25]",
+                 "plant.sleeve.detent.forces_N");
+  ExpectRejected("plant.sleeve.sync_position_m=0.004", "plant.sleeve.sync_position_m");
+  ExpectRejected("plant.sleeve.dogging_end_m=0.009", "plant.sleeve.dogging");
+  ExpectRejected("plant.fork.coulomb_friction_N=9", "plant.fork.coulomb_friction_N");
+  ExpectRejected("scenario.pressure_profile.t_s=[0, 0.2, 0.1]", "scenario.pressure_profile.t_s");
+}
+
+}  // namespace
+}  // namespace dctsync::sim::plant
