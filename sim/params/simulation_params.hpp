@@ -9,9 +9,12 @@ using config::Rule;
 
 /// Integration and recording options.
 struct SimulationParams {
-  // Upper bound on the plant integration step. The fork–sleeve mode (k_fs, reduced mass) is near
-  // 130 Hz; 2e-5 s resolves it and the end-stop contact to well within the convergence target.
-  double max_step_s = 2.0e-5;
+  // Upper bound on the plant integration step (RK4; valve lag exact; events located; end-stop
+  // impacts in closed form). The fastest remaining mode, fork–sleeve at |λ| ≈ 900 1/s, gives
+  // h·|λ| ≈ 0.09 at 1e-4 s. Measured (open loop, 6 bar engagement): halving 1e-4 s changes the
+  // sync time by 0.01 % and both impact speeds by < 0.001 % (issue #3 asks < 0.2 %); 2e-4 s is
+  // still within 0.08 %. Raised from 2e-5 s for the 0.5 ms per simulated second target.
+  double max_step_s = 1.0e-4;
   // Trace sampling interval; 0 records one row per controller sample.
   double trace_interval_s = 0.0;
   // A state leaving these bounds is reported as status "diverged".
