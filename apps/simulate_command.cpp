@@ -1,4 +1,5 @@
-// `dctsync simulate --open-loop`: the plant alone under scenario.pressure_profile -> metrics.json, trace.csv.
+// `dctsync simulate [--scenario NAME]`: the closed loop (control software + plant) -> metrics.json, trace.csv;
+// `--open-loop`: the plant alone under scenario.pressure_profile.
 
 #include <cmath>
 #include <iostream>
@@ -6,13 +7,22 @@
 
 #include "apps/cli_common.hpp"
 #include "reports/io/atomic_file.hpp"
+#include "sim/closed_loop/closed_loop.hpp"
 #include "sim/plant/open_loop.hpp"
+#include "sim/scenarios/builtin_scenarios.hpp"
 
 namespace dctsync::apps {
 
 namespace {
 
 using config::Json;
+
+// Throws InputError for an unknown scenario name, listing the built-in ones.
+void CheckScenarioName(const std::optional<std::string>& scenario) {
+  if (scenario && !sim::BuiltinScenarioPatch(*scenario))
+    throw config::InputError("--scenario " + *scenario + ": unknown scenario; the built-in scenarios are " +
+                             sim::BuiltinScenarioNames());
+}
 
 Json NumberOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
@@ -67,6 +77,31 @@ int RunOpenLoopCommand(const CommonOptions& common, const std::optional<std::str
   return ok ? kSuccess : kResultFailure;
 }
 
+int RunClosedLoopCommand(const CommonOptions& common, const std::optional<std::string>& scenario) {
+  const auto resolved = LoadConfig(common, scenario);
+  sim::closed_loop::ClosedLoopOptions options;
+  options.record_trace = true;
+  const auto result = sim::closed_loop::RunClosedLoop(resolved.config, options);
+  Json metrics{{"dctsync_version", DCTSYNC_VERSION}, {"scenario", resolved.config.scenario.name}, {"open_loop", false}};
+  metrics.update(sim::closed_loop::MetricsJson(result));
+  metrics["config"] = config::WriteJson(resolved.config);
+  reports::WriteOutputs(OutputFolder(common, "simulate"),
+                        {{"metrics.json", metrics.dump(2) + "\n"}, {"trace.csv", result.trace->ToCsv()}});
+  if (result.status != sim::closed_loop::RunStatus::kOk) {
+    std::cerr << "dctsync: simulation " << sim::closed_loop::RunStatusName(result.status) << " at t = "
+              << result.end_time_s << " s: " << result.message << "\n";
+    return kResultFailure;
+  }
+  bool all_engaged = true;
+  for (const auto& m : result.engagements)
+    if (!m.engaged) {
+      all_engaged = false;
+      std::cerr << "dctsync: the " << (m.gear == sim::Gear::kPositive ? "positive" : "negative")
+                << " gear requested at " << m.requested_at_s << " s did not engage\n";
+    }
+  return all_engaged ? kSuccess : kResultFailure;
+}
+
 }  // namespace
 
 void RegisterSimulateCommand(CLI::App& app, CommandBody& selected) {
@@ -76,18 +111,16 @@ void RegisterSimulateCommand(CLI::App& app, CommandBody& selected) {
     std::optional<std::string> scenario;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("simulate", "Simulate a scenario; writes metrics.json and trace.csv");
+  CLI::App* command = app.add_subcommand("simulate", "Simulate a scenario in closed loop (or --open-loop); writes metrics.json and trace.csv");
   AddCommonOptions(*command, options->common);
   command->add_flag("--open-loop", options->open_loop,
                     "Drive the plant alone with scenario.pressure_profile (no controller)");
   command->add_option("--scenario", options->scenario, "Apply a built-in scenario first (see `dctsync scenarios`)");
   command->callback([options, &selected] {
     selected = [options] {
-      if (!options->open_loop) {
-        std::cerr << "dctsync: error: the closed-loop simulation is not available yet; use --open-loop\n";
-        return static_cast<int>(kInternalError);
-      }
-      return RunOpenLoopCommand(options->common, options->scenario);
+      CheckScenarioName(options->scenario);
+      return options->open_loop ? RunOpenLoopCommand(options->common, options->scenario)
+                                : RunClosedLoopCommand(options->common, options->scenario);
     };
   });
 }

@@ -2,11 +2,54 @@
 
 namespace dctsync::sim {
 
-const std::vector<BuiltinScenario>& BuiltinScenarios() {
-  static const std::vector<BuiltinScenario> scenarios = {
+namespace {
+// Name, description, JSON patch onto the baseline. examples/scenarios/<name>.json holds the same
+// patch with scenario.name and scenario.description filled in (tests/sim/closed_loop checks it).
+struct ScenarioText {
+  const char* name;
+  const char* summary;
+  const char* patch;
+};
+
+// Chapter 5, in its order. Cold cases (5.2): positive gear requested at 0 s, slip +/-30 rad/s at
+// 10 degC; fig. 5.4 ends before 0.6 s. detent_wrong (5.4): the compensation uses a table that
+// differs from the plant's in magnitude and break points (fig. 5.7: a weaker pull near neutral,
+// the rise towards the end stop starting 0.3 mm earlier and peaking at 70 N instead of 50 N);
+// both detent cases use f_ss = 150 N, f_end = 100 N as 5.4 states. Parameter variations (5.5):
+// table 5.1 factors on the plant truth, the controller unchanged, 0.2 mm sensor backlash.
+const ScenarioText kScenarios[] = {
       {"normal", "Normal conditions (5.1): 60 °C, positive gear at 0.1 s, negative gear at 0.7 s",
-       config::Json::object()},
-  };
+       R"json({})json"},
+      {"cold_positive_slip", "Cold oil (5.2): 10 °C, positive gear at 0 s, slip +30 rad/s (the drag helps)",
+       R"json({"scenario": {"oil_temperature_C": 10.0, "initial_slip_rad_per_s": 30.0, "duration_s": 0.6, "gear_requests": [{"time_s": 0.0, "gear": "positive"}]}})json"},
+      {"cold_negative_slip", "Cold oil (5.2): 10 °C, positive gear at 0 s, slip -30 rad/s (the drag opposes)",
+       R"json({"scenario": {"oil_temperature_C": 10.0, "initial_slip_rad_per_s": -30.0, "duration_s": 0.6, "gear_requests": [{"time_s": 0.0, "gear": "positive"}]}})json"},
+      {"sample_time_half", "Sample time T_s/2 (5.3), PID gains recomputed by eq. 4.9 / table 4.5",
+       R"json({"controller": {"sample_time_s": 0.0015625}})json"},
+      {"sample_time_double", "Sample time 2 T_s (5.3), PID gains recomputed by eq. 4.9 / table 4.5",
+       R"json({"controller": {"sample_time_s": 0.00625}})json"},
+      {"detent_none", "No detent compensation (5.4), f_ss = 150 N, f_end = 100 N",
+       R"json({"controller": {"observer": {"detent_compensation": "none"}, "sync": {"f_ss_N": 150.0, "f_end_N": 100.0}}})json"},
+      {"detent_wrong", "Wrong detent profile in the compensation (5.4, fig. 5.7), f_ss = 150 N, f_end = 100 N",
+       R"json({"controller": {"observer": {"detent_compensation": "table", "detent_table": {"positions_m": [-0.008, -0.0075, -0.0065, -0.005, -0.0042, -0.0032, -0.0028, -0.001, -0.0005, 0.0, 0.0005, 0.001, 0.0028, 0.0032, 0.0042, 0.005, 0.0065, 0.0075, 0.008], "forces_N": [-30.0, -40.0, -70.0, -70.0, -0.0, 30.0, 20.0, 20.0, 25.0, 0.0, -25.0, -20.0, -20.0, -30.0, 0.0, 70.0, 70.0, 40.0, 30.0]}}, "sync": {"f_ss_N": 150.0, "f_end_N": 100.0}}})json"},
+      {"param_variation_1", "Plant truth scaled by table 5.1 sim. one, 0.2 mm sensor backlash (5.5)",
+       R"json({"plant": {"sensor": {"backlash_m": 0.0002}}, "scenario": {"truth": {"factors": {"actuator_delay": 0.99, "valve_time_constant": 0.99, "fork_viscous_friction": 0.84, "fork_coulomb_friction": 1.4, "fork_static_friction": 0.87, "coupling_stiffness": 0.61, "coupling_damping": 1.28, "sleeve_dynamic_friction": 0.89, "cone_friction": 0.74}}}})json"},
+      {"param_variation_2", "Plant truth scaled by table 5.1 sim. two (mu_cone x 0.52), 0.2 mm sensor backlash (5.5)",
+       R"json({"plant": {"sensor": {"backlash_m": 0.0002}}, "scenario": {"truth": {"factors": {"actuator_delay": 0.63, "valve_time_constant": 1.44, "fork_viscous_friction": 1.46, "fork_coulomb_friction": 1.08, "fork_static_friction": 0.56, "coupling_stiffness": 0.73, "coupling_damping": 0.85, "sleeve_dynamic_friction": 1.32, "cone_friction": 0.52}}}})json"},
+      {"param_variation_3", "Plant truth scaled by table 5.1 sim. three, 0.2 mm sensor backlash (5.5)",
+       R"json({"plant": {"sensor": {"backlash_m": 0.0002}}, "scenario": {"truth": {"factors": {"actuator_delay": 1.15, "valve_time_constant": 1.23, "fork_viscous_friction": 1.15, "fork_coulomb_friction": 0.95, "fork_static_friction": 1.05, "coupling_stiffness": 0.8, "coupling_damping": 1.24, "sleeve_dynamic_friction": 0.69, "cone_friction": 1.19}}}})json"},
+      {"prediction", "Fork position prediction as the detent-estimation input (5.6)",
+       R"json({"controller": {"observer": {"prediction_for_detent": true}}})json"},
+
+};
+}  // namespace
+
+const std::vector<BuiltinScenario>& BuiltinScenarios() {
+  static const std::vector<BuiltinScenario> scenarios = [] {
+    std::vector<BuiltinScenario> out;
+    for (const ScenarioText& s : kScenarios) out.push_back({s.name, s.summary, config::Json::parse(s.patch)});
+    return out;
+  }();
   return scenarios;
 }
 
@@ -19,6 +62,12 @@ std::optional<config::Json> BuiltinScenarioPatch(const std::string& name) {
       return patch;
     }
   return std::nullopt;
+}
+
+std::string BuiltinScenarioNames() {
+  std::string names;
+  for (const auto& scenario : BuiltinScenarios()) names += (names.empty() ? "" : ", ") + scenario.name;
+  return names;
 }
 
 }  // namespace dctsync::sim

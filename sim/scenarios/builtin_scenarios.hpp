@@ -22,4 +22,7 @@ const std::vector<BuiltinScenario>& BuiltinScenarios();
 /// Returns the patch of the scenario called `name`, or nullopt when there is none.
 std::optional<config::Json> BuiltinScenarioPatch(const std::string& name);
 
+/// Returns the names of the built-in scenarios, comma-separated, in order.
+std::string BuiltinScenarioNames();
+
 }  // namespace dctsync::sim

@@ -1,0 +1,305 @@
+#include "sim/closed_loop/closed_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace dctsync::sim::closed_loop {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kEventReserve = 256;
+constexpr std::uint64_t kWallClockCheckSamples = 64;
+
+using plant::PlantEvent;
+using plant::PlantEventKind;
+
+int SideOf(Gear gear) { return GearDirection(gear); }
+
+config::Json NumberOrNull(double v) { return std::isfinite(v) ? config::Json(v) : config::Json(nullptr); }
+
+RunStatus StatusOf(plant::AdvanceStatus status) {
+  switch (status) {
+    case plant::AdvanceStatus::kOk: return RunStatus::kOk;
+    case plant::AdvanceStatus::kStalled: return RunStatus::kStalled;
+    case plant::AdvanceStatus::kDiverged: return RunStatus::kDiverged;
+    case plant::AdvanceStatus::kNotRun: return RunStatus::kNotRun;
+  }
+  return RunStatus::kDiverged;
+}
+
+}  // namespace
+
+const char* RunStatusName(RunStatus status) {
+  switch (status) {
+    case RunStatus::kNotRun: return "not_run";
+    case RunStatus::kOk: return "ok";
+    case RunStatus::kDiverged: return "diverged";
+    case RunStatus::kStalled: return "stalled";
+    case RunStatus::kWallClockLimit: return "wall_clock_limit";
+  }
+  return "unknown";
+}
+
+EngagementMetrics::EngagementMetrics()
+    : sync_start_s(kNaN),
+      sync_end_s(kNaN),
+      slip_at_sync_start_rad_per_s(kNaN),
+      engaged_at_s(kNaN),
+      sleeve_speed_at_sync_m_per_s(kNaN),
+      sleeve_speed_at_end_stop_m_per_s(kNaN),
+      peak_sync_force_N(kNaN) {}
+
+bool ClosedLoopResult::AllEngaged() const {
+  if (status != RunStatus::kOk) return false;
+  return std::all_of(engagements.begin(), engagements.end(), [](const EngagementMetrics& e) { return e.engaged; });
+}
+
+ClosedLoop::ClosedLoop(const config::Config& config)
+    : config_(config),
+      plant_(plant::TruePlantParams(config), plant::PlantSetupOf(config)),
+      control_(config.plant, config.controller, config.scenario.oil_temperature_C),
+      sample_time_s_(config.controller.sample_time_s),
+      delay_samples_(config.controller.control_delay_samples),
+      state_(plant_.InitialState(plant::InitialInputSpeed(config, plant_))),
+      delayed_(static_cast<std::size_t>(config.controller.control_delay_samples) + 1) {}
+
+void ClosedLoop::Start() {
+  state_ = plant_.InitialState(plant::InitialInputSpeed(config_, plant_));
+  control_.Reset();
+  outputs_ = ControlOutputs{};
+  std::fill(delayed_.begin(), delayed_.end(), ControlOutputs{});
+  rng_.seed(config_.seed);
+  sample_ = 0;
+}
+
+Gear ClosedLoop::RequestAt(double t_s) const {
+  Gear gear = Gear::kNeutral;
+  for (const GearRequest& r : config_.scenario.gear_requests)
+    if (r.time_s <= t_s) gear = r.gear;
+  return gear;
+}
+
+std::vector<std::string> ClosedLoop::TraceColumns() {
+  return {"state",           "gear_request",        "actual_gear",         "controller_switch",
+          "position_reference_m", "controller_force_N", "p1_computed_Pa",   "p2_computed_Pa",
+          "position_feedback_m",  "position_prediction_m", "velocity_estimate_m_per_s", "detent_estimate_N",
+          "friction_estimate_N",  "drag_estimate_N_m",  "drag_compensation_N", "force_request_N",
+          "active_line",          "back_pressure_Pa",   "active_line_saturated", "integral_enabled"};
+}
+
+void ClosedLoop::SetTraceColumns(plant::TraceRecorder& r) const {
+  const ControlOutputs& o = outputs_;
+  const double values[] = {static_cast<double>(StateNumber(o.state)),
+                           static_cast<double>(GearDirection(RequestAt(state_.x.t_s))),
+                           static_cast<double>(GearDirection(o.actual_gear)),
+                           static_cast<double>(static_cast<int>(o.controller_switch)),
+                           o.position_reference_m,
+                           o.controller_force_N,
+                           o.p1_req_Pa,
+                           o.p2_req_Pa,
+                           o.position_feedback_m,
+                           o.position_prediction_m,
+                           o.velocity_estimate_m_per_s,
+                           o.detent_estimate_N,
+                           o.friction_estimate_N,
+                           o.drag_estimate_N_m,
+                           o.drag_compensation_N,
+                           o.force_request_N,
+                           static_cast<double>(o.active_line),
+                           o.back_pressure_Pa,
+                           o.active_line_saturated ? 1.0 : 0.0,
+                           o.integral_enabled ? 1.0 : 0.0};
+  for (std::size_t i = 0; i < std::size(values); ++i) r.SetExtra(i, values[i]);
+}
+
+plant::AdvanceSummary ClosedLoop::StepSample(std::vector<PlantEvent>* events, plant::TraceRecorder* recorder) {
+  const double t_k = static_cast<double>(sample_) * sample_time_s_;
+  const plant::Measurement y = plant_.Measure(state_.x, &rng_);
+  ControlInputs in;
+  in.y1_m = y.y1_fork_position_m;
+  in.y2_rad_per_s = y.y2_input_speed_rad_per_s;
+  in.y3_rad_per_s = y.y3_output_speed_rad_per_s;
+  in.gear_request = RequestAt(t_k);
+  in.oil_temperature_C = config_.scenario.oil_temperature_C;
+  outputs_ = control_.Step(in);
+  // Control delay: issue now what was computed delay_samples_ samples ago (nothing before the first).
+  const std::size_t ring = delayed_.size();
+  delayed_[sample_ % ring] = outputs_;
+  const ControlOutputs& issued = delayed_[(sample_ + 1) % ring];
+  const bool computed = sample_ >= static_cast<std::uint64_t>(delay_samples_);
+  plant_.CommandPressures(state_, t_k, computed ? issued.p1_req_Pa : 0.0, computed ? issued.p2_req_Pa : 0.0);
+  if (recorder) SetTraceColumns(*recorder);
+  ++sample_;
+  const double t_next = std::min(static_cast<double>(sample_) * sample_time_s_, config_.scenario.duration_s);
+  return plant_.Advance(state_, t_next, events, recorder);
+}
+
+std::vector<EngagementMetrics> ClosedLoop::Summarize(const std::vector<PlantEvent>& events) const {
+  std::vector<EngagementMetrics> out;
+  const auto& requests = config_.scenario.gear_requests;
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    if (requests[i].gear == Gear::kNeutral) continue;
+    EngagementMetrics m;
+    m.gear = requests[i].gear;
+    m.requested_at_s = requests[i].time_s;
+    const double until = i + 1 < requests.size() ? requests[i + 1].time_s : std::numeric_limits<double>::infinity();
+    const int side = SideOf(m.gear);
+    double passed_at = kNaN;  // reached the synchronization position with too little slip to block
+    for (const PlantEvent& e : events) {
+      if (e.t_s < m.requested_at_s || e.t_s >= until || e.side != side) continue;
+      switch (e.kind) {
+        case PlantEventKind::kSyncArrival:
+        case PlantEventKind::kSyncPassed:
+          if (m.engaged) break;
+          if (m.sync_arrivals++ == 0) {
+            m.sync_start_s = e.t_s;
+            m.slip_at_sync_start_rad_per_s = e.slip_rad_per_s;
+            m.sleeve_speed_at_sync_m_per_s = std::abs(e.sleeve_velocity_m_per_s);
+          }
+          if (e.kind == PlantEventKind::kSyncArrival) m.blocked = true;
+          else passed_at = e.t_s;
+          break;
+        case PlantEventKind::kSynchronized:
+        case PlantEventKind::kSyncReleased:
+          if (m.engaged) break;
+          m.peak_sync_force_N = std::isnan(m.peak_sync_force_N) ? e.value : std::max(m.peak_sync_force_N, e.value);
+          if (e.kind == PlantEventKind::kSynchronized) m.sync_end_s = e.t_s;
+          break;
+        case PlantEventKind::kGearLocked:
+          if (m.engaged) break;
+          m.engaged = true;
+          m.engaged_at_s = e.t_s;
+          if (std::isnan(m.sync_end_s)) m.sync_end_s = passed_at;  // nothing to synchronize
+          break;
+        case PlantEventKind::kEndStopImpact:
+          if (m.engaged && std::isnan(m.sleeve_speed_at_end_stop_m_per_s))
+            m.sleeve_speed_at_end_stop_m_per_s = std::abs(e.sleeve_velocity_m_per_s);
+          break;
+        default:
+          break;
+      }
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+ClosedLoopResult ClosedLoop::Run(const ClosedLoopOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto wall_start = Clock::now();
+  auto wall = [&wall_start] { return std::chrono::duration<double>(Clock::now() - wall_start).count(); };
+  Start();
+  ClosedLoopResult result;
+  result.events.reserve(kEventReserve);
+  if (options.record_trace) {
+    const double interval =
+        config_.simulation.trace_interval_s > 0.0 ? config_.simulation.trace_interval_s : sample_time_s_;
+    result.trace.emplace(interval, TraceColumns());
+    result.trace->SetNeutralSide(SideOf(RequestAt(std::numeric_limits<double>::infinity())));
+    result.trace->Record(plant_, state_);
+  }
+  plant::TraceRecorder* recorder = result.trace ? &*result.trace : nullptr;
+  // Per-sample diagnostics during synchronization, attributed to the request interval they fall in.
+  result.engagements = Summarize({});
+  const double duration = config_.scenario.duration_s;
+  std::size_t window = 0;
+  int last_line = 0;
+  result.status = RunStatus::kOk;
+  result.message = "reached the end time";
+  while (state_.x.t_s < duration) {
+    const double t_k = state_.x.t_s;
+    if (recorder) {
+      const Gear g = RequestAt(t_k);
+      if (g != Gear::kNeutral) recorder->SetNeutralSide(SideOf(g));
+    }
+    const plant::AdvanceSummary summary = StepSample(&result.events, recorder);
+    while (window + 1 < result.engagements.size() && result.engagements[window + 1].requested_at_s <= t_k) {
+      ++window;
+      last_line = 0;
+    }
+    if (!result.engagements.empty() && StatePhase(outputs_.state) == 2 && t_k >= result.engagements[window].requested_at_s) {
+      EngagementMetrics& m = result.engagements[window];
+      if (outputs_.active_line_saturated) m.saturated_time_s += sample_time_s_;
+      if (outputs_.active_line != 0) {
+        if (last_line != 0 && outputs_.active_line != last_line) ++m.active_line_switches;
+        last_line = outputs_.active_line;
+      }
+    }
+    if (summary.status != plant::AdvanceStatus::kOk) {
+      result.status = StatusOf(summary.status);
+      result.message = summary.message;
+      break;
+    }
+    if (options.wall_clock_limit_s > 0.0 && sample_ % kWallClockCheckSamples == 0 && wall() > options.wall_clock_limit_s) {
+      result.status = RunStatus::kWallClockLimit;
+      result.message = "the run exceeded its wall-clock limit";
+      break;
+    }
+  }
+  const std::vector<EngagementMetrics> located = Summarize(result.events);
+  for (std::size_t i = 0; i < located.size(); ++i) {
+    EngagementMetrics m = located[i];
+    m.saturated_time_s = result.engagements[i].saturated_time_s;
+    m.active_line_switches = result.engagements[i].active_line_switches;
+    result.engagements[i] = m;
+  }
+  result.end_time_s = state_.x.t_s;
+  result.samples = sample_;
+  result.integration_steps = state_.steps;
+  result.max_pressure_Pa = state_.peak_pressure_Pa;
+  for (const PlantEvent& e : result.events)
+    if (e.kind == PlantEventKind::kEndStopImpact)
+      result.max_end_stop_penetration_m = std::max(result.max_end_stop_penetration_m, e.value);
+  result.wall_s = wall();
+  return result;
+}
+
+ClosedLoopResult RunClosedLoop(const config::Config& config, const ClosedLoopOptions& options) {
+  ClosedLoop loop(config);
+  return loop.Run(options);
+}
+
+config::Json MetricsJson(const ClosedLoopResult& result) {
+  config::Json engagements = config::Json::array();
+  for (const EngagementMetrics& m : result.engagements)
+    engagements.push_back({{"gear", m.gear == Gear::kPositive ? "positive" : "negative"},
+                           {"requested_at_s", m.requested_at_s},
+                           {"engaged", m.engaged},
+                           {"blocked", m.blocked},
+                           {"sync_arrivals", m.sync_arrivals},
+                           {"sync_start_s", NumberOrNull(m.sync_start_s)},
+                           {"sync_end_s", NumberOrNull(m.sync_end_s)},
+                           {"sync_time_s", NumberOrNull(m.sync_time_s())},
+                           {"slip_at_sync_start_rad_per_s", NumberOrNull(m.slip_at_sync_start_rad_per_s)},
+                           {"engaged_at_s", NumberOrNull(m.engaged_at_s)},
+                           {"engagement_time_s", NumberOrNull(m.engagement_time_s())},
+                           {"sleeve_speed_at_sync_m_per_s", NumberOrNull(m.sleeve_speed_at_sync_m_per_s)},
+                           {"sleeve_speed_at_end_stop_m_per_s", NumberOrNull(m.sleeve_speed_at_end_stop_m_per_s)},
+                           {"peak_sync_force_N", NumberOrNull(m.peak_sync_force_N)},
+                           {"saturated_time_s", m.saturated_time_s},
+                           {"active_line_switches", m.active_line_switches}});
+  config::Json events = config::Json::array();
+  for (const PlantEvent& e : result.events)
+    events.push_back({{"kind", plant::EventKindName(e.kind)},
+                      {"t_s", e.t_s},
+                      {"side", e.side},
+                      {"sleeve_position_m", e.sleeve_position_m},
+                      {"sleeve_velocity_m_per_s", e.sleeve_velocity_m_per_s},
+                      {"slip_rad_per_s", e.slip_rad_per_s},
+                      {"value", e.value}});
+  return {{"status", RunStatusName(result.status)},
+          {"message", result.message},
+          {"all_engaged", result.AllEngaged()},
+          {"end_time_s", result.end_time_s},
+          {"samples", result.samples},
+          {"integration_steps", result.integration_steps},
+          {"wall_s", result.wall_s},
+          {"max_pressure_Pa", result.max_pressure_Pa},
+          {"max_end_stop_penetration_m", result.max_end_stop_penetration_m},
+          {"engagements", std::move(engagements)},
+          {"events", std::move(events)}};
+}
+
+}  // namespace dctsync::sim::closed_loop
