@@ -58,10 +58,12 @@ struct SyncControllerParams {
   SyncMode mode = SyncMode::kManual;
   double f_0_N = 15.0;            // section 5
   double f_ss_N = 75.0;           // section 5
-  // Section 5 leaves f_max blank (erratum 7). 300 N on the positive side keeps line 1 below
-  // p_max with the back pressure and compensations (A_1 p_max = 471 N); the negative side
-  // uses f_max·A_2/A_1 (appendix B has f_maxPos, f_maxNeg; A_2 < A_1, section 5.1).
-  double f_max_N = 300.0;
+  // Section 5 leaves f_max blank (erratum 7). 160 N makes the positive-gear synchronization of
+  // 5.1 take ≈265 ms for ≈265 rad/s with the cone of plant_params.hpp (thesis: 240 ms, 290 rad/s)
+  // and keeps line 1 far below p_max with the back pressure and compensations (A_1 p_max =
+  // 471 N); the negative side uses f_max·A_2/A_1 (appendix B has f_maxPos, f_maxNeg; A_2 < A_1,
+  // section 5.1), which makes its synchronization slower per rad/s, as 5.1 explains.
+  double f_max_N = 160.0;
   double f_end_N = 35.0;          // section 5
   double k_s_lo_N_per_s = 4.0e3;  // section 5
   double k_s_hi_N_per_s = 2.0e4;  // section 5

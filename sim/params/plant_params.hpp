@@ -188,11 +188,15 @@ struct SleeveParams {
 
 /// Cone synchronizer (section 2.2.2, eq. 2.15).
 struct SynchronizerParams {
-  // μ_cone in oil: REFERENCE.md range 0.05–0.12. With r_m, θ and J_i chosen so that the
-  // positive-gear synchronization of 5.1 takes about 240 ms.
-  double cone_friction = 0.06;
-  // r_m: REFERENCE.md range 0.022–0.04 m.
-  double cone_mean_radius_m = 0.025;
+  // μ_cone in oil: REFERENCE.md range 0.05–0.12. 0.09 with r_m = 35 mm gives
+  // μ r_m/sin θ = 0.028 N m per N of synchronization force, so the warm drag (≈0.5 N m at
+  // 300 rad/s, 60 °C) is worth ≈18 N, well below f_end = 35 N: with 0.06 and 25 mm it was worth
+  // ≈37 N, the drag compensation cancelled the force at the end of synchronization, the sleeve
+  // was released at 16–20 rad/s slip and the positive gear of 5.1 never engaged. Upper end kept
+  // below 0.107: table 5.1's factor 1.19 must keep μ/sin θ < 1 (no self-locking, 2.2.2).
+  double cone_friction = 0.09;
+  // r_m: REFERENCE.md range 0.022–0.04 m (see cone_friction).
+  double cone_mean_radius_m = 0.035;
   // θ_cone: synchronizer literature 6–7°.
   double cone_half_angle_deg = 6.5;
   // n_r = 1 in all of chapter 5.
