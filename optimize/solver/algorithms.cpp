@@ -1,5 +1,7 @@
 #include "optimize/solver/algorithms.hpp"
 
+#include "sim/config/format.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <utility>
@@ -32,21 +34,6 @@ std::string Lower(std::string s) {
   return s;
 }
 
-std::size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
 }  // namespace
 
 const std::vector<std::string>& SupportedAlgorithms() {
@@ -70,9 +57,9 @@ std::string ClosestAlgorithm(const std::string& name) {
   std::size_t best_d = static_cast<std::size_t>(-1);
   for (const std::string& candidate : SupportedAlgorithms()) {
     const std::string c = Lower(candidate);
-    std::size_t d = EditDistance(query, c);
+    std::size_t d = config::EditDistance(query, c);
     // Also compare without the "nlopt:" prefix, so "LN_BOBYQA" suggests "nlopt:LN_BOBYQA".
-    if (c.rfind("nlopt:", 0) == 0) d = std::min(d, EditDistance(query, c.substr(6)) + 1);
+    if (c.rfind("nlopt:", 0) == 0) d = std::min(d, config::EditDistance(query, c.substr(6)) + 1);
     if (d < best_d) {
       best_d = d;
       best = candidate;

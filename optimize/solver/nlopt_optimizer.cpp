@@ -9,7 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "optimize/solver/format.hpp"
+#include "sim/config/format.hpp"
 #include "optimize/solver/multi_start.hpp"
 #include "optimize/solver/random.hpp"
 #include "optimize/solver/scaling.hpp"
@@ -34,6 +34,8 @@
 // Options::failure_penalty), so the search moves away and keeps going; a thrown callback stops it.
 
 namespace dctsync::optimize {
+
+using config::FormatNumber;
 
 namespace {
 

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "optimize/solver/format.hpp"
+#include "sim/config/format.hpp"
 
 namespace dctsync::optimize {
+
+using config::FormatNumber;
 
 namespace {
 

@@ -4,9 +4,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "optimize/solver/format.hpp"
+#include "sim/config/format.hpp"
 
 namespace dctsync::optimize {
+
+using config::FormatNumber;
 
 std::string VariableField(const Problem& problem, const std::string& field, int i) {
   std::string out = field + "[" + std::to_string(i) + "]";

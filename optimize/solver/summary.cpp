@@ -1,8 +1,10 @@
 #include "optimize/solver/summary.hpp"
 
-#include "optimize/solver/format.hpp"
+#include "sim/config/format.hpp"
 
 namespace dctsync::optimize {
+
+using config::FormatNumber;
 
 std::string Summary::BriefReport() const {
   std::string out = algorithm + ": " + std::string(ToString(status)) + " (" + message + ")";

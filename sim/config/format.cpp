@@ -14,7 +14,6 @@ std::string FormatNumber(double value) {
   return buffer;
 }
 
-namespace {
 std::size_t EditDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -29,7 +28,6 @@ std::size_t EditDistance(const std::string& a, const std::string& b) {
   }
   return row[b.size()];
 }
-}  // namespace
 
 std::string ClosestName(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;

@@ -16,7 +16,8 @@ TEST(DesignVector, MapsPathsBothWays) {
                   {"scenario.gear_requests[1].time_s", 0.5, 1.0},
                   {"plant.synchronizer.friction_surfaces", 1, 3}},
                  base, "tune.variables");
-  EXPECT_EQ(v.start(), (std::vector<double>{300.0, 6.5e-3, 0.7, 1.0}));
+  EXPECT_EQ(v.start(), (std::vector<double>{base.controller.sync.f_max_N, base.plant.hydraulics.delay_s,
+                                            base.scenario.gear_requests[1].time_s, 1.0}));
   EXPECT_DOUBLE_EQ(v.variables()[0].scale, 300.0);
   const config::Config moved = v.Apply({250.0, 8e-3, 0.9, 2.2});
   EXPECT_DOUBLE_EQ(moved.controller.sync.f_max_N, 250.0);
