@@ -46,5 +46,6 @@ void RegisterConfigCommand(CLI::App& app, CommandBody& selected);
 void RegisterScenariosCommand(CLI::App& app, CommandBody& selected);
 void RegisterDesignCommand(CLI::App& app, CommandBody& selected);
 void RegisterSimulateCommand(CLI::App& app, CommandBody& selected);
+void RegisterReportCommand(CLI::App& app, CommandBody& selected);
 
 }  // namespace dctsync::apps

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "apps/cli_common.hpp"
+#include "reports/design/design_html.hpp"
 #include "reports/design/design_report.hpp"
 #include "reports/io/atomic_file.hpp"
 
@@ -19,10 +20,11 @@ void RegisterDesignCommand(CLI::App& app, CommandBody& selected) {
       const auto resolved = LoadConfig(*options);
       const auto study = sim::RunDesignStudy(resolved.config);
       const auto folder = OutputFolder(*options, "design");
-      reports::WriteOutputs(folder, {{"design.json", reports::DesignJson(study, resolved.config).dump(2) + "\n"},
-                                     {"design.md", reports::DesignMarkdown(study)}});
-      std::cerr << "dctsync design: wrote " << (folder / "design.json").string() << " and "
-                << (folder / "design.md").string() << "\n";
+      const auto json = reports::DesignJson(study, resolved.config);
+      reports::WriteOutputs(folder, {{"design.json", json.dump(2) + "\n"},
+                                     {"design.md", reports::DesignMarkdown(study)},
+                                     {"design.html", reports::DesignHtml(json)}});
+      std::cerr << "dctsync design: wrote " << (folder / "design.json").string() << ", design.md and design.html\n";
       return kSuccess;
     };
   });

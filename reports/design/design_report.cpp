@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
+#include <utility>
+#include <variant>
 
 #include "reports/io/envelope.hpp"
 #include "reports/io/markdown.hpp"
@@ -47,6 +50,54 @@ Json MarginsJson(const design::Margins& m) {
           {"phase_crossover_rad_per_s", OrNull(m.phase_crossover_rad_per_s)}};
 }
 
+Json PointsJson(const std::vector<std::complex<double>>& points) {
+  Json re = Json::array(), im = Json::array();
+  for (const auto& p : points) {
+    re.push_back(p.real());
+    im.push_back(p.imag());
+  }
+  return {{"re", std::move(re)}, {"im", std::move(im)}};
+}
+
+// The loop's polynomials num, den with any whole-sample delay folded into den.
+std::pair<design::Polynomial, design::Polynomial> Rational(const design::DiscreteTransferFunction& g) {
+  const auto f = design::FoldDelay(g);
+  return {f.num, f.den};
+}
+std::pair<design::Polynomial, design::Polynomial> Rational(const design::TransferFunction& g) { return {g.num, g.den}; }
+
+// Root locus of K·L0 with L0 = L/K (the controller's zeros fixed), up to twice k_max; null for a
+// continuous loop with delay (infinitely many poles).
+template <typename Model>
+Json RootLocusJson(const Model& loop, const design::LoopAnalysis& a, const char* plane) {
+  if constexpr (std::is_same_v<Model, design::TransferFunction>)
+    if (loop.input_delay_s != 0.0) return nullptr;
+  if (!(a.controller.K > 0.0)) return nullptr;
+  Model shape = loop;
+  shape.num = (1.0 / a.controller.K) * shape.num;
+  design::RootLocusOptions options;
+  options.max_points = 400;
+  if (a.gain_limit.k_max) options.max_gain = 2.0 * *a.gain_limit.k_max;
+  const design::RootLocus locus = design::ComputeRootLocus(shape, options);
+  const auto [num, den] = Rational(shape);
+  Json branches = Json::array();
+  const std::size_t count = locus.poles.empty() ? 0 : locus.poles.front().size();
+  for (std::size_t b = 0; b < count; ++b) {
+    std::vector<std::complex<double>> branch;
+    for (const auto& poles : locus.poles)
+      if (b < poles.size()) branch.push_back(poles[b]);
+    branches.push_back(PointsJson(branch));
+  }
+  auto poles_at = [&](double k) { return PointsJson((den + k * num).Roots()); };
+  return {{"plane", plane},
+          {"gain", locus.gains},
+          {"branches", std::move(branches)},
+          {"open_loop_poles", PointsJson(den.Roots())},
+          {"zeros", num.Trimmed().Degree() >= 1 ? PointsJson(num.Trimmed().Roots()) : PointsJson({})},
+          {"poles_at_K", poles_at(a.controller.K)},
+          {"poles_at_k_max", a.gain_limit.k_max ? poles_at(*a.gain_limit.k_max) : Json(nullptr)}};
+}
+
 Json LoopJson(const sim::LoopStudy& loop) {
   const auto& a = loop.analysis;
   const auto& info = a.step.info;
@@ -71,6 +122,11 @@ Json LoopJson(const sim::LoopStudy& loop) {
                                {"S_magnitude_dB", a.sensitivities.sensitivity.magnitude_dB},
                                {"T_magnitude_dB", a.sensitivities.complementary.magnitude_dB}};
   out["step_response"] = {{"t_s", a.step.response.time_s}, {"y", a.step.response.output}};
+  out["root_locus"] = std::visit(
+      [&](const auto& l) {
+        return RootLocusJson(l, a, std::is_same_v<std::decay_t<decltype(l)>, design::TransferFunction> ? "s" : "z");
+      },
+      a.open_loop);
   return out;
 }
 
@@ -84,6 +140,26 @@ double MaxOver(const design::FrequencyResponse& r, double low, double high) {
 std::string Num(const std::optional<double>& v, int digits = 4) { return v ? FormatSignificant(*v, digits) : "—"; }
 
 }  // namespace
+
+const char* const kKmaxNote =
+    "k_max is the largest K (controller zeros fixed) for which the closed loop is stable, found from the exact "
+    "stability-boundary crossings (unit circle / imaginary axis), not by scanning. — marks a margin that does not "
+    "exist.";
+
+const char* const kSensitivityBandNote =
+    "A loop with integral action has |S| ~ ω² instead of ~ω well below crossover, so it must win the low band on "
+    "|S|; the thesis' statement that PD has the lower S at low frequency can only hold from the crossover region up.";
+
+std::string LoopVerdict(const LoopVerdictInputs& v) {
+  if (!v.stable) return "closed loop UNSTABLE at K = " + FormatSignificant(v.K, 4) + ".";
+  const bool gm_ok = !v.gain_margin_dB || *v.gain_margin_dB >= 6.0;
+  const bool pm_ok = !v.phase_margin_deg || *v.phase_margin_deg >= 45.0;
+  const bool ms_ok = v.ms <= 2.0;
+  std::string out = "stable";
+  if (v.k_max) out += ", " + FormatSignificant(*v.k_max / v.K, 3) + "× gain headroom to k_max";
+  return out + "; GM " + (gm_ok ? "meets" : "is below") + " 6 dB, PM " + (pm_ok ? "meets" : "is below") + " 45°, Ms " +
+         (ms_ok ? "is within" : "exceeds") + " 2 (common robustness guidelines, Åström & Hägglund 2006).";
+}
 
 std::vector<SensitivityBand> CompareSensitivities(const sim::LoopStudy& first, const sim::LoopStudy& second) {
   const auto& grid = first.analysis.sensitivities.sensitivity.frequency_rad_per_s;
@@ -131,6 +207,19 @@ Json DesignJson(const sim::DesignStudy& s, const config::Config& config) {
   Json loops = Json::object();
   for (const auto& loop : s.loops) loops[loop.name] = LoopJson(loop);
   out["loops"] = loops;
+  if (s.loops.size() >= 2) {  // the second loop against the first, as in design.md
+    const auto& first = s.loops[1];
+    const auto& second = s.loops[0];
+    Json bands = Json::array();
+    for (const auto& b : CompareSensitivities(first, second))
+      bands.push_back({{"band", b.name}, {"low_rad_per_s", b.low_rad_per_s}, {"high_rad_per_s", b.high_rad_per_s},
+                       {"peak_S_first", b.first_max_s}, {"peak_S_second", b.second_max_s},
+                       {"peak_T_first", b.first_max_t}, {"peak_T_second", b.second_max_t}});
+    out["sensitivity_comparison"] = {{"first", first.name},
+                                     {"second", second.name},
+                                     {"crossover_rad_per_s", OrNull(first.analysis.margins.gain_crossover_rad_per_s)},
+                                     {"bands", std::move(bands)}};
+  }
   return out;
 }
 
@@ -175,23 +264,14 @@ std::string DesignMarkdown(const sim::DesignStudy& s) {
                Num(ms(a.step.info.settling_time_s), 3)});
   }
   md << loops.Render() << "\n";
-  md << "k_max is the largest K (controller zeros fixed) for which the closed loop is stable, found from the exact "
-        "stability-boundary crossings (unit circle / imaginary axis), not by scanning. — marks a margin that does not exist.\n\n";
+  md << kKmaxNote << "\n\n";
   md << "## Verdict\n\n";
   for (const auto& loop : s.loops) {
     const auto& a = loop.analysis;
-    md << "- **" << loop.name << "**: ";
-    if (!a.closed_loop_stable) {
-      md << "closed loop UNSTABLE at K = " << FormatSignificant(a.controller.K, 4) << ".\n";
-      continue;
-    }
-    const bool gm_ok = !a.margins.gain_margin_dB || *a.margins.gain_margin_dB >= 6.0;
-    const bool pm_ok = !a.margins.phase_margin_deg || *a.margins.phase_margin_deg >= 45.0;
-    const bool ms_ok = a.margins.ms <= 2.0;
-    md << "stable";
-    if (a.gain_limit.k_max) md << ", " << FormatSignificant(*a.gain_limit.k_max / a.controller.K, 3) << "× gain headroom to k_max";
-    md << "; GM " << (gm_ok ? "meets" : "is below") << " 6 dB, PM " << (pm_ok ? "meets" : "is below") << " 45°, Ms "
-       << (ms_ok ? "is within" : "exceeds") << " 2 (common robustness guidelines, Åström & Hägglund 2006).\n";
+    md << "- **" << loop.name << "**: "
+       << LoopVerdict({a.closed_loop_stable, a.controller.K, a.gain_limit.k_max, a.margins.gain_margin_dB,
+                       a.margins.phase_margin_deg, a.margins.ms})
+       << "\n";
   }
   if (s.loops.size() >= 2) {
     const auto& a = s.loops[1];
@@ -205,10 +285,7 @@ std::string DesignMarkdown(const sim::DesignStudy& s) {
       bands.Row({band.name, FormatSignificant(band.low_rad_per_s, 3) + "–" + FormatSignificant(band.high_rad_per_s, 3),
                  FormatSignificant(band.first_max_s, 3), FormatSignificant(band.second_max_s, 3),
                  FormatSignificant(band.first_max_t, 3), FormatSignificant(band.second_max_t, 3)});
-    md << bands.Render()
-       << "\nA loop with integral action has |S| ~ ω² instead of ~ω well below crossover, so it must win the low "
-          "band on |S|; the thesis' statement that PD has the lower S at low frequency can only hold from the "
-          "crossover region up.\n";
+    md << bands.Render() << "\n" << kSensitivityBandNote << "\n";
   }
   return md.str();
 }

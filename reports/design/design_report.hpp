@@ -1,6 +1,7 @@
 #pragma once
 // design.json and design.md of `dctsync design` (CONTRACTS.md).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,25 @@ struct SensitivityBand {
 /// [ω_c/2, 2ω_c], high [2ω_c, top of the grid] — each loop on its own frequency grid.
 std::vector<SensitivityBand> CompareSensitivities(const sim::LoopStudy& first, const sim::LoopStudy& second);
 
-/// Returns design.json: envelope, plant models, integrating model, tuning rules, loops.
+/// The figures one loop's verdict is drawn from.
+struct LoopVerdictInputs {
+  bool stable = false;
+  double K = 0.0;
+  std::optional<double> k_max, gain_margin_dB, phase_margin_deg;
+  double ms = 0.0;
+};
+
+/// Returns the verdict on one loop: stability, gain headroom to k_max, GM >= 6 dB, PM >= 45°, Ms <= 2.
+std::string LoopVerdict(const LoopVerdictInputs& loop);
+
+/// The explanation of k_max and of "—" under the loops table.
+extern const char* const kKmaxNote;
+
+/// The remark under the S/T band comparison.
+extern const char* const kSensitivityBandNote;
+
+/// Returns design.json: envelope, plant models, integrating model, tuning rules, loops (with their
+/// frequency and step responses and root locus), the S/T band comparison of the first two loops.
 config::Json DesignJson(const sim::DesignStudy& study, const config::Config& config);
 
 /// Returns design.md: a readable stability-margin report of the same content with a verdict.

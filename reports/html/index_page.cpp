@@ -1,0 +1,113 @@
+#include "reports/html/index_page.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "reports/design/design_html.hpp"
+#include "reports/html/csv_table.hpp"
+#include "reports/html/html_page.hpp"
+#include "reports/html/json_sections.hpp"
+#include "reports/html/sweep_section.hpp"
+#include "reports/html/trace_section.hpp"
+#include "sim/config/input_error.hpp"
+
+namespace dctsync::reports::html {
+namespace {
+
+using config::Json;
+
+/// A result file the index knows, its section heading and how its content is added.
+struct ResultKind {
+  const char* file;
+  const char* heading;
+  std::function<void(HtmlPage&, const std::string& text, const std::string& path)> add;
+};
+
+// Companions of the result files (the same content in other formats) and our own outputs.
+constexpr const char* kCompanions[] = {"design.md", "design.html", "reproduction.md", "gain_table.csv",
+                                       "gain_table.md", "index.html"};
+
+Json ParseJson(const std::string& text, const std::string& path) {
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw config::InputError(path + ": not valid JSON: " + e.what());
+  }
+}
+
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw config::InputError(path.string() + ": cannot read the file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+void AddJsonFile(HtmlPage& page, const std::string& text, const std::string& path) {
+  AddJsonSections(page, ParseJson(text, path), path, 3);
+}
+
+const std::vector<ResultKind>& Kinds() {
+  static const std::vector<ResultKind> kinds = {
+      {"design.json", "Design: stability margins (design.json)",
+       [](HtmlPage& page, const std::string& text, const std::string& path) {
+         const Json design = ParseJson(text, path);
+         if (!design.is_object() || !design.contains("loops"))
+           throw config::InputError(path + ": not a design.json of dctsync design (no \"loops\")");
+         AddDesignSections(page, design, 3);
+       }},
+      {"metrics.json", "Simulation metrics (metrics.json)", AddJsonFile},
+      {"trace.csv", "Simulation trace (trace.csv)",
+       [](HtmlPage& page, const std::string& text, const std::string& path) {
+         AddTraceSection(page, ParseCsv(text, path), path);
+       }},
+      {"reproduction.json", "Reproduction of the thesis (reproduction.json)", AddJsonFile},
+      {"tune.json", "Tuning (tune.json)", AddJsonFile},
+      {"gain_table.json", "Gain table (gain_table.json)", AddJsonFile},
+      {"summary.json", "Sweep summary (summary.json)", AddJsonFile},
+      {"results.csv", "Sweep results (results.csv)",
+       [](HtmlPage& page, const std::string& text, const std::string& path) {
+         AddSweepSection(page, ParseCsv(text, path), path, 3);
+       }},
+  };
+  return kinds;
+}
+
+}  // namespace
+
+std::string IndexHtml(const std::filesystem::path& folder) {
+  std::error_code error;
+  if (!std::filesystem::is_directory(folder, error))
+    throw config::InputError(folder.string() + ": no such folder");
+  std::vector<std::string> others;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    const std::string name = entry.path().filename().string();
+    const bool known = std::any_of(Kinds().begin(), Kinds().end(), [&](const ResultKind& k) { return name == k.file; });
+    const bool companion = std::find(std::begin(kCompanions), std::end(kCompanions), name) != std::end(kCompanions);
+    if (!known && !companion && name.find(".tmp-") == std::string::npos) others.push_back(name);
+  }
+  HtmlPage page("dctsync report");
+  int found = 0;
+  for (const auto& kind : Kinds()) {
+    const std::filesystem::path path = folder / kind.file;
+    if (!std::filesystem::is_regular_file(path, error)) continue;
+    ++found;
+    page.Heading(kind.heading);
+    try {
+      kind.add(page, ReadFile(path), path.string());
+    } catch (const Json::exception& e) {  // a field missing or of the wrong type
+      throw config::InputError(path.string() + ": malformed: " + e.what());
+    }
+  }
+  if (found == 0) throw config::InputError("no result files in " + folder.string());
+  std::sort(others.begin(), others.end());
+  std::string list;
+  for (const auto& name : others) list.append(list.empty() ? "" : ", ").append(name);
+  page.Subtitle("dctsync " DCTSYNC_VERSION " · " + std::to_string(found) + " result file(s) in " + folder.string() +
+                (others.empty() ? std::string() : " · not reported: " + list));
+  return page.Render();
+}
+
+}  // namespace dctsync::reports::html
