@@ -19,7 +19,7 @@ p.subtitle { color: var(--muted); margin: 0 0 18px; }
 nav { background: var(--head); border: 1px solid var(--rule); border-radius: 6px; padding: 8px 14px; }
 nav ol { margin: 4px 0; padding-left: 22px; columns: 2; }
 nav a { color: #1f5fa8; text-decoration: none; }
-table { border-collapse: collapse; margin: 8px 0 14px; font-variant-numeric: tabular-nums; font-size: 13px; }
+table { display: block; overflow-x: auto; max-width: 100%; border-collapse: collapse; margin: 8px 0 14px; font-variant-numeric: tabular-nums; font-size: 13px; }
 th, td { border: 1px solid var(--rule); padding: 4px 9px; text-align: left; vertical-align: top; }
 th { background: var(--head); font-weight: 600; }
 tbody tr:nth-child(even) td { background: #fafbfc; }
