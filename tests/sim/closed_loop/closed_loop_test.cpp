@@ -54,10 +54,11 @@ TEST_P(EveryScenario, KeepsThePhysicalInvariants) {
     for (const std::string& column : trace.columns())
       ASSERT_TRUE(std::isfinite(trace.Value(i, column))) << column << " at row " << i;
     const double x = trace.Value(i, "sleeve_position_m");
-    if (static_cast<SleeveMode>(trace.Value(i, "sleeve_mode")) == SleeveMode::kBlocked)
+    if (static_cast<SleeveMode>(trace.Value(i, "sleeve_mode")) == SleeveMode::kBlocked) {
       ASSERT_NEAR(std::abs(x), l_synch, 1e-12) << "blocked sleeve off the synchronization position at row " << i;
+    }
     ASSERT_LE(std::abs(x), end_stop + 1e-12) << "row " << i;
-    for (const char* p : {"p1_Pa", "p2_Pa"}) {
+    for (const char* p : {"p1_Pa", "p2_Pa"}) {  // within [0, p_max]
       ASSERT_GE(trace.Value(i, p), 0.0) << p << " at row " << i;
       ASSERT_LE(trace.Value(i, p), p_max * (1.0 + 1e-12)) << p << " at row " << i;
     }
@@ -84,7 +85,7 @@ INSTANTIATE_TEST_SUITE_P(BuiltinScenarios, EveryScenario, ::testing::ValuesIn([]
 TEST(ClosedLoop, InputShaftMomentumMatchesTheTorquesAlongTheTrace) {
   // J_i·Δω_i = ∫ (M_sync + M_drag) dt from t = 0 to the end of the first synchronization (before
   // any dogging contact or gear lock), by the trapezoidal rule on a 5 µs trace.
-  config::Config config = ScenarioConfig("normal", {"simulation.trace_interval_s=5e-6", "scenario.duration_s=0.45"});
+  config::Config config = ScenarioConfig("normal", {"simulation.trace_interval_s=5e-6", "scenario.duration_s=0.6"});
   ClosedLoopOptions options;
   options.record_trace = true;
   const ClosedLoopResult r = RunClosedLoop(config, options);
@@ -138,6 +139,7 @@ TEST(ClosedLoop, RequestComputedAtSampleKReachesTheValvesAtTkPlusTcdPlusTad) {
       // Requests still on their way arrive exactly at t_j + T_cd + T_ad.
       for (std::size_t q = s.pending_head; q < s.pending.size(); ++q) {
         const double j_pending = std::round((s.pending[q].arrival_s - T_cd - T_ad) / T_s);
+        if (j_pending < 0.0) continue;  // the zero requests issued before the first computed one
         EXPECT_NEAR(s.pending[q].arrival_s, j_pending * T_s + T_cd + T_ad, 1e-15);
         EXPECT_DOUBLE_EQ(s.pending[q].p1_Pa, std::clamp(computed.at(j_pending).p1_req_Pa, 0.0, p_max));
       }
@@ -153,7 +155,7 @@ TEST(ClosedLoop, HalvingTheStepChangesSyncTimeAndImpactSpeedsByLessThanPointTwoP
   ASSERT_EQ(fine.engagements.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
     const EngagementMetrics &a = coarse.engagements[i], &b = fine.engagements[i];
-    ASSERT_TRUE(a.engaged && b.engaged);
+    ASSERT_TRUE(a.engaged && b.engaged) << "gear " << i << ": " << a.engaged << b.engaged;
     EXPECT_NEAR(a.sync_time_s(), b.sync_time_s(), 2e-3 * b.sync_time_s()) << "gear " << i;
     EXPECT_NEAR(a.sleeve_speed_at_sync_m_per_s, b.sleeve_speed_at_sync_m_per_s, 2e-3 * b.sleeve_speed_at_sync_m_per_s)
         << "gear " << i;
