@@ -47,5 +47,6 @@ void RegisterScenariosCommand(CLI::App& app, CommandBody& selected);
 void RegisterDesignCommand(CLI::App& app, CommandBody& selected);
 void RegisterSimulateCommand(CLI::App& app, CommandBody& selected);
 void RegisterReportCommand(CLI::App& app, CommandBody& selected);
+void RegisterReproduceCommand(CLI::App& app, CommandBody& selected);
 
 }  // namespace dctsync::apps

@@ -14,8 +14,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "dctsync " DCTSYNC_VERSION);
   app.require_subcommand(1);
   CommandBody selected;
-  for (CommandRegistrar add : {RegisterConfigCommand, RegisterScenariosCommand, RegisterDesignCommand, RegisterSimulateCommand,
-                               RegisterReportCommand})
+  for (CommandRegistrar add : {RegisterConfigCommand, RegisterScenariosCommand, RegisterDesignCommand,
+                               RegisterSimulateCommand, RegisterReproduceCommand, RegisterReportCommand})
     add(app, selected);
   try {
     app.parse(argc, argv);

@@ -172,8 +172,12 @@ TEST(ManualSyncController, SettingsFromParameters) {
   ControllerParams params;
   const ManualSyncSettings s = MakeManualSyncSettings(params, plant);
   EXPECT_NEAR(s.delay_s, 6.5e-3 + 3.125e-3 + 10e-3, 1e-15);
-  EXPECT_NEAR(s.f_max_negative_N, 300.0 * 2.3562e-4 / 3.1416e-4, 1e-9);
-  const double expected = 0.025 * 1 * 0.06 / (3.0e-3 * std::sin(6.5 * M_PI / 180.0));
+  // f_maxNeg = f_max·A_2/A_1; eq. 4.11's gain r_m n_r μ_cone/(J_i sin θ_cone).
+  EXPECT_NEAR(s.f_max_negative_N,
+              params.sync.f_max_N * plant.hydraulics.area_2_m2 / plant.hydraulics.area_1_m2, 1e-9);
+  const auto& cone = plant.synchronizer;
+  const double expected = cone.cone_mean_radius_m * cone.friction_surfaces * cone.cone_friction /
+                          (plant.shafts.input_inertia_kg_m2 * std::sin(cone.cone_half_angle_deg * M_PI / 180.0));
   EXPECT_NEAR(s.shaft_gain_rad_per_s2_per_N, expected, 1e-9);
 }
 

@@ -1,0 +1,32 @@
+// `dctsync reproduce` writes every REFERENCE.md row with its verdict.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/apps/run_dctsync.hpp"
+
+namespace dctsync::testing {
+namespace {
+
+TEST(ReproduceCommand, WritesEveryReferenceRowInOrder) {
+  const std::string out = MakeTempFolder("dctsync_reproduce") + "/out";
+  const auto run = RunDctsync({"reproduce", "--out", out});
+  const auto j = nlohmann::json::parse(ReadText(out + "/reproduction.json"));
+  bool all_pass = true;
+  std::vector<std::string> ids;
+  for (const auto& row : j["rows"]) {
+    ids.push_back(row["id"]);
+    for (const char* key : {"quantity", "unit", "thesis", "ours", "tolerance", "pass"}) EXPECT_TRUE(row.contains(key));
+    all_pass = all_pass && row["pass"].get<bool>();
+  }
+  EXPECT_EQ(ids, (std::vector<std::string>{"T1", "T2", "T3", "T4", "T5", "T6", "T7", "S1", "S2", "S3", "S4", "S5",
+                                           "S6", "C1", "C2", "D1", "D2", "V1", "P1", "G1"}));
+  EXPECT_EQ(j["all_pass"].get<bool>(), all_pass);
+  EXPECT_EQ(run.status, all_pass ? 0 : 1) << run.err;  // failing rows are a result the user must see
+  for (int i = 0; i < 5; ++i) EXPECT_TRUE(j["rows"][i]["pass"].get<bool>()) << ids[i];  // T1–T5 (issue 2)
+  EXPECT_NE(ReadText(out + "/reproduction.md").find("| T4 |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace dctsync::testing
