@@ -6,4 +6,4 @@ scripts/setup.sh
 scripts/build.sh release
 out=dctsync-out/design
 build/release/apps/dctsync design --out "$out"
-echo "report: $(pwd)/$out/design.md (and design.json)"
+echo "report: $(pwd)/$out/design.html (and design.md, design.json)"
