@@ -130,13 +130,6 @@ Json LoopJson(const sim::LoopStudy& loop) {
   return out;
 }
 
-double MaxOver(const design::FrequencyResponse& r, double low, double high) {
-  double best = 0.0;
-  for (std::size_t i = 0; i < r.frequency_rad_per_s.size(); ++i)
-    if (r.frequency_rad_per_s[i] >= low && r.frequency_rad_per_s[i] <= high) best = std::max(best, r.magnitude[i]);
-  return best;
-}
-
 std::string Num(const std::optional<double>& v, int digits = 4) { return v ? FormatSignificant(*v, digits) : "—"; }
 
 }  // namespace
@@ -159,21 +152,6 @@ std::string LoopVerdict(const LoopVerdictInputs& v) {
   if (v.k_max) out += ", " + FormatSignificant(*v.k_max / v.K, 3) + "× gain headroom to k_max";
   return out + "; GM " + (gm_ok ? "meets" : "is below") + " 6 dB, PM " + (pm_ok ? "meets" : "is below") + " 45°, Ms " +
          (ms_ok ? "is within" : "exceeds") + " 2 (common robustness guidelines, Åström & Hägglund 2006).";
-}
-
-std::vector<SensitivityBand> CompareSensitivities(const sim::LoopStudy& first, const sim::LoopStudy& second) {
-  const auto& grid = first.analysis.sensitivities.sensitivity.frequency_rad_per_s;
-  const double wc = first.analysis.margins.gain_crossover_rad_per_s.value_or(std::sqrt(grid.front() * grid.back()));
-  std::vector<SensitivityBand> bands = {{"low", wc / 20.0, wc / 2.0},
-                                        {"crossover", wc / 2.0, 2.0 * wc},
-                                        {"high", 2.0 * wc, grid.back()}};
-  for (auto& b : bands) {
-    b.first_max_s = MaxOver(first.analysis.sensitivities.sensitivity, b.low_rad_per_s, b.high_rad_per_s);
-    b.second_max_s = MaxOver(second.analysis.sensitivities.sensitivity, b.low_rad_per_s, b.high_rad_per_s);
-    b.first_max_t = MaxOver(first.analysis.sensitivities.complementary, b.low_rad_per_s, b.high_rad_per_s);
-    b.second_max_t = MaxOver(second.analysis.sensitivities.complementary, b.low_rad_per_s, b.high_rad_per_s);
-  }
-  return bands;
 }
 
 Json DesignJson(const sim::DesignStudy& s, const config::Config& config) {

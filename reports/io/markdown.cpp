@@ -27,7 +27,11 @@ void MarkdownTable::Row(std::vector<std::string> cells) {
 std::string MarkdownTable::Render() const {
   auto line = [](const std::vector<std::string>& cells) {
     std::string out = "|";
-    for (const auto& c : cells) out += " " + c + " |";
+    for (const auto& c : cells) {
+      std::string escaped;  // a '|' inside a cell would end it
+      for (char ch : c) escaped += ch == '|' ? std::string("\\|") : std::string(1, ch);
+      out += " " + escaped + " |";
+    }
     return out + "\n";
   };
   std::string out = line(headers_) + "|";

@@ -1,5 +1,7 @@
 #include "sim/analysis/design_study.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "design/zoh.hpp"
@@ -48,7 +50,30 @@ bool HasOneFreeIntegrator(const design::TransferFunction& g) {
   return g.den.RootMultiplicityAtZero() == 1 && g.num.RootMultiplicityAtZero() == 0;
 }
 
+double PeakOver(const design::FrequencyResponse& r, double low_rad_per_s, double high_rad_per_s) {
+  double best = 0.0;
+  for (std::size_t i = 0; i < r.frequency_rad_per_s.size(); ++i)
+    if (r.frequency_rad_per_s[i] >= low_rad_per_s && r.frequency_rad_per_s[i] <= high_rad_per_s)
+      best = std::max(best, r.magnitude[i]);
+  return best;
+}
+
 }  // namespace
+
+std::vector<SensitivityBand> CompareSensitivities(const LoopStudy& first, const LoopStudy& second) {
+  const auto& grid = first.analysis.sensitivities.sensitivity.frequency_rad_per_s;
+  const double wc = first.analysis.margins.gain_crossover_rad_per_s.value_or(std::sqrt(grid.front() * grid.back()));
+  std::vector<SensitivityBand> bands = {{"low", wc / 20.0, wc / 2.0},
+                                        {"crossover", wc / 2.0, 2.0 * wc},
+                                        {"high", 2.0 * wc, grid.back()}};
+  for (auto& b : bands) {
+    b.first_max_s = PeakOver(first.analysis.sensitivities.sensitivity, b.low_rad_per_s, b.high_rad_per_s);
+    b.second_max_s = PeakOver(second.analysis.sensitivities.sensitivity, b.low_rad_per_s, b.high_rad_per_s);
+    b.first_max_t = PeakOver(first.analysis.sensitivities.complementary, b.low_rad_per_s, b.high_rad_per_s);
+    b.second_max_t = PeakOver(second.analysis.sensitivities.complementary, b.low_rad_per_s, b.high_rad_per_s);
+  }
+  return bands;
+}
 
 DesignStudy RunDesignStudy(const config::Config& config) {
   const DesignParams& d = config.design;

@@ -40,6 +40,19 @@ struct DesignStudy {
   std::vector<LoopStudy> loops;
 };
 
+/// Peak |S| and |T| of two loops over one frequency band.
+struct SensitivityBand {
+  std::string name;
+  double low_rad_per_s = 0.0, high_rad_per_s = 0.0;
+  double first_max_s = 0.0, second_max_s = 0.0;
+  double first_max_t = 0.0, second_max_t = 0.0;
+};
+
+/// Compares loop `first` with loop `second` (thesis fig. 4.8, REFERENCE.md T7): peak |S| and |T|
+/// over three bands relative to `first`'s gain crossover ω_c — low [ω_c/20, ω_c/2], crossover
+/// [ω_c/2, 2ω_c], high [2ω_c, top of the grid] — each loop on its own frequency grid.
+std::vector<SensitivityBand> CompareSensitivities(const LoopStudy& first, const LoopStudy& second);
+
 /// Runs the analysis that `config.design` asks for; throws config::InputError for a plant or
 /// controller the analysis cannot take (naming the design.* field).
 DesignStudy RunDesignStudy(const config::Config& config);

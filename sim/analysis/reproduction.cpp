@@ -54,13 +54,6 @@ const LoopStudy* FindLoop(const DesignStudy& s, const std::string& name) {
   return nullptr;
 }
 
-double MaxAbove(const design::FrequencyResponse& r, double low, double high) {
-  double best = 0.0;
-  for (std::size_t i = 0; i < r.frequency_rad_per_s.size(); ++i)
-    if (r.frequency_rad_per_s[i] >= low && r.frequency_rad_per_s[i] <= high) best = std::max(best, r.magnitude[i]);
-  return best;
-}
-
 void DesignRows(const config::Config& base, std::vector<ReproductionRow>& rows) {
   config::Config c = base;
   c.design = DesignParams{};  // the thesis' own loops on the transport model
@@ -84,14 +77,11 @@ void DesignRows(const config::Config& base, std::vector<ReproductionRow>& rows) 
                              "PID overshoot >= 2× PD's and >= PD's + 20 points",
                              os_pid >= 2.0 * os_pd && os_pid >= os_pd + 20.0,
                              "overshoot PID " + F(os_pid) + " %, PD " + F(os_pd) + " %", os_pid, "%"));
-  // T7: fig. 4.8. Bands relative to PD's gain crossover ω_c (see design.md): low [ω_c/20, ω_c/2],
-  // high [2ω_c, π/T_s].
+  // T7: fig. 4.8, on the bands of design.md relative to PD's gain crossover ω_c.
   const double wc = pd->analysis.margins.gain_crossover_rad_per_s.value_or(NAN);
-  const double top = pd->analysis.sensitivities.sensitivity.frequency_rad_per_s.back();
-  const double s_pd = MaxAbove(pd->analysis.sensitivities.sensitivity, wc / 20, wc / 2);
-  const double s_pid = MaxAbove(pid->analysis.sensitivities.sensitivity, wc / 20, wc / 2);
-  const double t_pd = MaxAbove(pd->analysis.sensitivities.complementary, 2 * wc, top);
-  const double t_pid = MaxAbove(pid->analysis.sensitivities.complementary, 2 * wc, top);
+  const auto bands = CompareSensitivities(*pd, *pid);
+  const double s_pd = bands[0].first_max_s, s_pid = bands[0].second_max_s;
+  const double t_pd = bands[2].first_max_t, t_pid = bands[2].second_max_t;
   const double ms_pd = pd->analysis.margins.ms, ms_pid = pid->analysis.margins.ms;
   rows.push_back(Qualitative(
       "T7", "S at low and T at high frequency, PD vs PID",
