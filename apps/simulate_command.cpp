@@ -8,6 +8,7 @@
 #include "apps/cli_common.hpp"
 #include "reports/io/atomic_file.hpp"
 #include "sim/closed_loop/closed_loop.hpp"
+#include "sim/config/json_number.hpp"
 #include "sim/plant/open_loop.hpp"
 #include "sim/scenarios/builtin_scenarios.hpp"
 
@@ -24,7 +25,7 @@ void CheckScenarioName(const std::optional<std::string>& scenario) {
                              sim::BuiltinScenarioNames());
 }
 
-Json NumberOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+using config::NumberOrNull;
 
 Json EventJson(const sim::plant::PlantEvent& e) {
   return Json{{"kind", sim::plant::EventKindName(e.kind)},

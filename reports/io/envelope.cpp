@@ -1,6 +1,6 @@
 #include "reports/io/envelope.hpp"
 
-#include <cmath>
+#include "sim/config/json_number.hpp"
 
 namespace dctsync::reports {
 
@@ -12,7 +12,7 @@ Json Envelope(const config::Config& config) {
 }
 
 Json OrNull(const std::optional<double>& value) {
-  return value && std::isfinite(*value) ? Json(*value) : Json(nullptr);
+  return value ? config::NumberOrNull(*value) : Json(nullptr);
 }
 
 }  // namespace dctsync::reports

@@ -1,5 +1,7 @@
 #include "sim/closed_loop/closed_loop.hpp"
 
+#include "sim/config/json_number.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -17,7 +19,7 @@ using plant::PlantEventKind;
 
 int SideOf(Gear gear) { return GearDirection(gear); }
 
-config::Json NumberOrNull(double v) { return std::isfinite(v) ? config::Json(v) : config::Json(nullptr); }
+using config::NumberOrNull;
 
 RunStatus StatusOf(plant::AdvanceStatus status) {
   switch (status) {
