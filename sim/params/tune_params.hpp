@@ -27,13 +27,15 @@ struct TuneVariableParams {
 /// How the per-scenario objectives are combined.
 enum class Aggregation { kMean, kWorst, kCvar };
 
-/// Weights of the objective terms; each term is made dimensionless by its reference value.
+/// Weights of the objective terms; each term is made dimensionless by its reference value and
+/// averaged over a case's engagements (optimize/tuning/case_score.hpp). An engagement that did not
+/// finish counts its time until the end of its interval.
 struct TuneWeights {
   double engagement_time = 1.0;        // per 0.4 s (section 5.1's positive-gear engagement)
   double sync_time = 0.5;              // per 0.24 s (section 5.1)
   double sleeve_speed_at_sync = 0.5;   // per 0.1 m/s (fig. 5.1 bound)
   double sleeve_speed_at_end_stop = 1.0;  // per 0.4 m/s (fig. 5.1)
-  double not_engaged_penalty = 10.0;   // per gear that does not engage
+  double not_engaged_penalty = 10.0;   // per gear that does not engage (and once more per run that fails)
   double saturation_penalty = 0.5;     // per 0.1 s with an active line at p_max
   double line_switch_penalty = 0.2;    // per switch of the active line during synchronization
 
@@ -46,6 +48,19 @@ struct TuneWeights {
     v.Number("not_engaged_penalty", s.not_engaged_penalty, Rule::NonNegative());
     v.Number("saturation_penalty", s.saturation_penalty, Rule::NonNegative());
     v.Number("line_switch_penalty", s.line_switch_penalty, Rule::NonNegative());
+  }
+};
+
+/// Operating points of a gain schedule: every combination of the listed sample times and oil
+/// temperatures is tuned on its own (an empty list keeps the configuration's value).
+struct TuneScheduleParams {
+  std::vector<double> sample_times_s;
+  std::vector<double> oil_temperatures_C;
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Numbers("sample_times_s", s.sample_times_s, Rule::Above(0.0, 1.0), "s");
+    v.Numbers("oil_temperatures_C", s.oil_temperatures_C, Rule::Between(-40.0, 150.0), "degC");
   }
 };
 
@@ -67,6 +82,19 @@ struct TuneParams {
   TuneWeights weights;
   double min_gain_margin_dB = 6.0;
   double min_phase_margin_deg = 45.0;
+  // Constrain the worst-case sync time, engagement time and both sleeve speeds to the baseline's.
+  bool no_worse_than_baseline = true;
+  // Stopping tolerances on the scaled design vector and the objective, relative.
+  double xtol_rel = 1.0e-4;
+  double ftol_rel = 1.0e-6;
+  // Finite-difference step of Ipopt's gradients, relative to the scaled variable (box = [0, 1]):
+  // large enough to step over the sampling granularity of the simulated metrics.
+  double fd_relative_step = 1.0e-3;
+  // Points of the objective along the line from the baseline through the tuned point (0: none).
+  int line_scan_points = 13;
+  // Points of the ε-constraint front engagement time vs worst end-stop speed (0: none; --pareto N).
+  int pareto_points = 0;
+  TuneScheduleParams schedule;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -87,6 +115,13 @@ struct TuneParams {
     v.Group("weights", s.weights);
     v.Number("min_gain_margin_dB", s.min_gain_margin_dB, Rule::Any(), "dB");
     v.Number("min_phase_margin_deg", s.min_phase_margin_deg, Rule::Any(), "deg");
+    v.Flag("no_worse_than_baseline", s.no_worse_than_baseline);
+    v.Number("xtol_rel", s.xtol_rel, Rule::NonNegative());
+    v.Number("ftol_rel", s.ftol_rel, Rule::NonNegative());
+    v.Number("fd_relative_step", s.fd_relative_step, Rule::Between(1.0e-8, 0.1));
+    v.Integer("line_scan_points", s.line_scan_points, Rule::Between(0, 1000));
+    v.Integer("pareto_points", s.pareto_points, Rule::Between(0, 100));
+    v.Group("schedule", s.schedule);
   }
   void Check(const config::Checker& c) const {
     c.Require(monte_carlo_factor_low <= monte_carlo_factor_high, "monte_carlo_factor_low", monte_carlo_factor_low, "",
