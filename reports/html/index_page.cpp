@@ -11,6 +11,7 @@
 #include "reports/html/json_sections.hpp"
 #include "reports/html/sweep_section.hpp"
 #include "reports/html/trace_section.hpp"
+#include "reports/tune/tune_html.hpp"
 #include "sim/config/input_error.hpp"
 
 namespace dctsync::reports::html {
@@ -27,7 +28,7 @@ struct ResultKind {
 
 // Companions of the result files (the same content in other formats) and our own outputs.
 constexpr const char* kCompanions[] = {"design.md", "design.html", "reproduction.md", "gain_table.csv",
-                                       "gain_table.md", "index.html"};
+                                       "gain_table.md", "tune.html", "index.html"};
 
 Json ParseJson(const std::string& text, const std::string& path) {
   try {
@@ -49,23 +50,28 @@ void AddJsonFile(HtmlPage& page, const std::string& text, const std::string& pat
   AddJsonSections(page, ParseJson(text, path), path, 3);
 }
 
+// Adds a JSON result file of `command` with its own section code; the file must hold `key`.
+auto CommandJson(const char* command, const char* key, void (*add)(HtmlPage&, const Json&, int)) {
+  return [=](HtmlPage& page, const std::string& text, const std::string& path) {
+    const Json document = ParseJson(text, path);
+    if (!document.is_object() || !document.contains(key))
+      throw config::InputError(path + ": not a " + std::filesystem::path(path).filename().string() + " of dctsync " +
+                               command + " (no \"" + key + "\")");
+    add(page, document, 3);
+  };
+}
+
 const std::vector<ResultKind>& Kinds() {
   static const std::vector<ResultKind> kinds = {
-      {"design.json", "Design: stability margins (design.json)",
-       [](HtmlPage& page, const std::string& text, const std::string& path) {
-         const Json design = ParseJson(text, path);
-         if (!design.is_object() || !design.contains("loops"))
-           throw config::InputError(path + ": not a design.json of dctsync design (no \"loops\")");
-         AddDesignSections(page, design, 3);
-       }},
+      {"design.json", "Design: stability margins (design.json)", CommandJson("design", "loops", AddDesignSections)},
       {"metrics.json", "Simulation metrics (metrics.json)", AddJsonFile},
       {"trace.csv", "Simulation trace (trace.csv)",
        [](HtmlPage& page, const std::string& text, const std::string& path) {
          AddTraceSection(page, ParseCsv(text, path), path);
        }},
       {"reproduction.json", "Reproduction of the thesis (reproduction.json)", AddJsonFile},
-      {"tune.json", "Tuning (tune.json)", AddJsonFile},
-      {"gain_table.json", "Gain table (gain_table.json)", AddJsonFile},
+      {"tune.json", "Tuning (tune.json)", CommandJson("tune", "operating_points", AddTuneSections)},
+      {"gain_table.json", "Gain table (gain_table.json)", CommandJson("tune", "points", AddGainTableSections)},
       {"summary.json", "Sweep summary (summary.json)", AddJsonFile},
       {"results.csv", "Sweep results (results.csv)",
        [](HtmlPage& page, const std::string& text, const std::string& path) {

@@ -1,0 +1,17 @@
+#pragma once
+// tune.json of `dctsync tune` (CONTRACTS.md): the first operating point at the top level, every
+// operating point in full under "operating_points".
+
+#include "optimize/tuning/tune_run.hpp"
+#include "sim/config/config.hpp"
+
+namespace dctsync::reports {
+
+/// Returns tune.json for `result` run from `base`: envelope, solver, status, evaluations, seed,
+/// wall_s, baseline and tuned of the first point, and per point its summary, variables,
+/// constraints, aggregates, cases, loop margins, sync-time bounds, history, line scan, Pareto
+/// front and tuned configuration; non-finite numbers are null, timings are the *wall_s fields;
+/// throws std::invalid_argument when `result` has no operating point.
+config::Json TuneJson(const optimize::TuneResult& result, const config::Config& base);
+
+}  // namespace dctsync::reports
