@@ -30,6 +30,22 @@ std::vector<double> Column(const Json& records, const char* key, double factor =
   return out;
 }
 
+// A linear range over the finite values with 5 % room on each side, so no marker sits on the frame.
+html::AxisRange PaddedRange(const std::vector<double>& values) {
+  std::vector<double> finite;
+  for (const double v : values)
+    if (std::isfinite(v)) finite.push_back(v);
+  if (finite.empty()) return html::AutoRange(finite, html::AxisScale::kLinear);
+  const auto [low, high] = std::minmax_element(finite.begin(), finite.end());
+  const double pad = 0.05 * std::max(*high - *low, 1e-9 * std::max(std::abs(*low), 1.0));
+  return html::AutoRange({*low - pad, *high + pad}, html::AxisScale::kLinear);
+}
+
+std::vector<double> Joined(std::vector<double> a, const std::vector<double>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
 Cell ValueCell(const std::string& key, const Json& value) {
   const std::string css = html::VerdictClass(key, value);
   return Cell(CellText(value), css.empty() && value.is_number() ? "num" : css);
@@ -97,6 +113,8 @@ void AddConvergence(HtmlPage& page, const Json& point) {
   const std::vector<double> evaluation = Column(history, "evaluation");
   const std::vector<double> objective = Column(history, "objective");
   plot.y_scale = ObjectiveScale(objective);
+  plot.x_range = PaddedRange(evaluation);
+  if (plot.y_scale == html::AxisScale::kLinear) plot.y_range = PaddedRange(objective);
   plot.series.push_back(html::Markers("evaluated", evaluation, objective, html::MarkerShape::kCircle, "#9aa3ad"));
   html::Series best = html::Line("best feasible so far", evaluation, Column(history, "best_objective"));
   best.steps = true;
@@ -122,6 +140,8 @@ void AddLineScan(HtmlPage& page, const Json& point) {
   plot.series.push_back(std::move(line));
   plot.series.push_back(html::Markers("infeasible (g > 0)", t, infeasible, html::MarkerShape::kCross, "#d1495b"));
   plot.vertical_lines = {{0.0, "baseline"}, {1.0, "tuned"}};
+  plot.x_range = PaddedRange(Joined(t, {0.0, 1.0}));
+  plot.y_range = PaddedRange(objective);
   page.Figure(html::RenderSvg(plot), "How smooth the objective is: a line through the baseline and the tuned point.");
 }
 
@@ -149,6 +169,13 @@ void AddPareto(HtmlPage& page, const Json& point) {
                                         {OptionalNumber(a.at(time)).value_or(kNaN) * 1e3},
                                         side[0] == 'b' ? html::MarkerShape::kSquare : html::MarkerShape::kDiamond));
   }
+  std::vector<double> all_x, all_y;
+  for (const auto& series : plot.series) {
+    all_x = Joined(all_x, series.x);
+    all_y = Joined(all_y, series.y);
+  }
+  plot.x_range = PaddedRange(all_x);
+  plot.y_range = PaddedRange(all_y);
   page.Figure(html::RenderSvg(plot), "ε-constraint front: minimum engagement-time objective with the worst end-stop "
                                      "speed capped, one solve per cap.");
   std::vector<std::vector<Cell>> rows;
