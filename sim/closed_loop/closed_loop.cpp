@@ -51,7 +51,10 @@ EngagementMetrics::EngagementMetrics()
       engaged_at_s(kNaN),
       sleeve_speed_at_sync_m_per_s(kNaN),
       sleeve_speed_at_end_stop_m_per_s(kNaN),
-      peak_sync_force_N(kNaN) {}
+      peak_sync_force_N(kNaN),
+      slip_at_request_rad_per_s(kNaN),
+      sleeve_travel_left_m(kNaN),
+      slip_left_rad_per_s(kNaN) {}
 
 bool ClosedLoopResult::AllEngaged() const {
   if (status != RunStatus::kOk) return false;
@@ -188,6 +191,13 @@ std::vector<EngagementMetrics> ClosedLoop::Summarize(const std::vector<PlantEven
   return out;
 }
 
+void ClosedLoop::RecordWorkLeft(EngagementMetrics& m) const {
+  const int side = m.gear == Gear::kPositive ? 1 : -1;
+  m.sleeve_travel_left_m =
+      std::max(0.0, plant_.sleeve().dogging_end_m() - side * state_.x.sleeve_position_m);
+  m.slip_left_rad_per_s = std::fabs(plant_.Slip(state_.x, side));
+}
+
 ClosedLoopResult ClosedLoop::Run(const ClosedLoopOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
@@ -207,11 +217,17 @@ ClosedLoopResult ClosedLoop::Run(const ClosedLoopOptions& options) {
   result.engagements = Summarize({});
   const double duration = config_.scenario.duration_s;
   std::size_t window = 0;
+  std::size_t started = 0;  // engagements whose request time has come
   int last_line = 0;
   result.status = RunStatus::kOk;
   result.message = "reached the end time";
   while (state_.x.t_s < duration) {
     const double t_k = state_.x.t_s;
+    for (; started < result.engagements.size() && result.engagements[started].requested_at_s <= t_k; ++started) {
+      if (started > 0) RecordWorkLeft(result.engagements[started - 1]);
+      EngagementMetrics& m = result.engagements[started];
+      m.slip_at_request_rad_per_s = std::fabs(plant_.Slip(state_.x, m.gear == Gear::kPositive ? 1 : -1));
+    }
     if (recorder) {
       const Gear g = RequestAt(t_k);
       if (g != Gear::kNeutral) recorder->SetNeutralSide(SideOf(g));
@@ -240,11 +256,16 @@ ClosedLoopResult ClosedLoop::Run(const ClosedLoopOptions& options) {
       break;
     }
   }
+  if (started > 0) RecordWorkLeft(result.engagements[started - 1]);
   const std::vector<EngagementMetrics> located = Summarize(result.events);
   for (std::size_t i = 0; i < located.size(); ++i) {
     EngagementMetrics m = located[i];
-    m.saturated_time_s = result.engagements[i].saturated_time_s;
-    m.active_line_switches = result.engagements[i].active_line_switches;
+    const EngagementMetrics& sampled = result.engagements[i];
+    m.saturated_time_s = sampled.saturated_time_s;
+    m.active_line_switches = sampled.active_line_switches;
+    m.slip_at_request_rad_per_s = sampled.slip_at_request_rad_per_s;
+    m.sleeve_travel_left_m = sampled.sleeve_travel_left_m;
+    m.slip_left_rad_per_s = sampled.slip_left_rad_per_s;
     result.engagements[i] = m;
   }
   result.end_time_s = state_.x.t_s;
@@ -281,7 +302,10 @@ config::Json MetricsJson(const ClosedLoopResult& result) {
                            {"sleeve_speed_at_end_stop_m_per_s", NumberOrNull(m.sleeve_speed_at_end_stop_m_per_s)},
                            {"peak_sync_force_N", NumberOrNull(m.peak_sync_force_N)},
                            {"saturated_time_s", m.saturated_time_s},
-                           {"active_line_switches", m.active_line_switches}});
+                           {"active_line_switches", m.active_line_switches},
+                           {"slip_at_request_rad_per_s", NumberOrNull(m.slip_at_request_rad_per_s)},
+                           {"sleeve_travel_left_m", NumberOrNull(m.sleeve_travel_left_m)},
+                           {"slip_left_rad_per_s", NumberOrNull(m.slip_left_rad_per_s)}});
   config::Json events = config::Json::array();
   for (const PlantEvent& e : result.events)
     events.push_back({{"kind", plant::EventKindName(e.kind)},

@@ -65,6 +65,11 @@ struct EngagementMetrics {
   // p_max, and changes of the active line (4.3.3: neither is wanted).
   double saturated_time_s = 0.0;
   int active_line_switches = 0;
+  // The plant at the request and when the interval ends (the next request, or the end of the
+  // run): how much of the engagement was left — travel to l_dogg,end and |slip| to the gear.
+  double slip_at_request_rad_per_s;
+  double sleeve_travel_left_m;
+  double slip_left_rad_per_s;
 
   EngagementMetrics();
   /// Returns sync_end_s − sync_start_s (NaN if either is missing).
@@ -125,6 +130,7 @@ class ClosedLoop {
   Gear RequestAt(double t_s) const;
   void SetTraceColumns(plant::TraceRecorder& recorder) const;
   std::vector<EngagementMetrics> Summarize(const std::vector<plant::PlantEvent>& events) const;
+  void RecordWorkLeft(EngagementMetrics& m) const;
 
   config::Config config_;
   plant::Plant plant_;
