@@ -14,7 +14,8 @@ struct TextTable {
   std::vector<std::vector<std::string>> rows;
 };
 
-/// Returns "T_s = 3.125 ms, oil 60 °C" from the sample_time_s and oil_temperature_C of a gain_table.json or tune.json point.
+/// Returns "T_s = 3.125 ms, oil 60 °C" from the sample_time_s and oil_temperature_C of a
+/// gain_table.json or tune.json point.
 std::string PointHeading(const config::Json& point);
 
 /// Returns the solver status and the objective baseline → tuned with its change in per cent.
