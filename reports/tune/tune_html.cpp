@@ -181,8 +181,9 @@ void AddPareto(HtmlPage& page, const Json& point) {
   std::vector<std::vector<Cell>> rows;
   for (const auto& p : pareto)
     rows.push_back({ValueCell("", p.at("end_stop_speed_cap_m_per_s")), ValueCell("", p.at("status")),
-                    Cell(CellText(p.at("feasible")), p.at("feasible").get<bool>() ? "pass" : "fail"), ValueCell("", p.at("evaluations")),
-                    ValueCell("", p.at(speed)), ValueCell("", p.at(time)), ValueCell("", p.at("worst_engagement_time_s"))});
+                    Cell(CellText(p.at("feasible")), p.at("feasible").get<bool>() ? "pass" : "fail"),
+                    ValueCell("", p.at("evaluations")), ValueCell("", p.at(speed)), ValueCell("", p.at(time)),
+                    ValueCell("", p.at("worst_engagement_time_s"))});
   page.Table({"cap [m/s]", "status", "feasible", "evaluations", "worst end-stop speed [m/s]",
               "mean engagement time [s]", "worst engagement time [s]"},
              rows);
@@ -204,7 +205,8 @@ void AddSyncTimeBounds(HtmlPage& page, const Json& point) {
 
 void AddTuneSections(HtmlPage& page, const Json& tune, int level) {
   page.Paragraph("Solver " + tune.at("solver").get<std::string>() + ", seed " + CellText(tune.at("seed")) + ", " +
-                 CellText(tune.at("evaluations")) + " evaluations in " + FormatValue(OptionalNumber(tune.at("wall_s"))) +
+                 CellText(tune.at("evaluations")) + " evaluations in " +
+                 FormatValue(OptionalNumber(tune.at("wall_s"))) +
                  " s over " + std::to_string(tune.at("operating_points").size()) + " operating point(s).");
   for (const auto& point : tune.at("operating_points")) {
     page.Heading("Tuning at " + PointHeading(point), level);

@@ -165,7 +165,8 @@ Json HistoryJson(const std::vector<optimize::HistoryEntry>& history) {
 Json LineScanJson(const std::vector<optimize::LineScanPoint>& scan) {
   Json out = Json::array();
   for (const auto& s : scan)
-    out.push_back({{"t", s.t}, {"objective", NumberOrNull(s.objective)}, {"max_violation", NumberOrNull(s.max_violation)}});
+    out.push_back(
+        {{"t", s.t}, {"objective", NumberOrNull(s.objective)}, {"max_violation", NumberOrNull(s.max_violation)}});
   return out;
 }
 

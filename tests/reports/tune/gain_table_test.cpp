@@ -102,7 +102,8 @@ TEST(GainTableJson, HoldsBaselineAndTunedPerStateAndParameter) {
   EXPECT_DOUBLE_EQ(before.at("margins").at("tuned").at("phase_margin_deg").get<double>(), 50.0);
   EXPECT_TRUE(p.at("transport").at("engaging").at("margins").at("baseline").at("gain_margin_dB").is_null());
   EXPECT_EQ(p.at("sync").size(), 7u);
-  EXPECT_EQ(p.at("sync").at("f_max_N"), Json({{"symbol", "f_max"}, {"unit", "N"}, {"baseline", 160.0}, {"tuned", 200.0}}));
+  EXPECT_EQ(p.at("sync").at("f_max_N"),
+            Json({{"symbol", "f_max"}, {"unit", "N"}, {"baseline", 160.0}, {"tuned", 200.0}}));
   EXPECT_EQ(p.at("sync").at("omega_end_rad_per_s").at("unit"), "rad/s");
 }
 
