@@ -48,5 +48,6 @@ void RegisterDesignCommand(CLI::App& app, CommandBody& selected);
 void RegisterSimulateCommand(CLI::App& app, CommandBody& selected);
 void RegisterReportCommand(CLI::App& app, CommandBody& selected);
 void RegisterReproduceCommand(CLI::App& app, CommandBody& selected);
+void RegisterTuneCommand(CLI::App& app, CommandBody& selected);
 
 }  // namespace dctsync::apps

@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   CommandBody selected;
   for (CommandRegistrar add : {RegisterConfigCommand, RegisterScenariosCommand, RegisterDesignCommand,
-                               RegisterSimulateCommand, RegisterReproduceCommand, RegisterReportCommand})
+                               RegisterSimulateCommand, RegisterReproduceCommand, RegisterTuneCommand,
+                               RegisterReportCommand})
     add(app, selected);
   try {
     app.parse(argc, argv);

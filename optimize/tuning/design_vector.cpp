@@ -52,8 +52,8 @@ DesignVector::DesignVector(std::vector<DesignVariable> variables, const config::
   }
 }
 
-config::Config DesignVector::Apply(const std::vector<double>& x) const {
-  Json j = base_json_;
+config::Config DesignVector::ApplyTo(const Json& base_json, const std::vector<double>& x) const {
+  Json j = base_json;
   for (std::size_t i = 0; i < pointers_.size(); ++i) {
     if (j.at(pointers_[i]).is_number_integer()) j[pointers_[i]] = static_cast<long long>(std::llround(x[i]));
     else j[pointers_[i]] = x[i];

@@ -31,7 +31,10 @@ class DesignVector {
   const std::vector<double>& start() const { return start_; }
   /// Returns the base configuration with the variables set to `x`; throws config::InputError if
   /// the result breaks a configuration rule.
-  config::Config Apply(const std::vector<double>& x) const;
+  config::Config Apply(const std::vector<double>& x) const { return ApplyTo(base_json_, x); }
+  /// Returns `base_json` (a whole configuration, e.g. a scenario's) with the variables set to `x`,
+  /// validated, derived fields resolved; throws config::InputError if a rule is broken.
+  config::Config ApplyTo(const config::Json& base_json, const std::vector<double>& x) const;
   /// Returns the values of the variables in `config`.
   std::vector<double> Read(const config::Config& config) const;
 

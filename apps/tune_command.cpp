@@ -1,0 +1,110 @@
+// `dctsync tune`: tune the transport PID and the manual synchronization controller over the
+// tuning set; write tune.json and the gain tables.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "apps/cli_common.hpp"
+#include "optimize/solver/algorithms.hpp"
+#include "optimize/tuning/tune_run.hpp"
+#include "reports/io/atomic_file.hpp"
+#include "reports/tune/gain_table.hpp"
+#include "reports/tune/tune_html.hpp"
+#include "reports/tune/tune_json.hpp"
+#include "sim/config/format.hpp"
+
+namespace dctsync::apps {
+
+namespace {
+
+// The command-line flags of `tune`; each becomes a --set so the configuration rules check it.
+struct TuneFlags {
+  std::optional<std::string> solver;
+  std::optional<int> max_evaluations;
+  std::optional<std::uint64_t> seed;
+  std::optional<int> pareto_points;
+
+  std::vector<std::string> AsSets() const {
+    std::vector<std::string> sets;
+    if (solver) sets.push_back("tune.solver=\"" + *solver + "\"");
+    if (max_evaluations) sets.push_back("tune.max_evaluations=" + std::to_string(*max_evaluations));
+    if (seed) sets.push_back("seed=" + std::to_string(*seed));
+    if (pareto_points) sets.push_back("tune.pareto_points=" + std::to_string(*pareto_points));
+    return sets;
+  }
+};
+
+// Shows evaluations, best objective, elapsed time and an estimate of the rest on one stderr line,
+// at most twice a second.
+optimize::ProgressCallback StderrProgress(int budget, double time_limit_s) {
+  auto last_shown_s = std::make_shared<double>(-1.0);
+  return [=](const optimize::Progress& p) {
+    if (p.elapsed_s - *last_shown_s < 0.5) return true;
+    *last_shown_s = p.elapsed_s;
+    const double rate = p.evaluations / std::max(p.elapsed_s, 1e-9);
+    const double left_s = std::min(time_limit_s - p.elapsed_s, (budget - p.evaluations) / std::max(rate, 1e-9));
+    std::fprintf(stderr, "\rdctsync tune: %d/%d evaluations, best %s, %.0f s elapsed, ~%.0f s left   ",
+                 p.evaluations, budget, std::isfinite(p.best_objective) ? config::FormatNumber(p.best_objective).c_str() : "-",
+                 p.elapsed_s, std::max(0.0, left_s));
+    return true;
+  };
+}
+
+}  // namespace
+
+void RegisterTuneCommand(CLI::App& app, CommandBody& selected) {
+  auto options = std::make_shared<CommonOptions>();
+  auto flags = std::make_shared<TuneFlags>();
+  CLI::App* command = app.add_subcommand(
+      "tune", "Tune the transport PID gains and the manual synchronization controller over simulated scenarios");
+  AddCommonOptions(*command, *options);
+  std::string algorithms;
+  for (const auto& name : optimize::SupportedAlgorithms()) algorithms += (algorithms.empty() ? "" : ", ") + name;
+  command->add_option("--solver", flags->solver, "Optimizer (tune.solver): " + algorithms)->type_name("NAME");
+  command->add_option("--max-evals", flags->max_evaluations, "Evaluation budget (tune.max_evaluations)")->type_name("N");
+  command->add_option("--seed", flags->seed, "The seed of every random draw (seed)")->type_name("S");
+  command->add_option("--pareto", flags->pareto_points,
+                      "Points of the front engagement time vs end-stop speed (tune.pareto_points)")
+      ->type_name("N");
+  command->callback([options, flags, &selected] {
+    selected = [options, flags] {
+      CommonOptions with_flags = *options;
+      for (const auto& s : flags->AsSets()) with_flags.sets.push_back(s);
+      const auto base = LoadConfig(with_flags).config;
+      const optimize::CaseResolver resolve = [&](const std::optional<std::string>& scenario,
+                                                 const std::vector<std::string>& extra_sets) {
+        CommonOptions at = with_flags;
+        at.sets.insert(at.sets.end(), extra_sets.begin(), extra_sets.end());
+        return LoadConfig(at, scenario).config;
+      };
+      const auto progress = ShowProgress(*options)
+                                ? StderrProgress(base.tune.max_evaluations, base.tune.max_time_s)
+                                : optimize::ProgressCallback{};
+      const auto result = optimize::RunTune(base, resolve, progress);
+      if (progress) std::cerr << "\n";
+      const auto json = reports::TuneJson(result, base);
+      const auto gain_table = reports::GainTableJson(result, base);
+      const auto folder = OutputFolder(*options, "tune");
+      reports::WriteOutputs(folder, {{"tune.json", json.dump(2) + "\n"},
+                                     {"gain_table.csv", reports::GainTableCsv(result)},
+                                     {"gain_table.md", reports::GainTableMarkdown(result)},
+                                     {"gain_table.json", gain_table.dump(2) + "\n"},
+                                     {"tune.html", reports::TuneHtml(json, gain_table)}});
+      for (const auto& p : result.points)
+        std::cerr << "dctsync tune: " << p.summary.algorithm << " " << optimize::ToString(p.summary.status)
+                  << ": objective " << config::FormatNumber(p.baseline.objective) << " (baseline) -> "
+                  << config::FormatNumber(p.tuned.objective) << (p.tuned_usable ? "" : " (NOT usable: see tune.json)")
+                  << ", " << p.summary.evaluations << " evaluations\n";
+      std::cerr << "dctsync tune: " << result.evaluations << " evaluations in "
+                << config::FormatNumber(result.wall_s) << " s ("
+                << config::FormatNumber(result.evaluations / std::max(result.wall_s, 1e-9)) << " per s); wrote "
+                << (folder / "gain_table.md").string() << ", tune.json, tune.html\n";
+      return result.AllUsable() ? kSuccess : kResultFailure;
+    };
+  });
+}
+
+}  // namespace dctsync::apps

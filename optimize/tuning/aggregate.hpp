@@ -1,0 +1,39 @@
+#pragma once
+// Combining the cases of the tuning set: the objective's aggregation (mean, worst, CVaR) and the
+// aggregate metrics of tune.json.
+
+#include <vector>
+
+#include "optimize/tuning/case_score.hpp"
+#include "sim/analysis/transport_margins.hpp"
+
+namespace dctsync::optimize {
+
+/// Returns the mean, the maximum, or the CVaR at `cvar_level` (the mean of the worst
+/// ceil((1 − level)·n) values, at least one) of `values`; 0 for none.
+double AggregateValues(std::vector<double> values, sim::Aggregation aggregation, double cvar_level);
+
+/// The aggregate metrics of tune.json over every engagement of every case (CONTRACTS.md). Times
+/// are +inf when some engagement (or synchronization) did not finish; a speed that was never
+/// reached does not count. `censored_*` are the same worst cases with CensoredEngagement values
+/// (always finite): they are what the no-worse-than-baseline constraints compare.
+struct AggregateMetrics {
+  bool all_engaged = true;
+  int runs_not_ok = 0;
+  double worst_sync_time_s = 0.0;
+  double worst_engagement_time_s = 0.0;
+  double worst_sleeve_speed_at_sync_m_per_s = 0.0;
+  double worst_sleeve_speed_at_end_stop_m_per_s = 0.0;
+  double mean_engagement_time_s = 0.0;
+  double censored_worst_sync_time_s = 0.0;
+  double censored_worst_engagement_time_s = 0.0;
+  double censored_mean_engagement_time_s = 0.0;
+  double min_gain_margin_dB = 0.0;    // over the transport states; +inf when no state has a phase crossover
+  double min_phase_margin_deg = 0.0;  // over the transport states; +inf when no state has a gain crossover
+  bool all_loops_stable = true;
+};
+
+/// Returns the aggregate metrics of `scores` and the transport loops' `margins`.
+AggregateMetrics Aggregate(const std::vector<CaseScore>& scores, const std::vector<sim::StateLoopMargins>& margins);
+
+}  // namespace dctsync::optimize

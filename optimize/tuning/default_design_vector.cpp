@@ -1,0 +1,50 @@
+#include "optimize/tuning/default_design_vector.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dctsync::optimize {
+
+const std::vector<std::string>& TransportStatePaths() {
+  static const std::vector<std::string> paths = {"controller.transport.before_sync", "controller.transport.after_sync",
+                                                 "controller.transport.engaging", "controller.transport.disengaging"};
+  return paths;
+}
+
+double ReachableSyncForceLimit_N(const config::Config& config) {
+  const auto& h = config.plant.hydraulics;
+  const double back = config.controller.state_machine.back_pressure_Pa;
+  const double positive = h.area_1_m2 * h.max_pressure_Pa - h.area_2_m2 * back;
+  // The negative side requests f_max·A_2/A_1 from line 2 (controller_params.hpp).
+  const double negative = (h.area_2_m2 * h.max_pressure_Pa - h.area_1_m2 * back) * h.area_1_m2 / h.area_2_m2;
+  return std::min(positive, negative);
+}
+
+std::vector<DesignVariable> DefaultDesignVariables(const config::Config& base) {
+  std::vector<DesignVariable> out;
+  const sim::StatePid* pids[] = {&base.controller.transport.before_sync, &base.controller.transport.after_sync,
+                                 &base.controller.transport.engaging, &base.controller.transport.disengaging};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::string& group = TransportStatePaths()[i];
+    const sim::StatePid& pid = *pids[i];
+    // K up to 3× the seed reaches past the largest stable gain (≈2.8× for 0.3·K̃, table 4.5): the
+    // margin constraints, not the bounds, keep the loop stable. K_i = 0 (a PD) and K_d = 0 are allowed.
+    out.push_back({group + ".K_N_per_m", 0.1 * pid.K_N_per_m, 3.0 * pid.K_N_per_m});
+    out.push_back({group + ".Ki_per_s", 0.0, 4.0 * pid.Ki_per_s});
+    out.push_back({group + ".Kd_s", 0.0, 3.0 * pid.Kd_s});
+  }
+  const auto& s = base.controller.sync;
+  const double split_0_ss = std::max(0.5 * (s.f_0_N + s.f_ss_N), s.f_end_N);
+  const double split_ss_max = 0.5 * (s.f_ss_N + s.f_max_N);
+  const double split_k = std::sqrt(s.k_s_lo_N_per_s * s.k_s_hi_N_per_s);
+  out.push_back({"controller.sync.f_0_N", s.f_0_N / 3.0, split_0_ss});
+  out.push_back({"controller.sync.f_ss_N", split_0_ss, split_ss_max});
+  out.push_back({"controller.sync.f_max_N", split_ss_max, std::max(ReachableSyncForceLimit_N(base), s.f_max_N)});
+  out.push_back({"controller.sync.f_end_N", s.f_end_N / 3.0, split_0_ss});
+  out.push_back({"controller.sync.k_s_lo_N_per_s", s.k_s_lo_N_per_s / 4.0, split_k});
+  out.push_back({"controller.sync.k_s_hi_N_per_s", split_k, 5.0 * s.k_s_hi_N_per_s});
+  out.push_back({"controller.sync.omega_end_rad_per_s", 0.0, std::max(6.0 * s.omega_end_rad_per_s, 30.0)});
+  return out;
+}
+
+}  // namespace dctsync::optimize

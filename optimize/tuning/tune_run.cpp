@@ -1,0 +1,263 @@
+#include "optimize/tuning/tune_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "optimize/parallel/parallel_map.hpp"
+#include "optimize/solver/optimizer.hpp"
+#include "optimize/tuning/default_design_vector.hpp"
+#include "sim/config/format.hpp"
+#include "sim/config/input_error.hpp"
+#include "sim/plant/plant.hpp"
+
+namespace dctsync::optimize {
+
+namespace {
+
+using config::InputError;
+
+std::vector<DesignVariable> VariablesOf(const config::Config& base) {
+  if (base.tune.variables.empty()) return DefaultDesignVariables(base);
+  std::vector<DesignVariable> out;
+  for (const auto& v : base.tune.variables) out.push_back({v.path, v.lower, v.upper, v.scale});
+  return out;
+}
+
+// When the transport gains are tuned they are design variables, no longer derived from the model:
+// their resolved values (the ZN seed of this operating point) are the start.
+void FreezeTunedGains(config::Config& config, const std::vector<DesignVariable>& variables) {
+  for (const auto& v : variables)
+    if (v.path.rfind("controller.transport.", 0) == 0) config.controller.transport.derive_from_model = false;
+}
+
+double MaxViolation(const std::vector<double>& g) {
+  double worst = 0.0;
+  for (double v : g) worst = std::isfinite(v) ? std::max(worst, v) : std::numeric_limits<double>::infinity();
+  return worst;
+}
+
+std::vector<SyncTimeBound> SyncTimeBounds(const TuningEvaluation& e, const std::vector<TuningCase>& cases) {
+  std::vector<SyncTimeBound> out;
+  for (std::size_t i = 0; i < e.cases.size(); ++i) {
+    const sim::PlantParams truth = sim::plant::TruePlantParams(cases[i].config);
+    const auto& cone = truth.synchronizer;
+    const auto& h = truth.hydraulics;
+    for (const auto& m : e.cases[i].result.engagements) {
+      if (!std::isfinite(m.slip_at_sync_start_rad_per_s)) continue;
+      const double force_N = (m.gear == sim::Gear::kPositive ? h.area_1_m2 : h.area_2_m2) * h.max_pressure_Pa;
+      SyncTimeBound b{e.cases[i].name, m.gear, m.slip_at_sync_start_rad_per_s, m.sync_time_s()};
+      b.min_sync_time_s = truth.shafts.input_inertia_kg_m2 * std::fabs(m.slip_at_sync_start_rad_per_s) *
+                          std::sin(cone.cone_half_angle_deg * M_PI / 180.0) /
+                          (cone.cone_mean_radius_m * cone.cone_friction * cone.friction_surfaces * force_N);
+      b.ratio = b.sync_time_s / b.min_sync_time_s;
+      out.push_back(b);
+    }
+  }
+  return out;
+}
+
+// The ZN seed of table 4.5 may break the margin constraints (at 0.3·K̃ with K_i = 1/(2L) its phase
+// margin is ≈7°). The search then starts from the point closest to it, in scaled units, that keeps
+// every margin with a little slack: a linear-analysis-only solve (COBYLA), no simulation.
+std::vector<double> MarginFeasibleStart(const TuningProblem& problem, const std::vector<double>& x0,
+                                        const Options& options) {
+  const auto margins_ok = [](const std::vector<double>& g) {
+    return std::all_of(g.begin(), g.end(), [](double v) { return std::isfinite(v) && v <= 0.0; });
+  };
+  if (margins_ok(problem.MarginConstraints(x0))) return x0;
+  constexpr double kSlack = 0.01;
+  Problem p = problem.ToProblem();
+  p.start = x0;
+  p.constraint_names.resize(2 * TransportStatePaths().size());
+  p.num_constraints = static_cast<int>(p.constraint_names.size());
+  p.evaluate = [&](const std::vector<double>& x) {
+    double distance = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) distance += std::pow((x[i] - x0[i]) / p.scale[i], 2);
+    std::vector<double> g = problem.MarginConstraints(x);
+    for (double& v : g) v += kSlack;
+    return Evaluation{distance, g};
+  };
+  Options o = options;
+  o.algorithm = "nlopt:LN_COBYLA";
+  o.max_evaluations = 4000;
+  o.multi_start = 1;
+  o.progress = {};
+  o.record_history = false;
+  const Summary s = Minimize(p, o);
+  return s.feasible && margins_ok(problem.MarginConstraints(s.x)) ? s.x : x0;
+}
+
+Summary Solve(const TuningProblem& problem, const std::vector<double>& start, const Options& options) {
+  Problem p = problem.ToProblem();
+  p.start = start;
+  return Minimize(p, options);
+}
+
+std::vector<LineScanPoint> LineScan(const TuningProblem& problem, const std::vector<double>& from,
+                                    const std::vector<double>& to, int points) {
+  const auto& vars = problem.vector().variables();
+  std::vector<LineScanPoint> out;
+  for (int j = 0; j < points; ++j) {
+    const double t = points == 1 ? 1.0 : -0.25 + 1.5 * j / (points - 1);
+    std::vector<double> x(from.size());
+    for (std::size_t i = 0; i < x.size(); ++i)
+      x[i] = std::clamp(from[i] + t * (to[i] - from[i]), vars[i].lower, vars[i].upper);
+    const TuningEvaluation e = problem.Evaluate(x);
+    out.push_back({t, e.objective, MaxViolation(e.constraints)});
+  }
+  return out;
+}
+
+// The ε-constraint front: first the fastest engagement without a cap, then caps on the worst
+// end-stop speed from that point's speed down to 30% of it, each warm-started from the previous.
+std::vector<ParetoPoint> ParetoFront(const config::Config& base, const std::vector<TuningCase>& cases,
+                                     const std::vector<DesignVariable>& variables, const TuningGoal& goal,
+                                     const std::vector<double>& start, Options options, int threads, int& evaluations) {
+  const int n_points = base.tune.pareto_points;
+  TuningGoal front_goal = goal;
+  front_goal.weights = sim::TuneWeights{1.0, 0.0, 0.0, 0.0, goal.weights.not_engaged_penalty, 0.0, 0.0};
+  front_goal.no_worse_than.reset();
+  options.max_evaluations =
+      std::max(4 * static_cast<int>(variables.size()), base.tune.max_evaluations / (n_points + 1));
+  auto solve = [&](std::optional<double> cap, const std::vector<double>& from) {
+    front_goal.end_stop_speed_cap_m_per_s = cap;
+    const TuningProblem problem(base, cases, variables, front_goal, threads);
+    const Summary s = Solve(problem, from, options);
+    ParetoPoint p;
+    p.end_stop_speed_cap_m_per_s = cap.value_or(std::numeric_limits<double>::infinity());
+    p.status = std::string(ToString(s.status));
+    p.feasible = s.feasible;
+    p.evaluations = s.evaluations + 1;
+    p.x = s.x.empty() ? from : s.x;
+    p.evaluation = problem.Evaluate(p.x);
+    evaluations += p.evaluations;
+    return p;
+  };
+  std::vector<ParetoPoint> front{solve(std::nullopt, start)};
+  const double fastest_speed = front.front().evaluation.aggregate.worst_sleeve_speed_at_end_stop_m_per_s;
+  for (int k = 1; k < n_points; ++k) {
+    const double cap = fastest_speed * (1.0 - 0.7 * k / std::max(1, n_points - 1));
+    front.push_back(solve(cap, front.back().x));
+  }
+  return front;
+}
+
+TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolver& resolve,
+                                   const std::vector<std::string>& point, const ProgressCallback& progress,
+                                   int& evaluations) {
+  TunePointResult r;
+  r.operating_point = point;
+  r.baseline_config = resolve(std::nullopt, point);
+  r.variables = VariablesOf(r.baseline_config);
+  FreezeTunedGains(r.baseline_config, r.variables);
+  std::vector<TuningCase> cases = BuildTuningCases(r.baseline_config, resolve, point);
+  for (auto& c : cases) {
+    FreezeTunedGains(c.config, r.variables);
+    r.case_names.push_back(c.name);
+    if (c.monte_carlo) r.monte_carlo_factors.push_back(c.config.scenario.truth.factors);
+  }
+  const int threads = ResolveThreadCount(base.tune.threads);
+  TuningGoal goal = GoalOf(base.tune);
+  const TuningProblem plain(r.baseline_config, cases, r.variables, goal, threads);
+  r.baseline_x = plain.vector().start();
+  const TuningEvaluation first = plain.Evaluate(r.baseline_x);
+  if (base.tune.no_worse_than_baseline && first.valid) goal.no_worse_than = first.aggregate;
+  const TuningProblem problem(r.baseline_config, cases, r.variables, goal, threads);
+  r.constraint_names = problem.ConstraintNames();
+  r.baseline = goal.no_worse_than ? problem.Evaluate(r.baseline_x) : first;
+  evaluations += goal.no_worse_than ? 2 : 1;
+
+  Options options = OptimizerOptions(base);
+  r.start_x = MarginFeasibleStart(problem, r.baseline_x, options);
+  options.progress = progress;
+  r.summary = Solve(problem, r.start_x, options);
+  evaluations += r.summary.evaluations;
+  r.tuned_x = r.summary.x.empty() ? r.baseline_x : r.summary.x;
+  r.tuned = problem.Evaluate(r.tuned_x);
+  ++evaluations;
+  r.tuned_config = r.tuned.valid ? problem.ConfigAt(r.tuned_x) : r.baseline_config;
+  r.tuned_usable = IsUsable(r.summary.status) && r.summary.feasible && r.tuned.aggregate.all_engaged;
+  r.sync_time_bounds = SyncTimeBounds(r.tuned, cases);
+  r.line_scan = LineScan(problem, r.baseline_x, r.tuned_x, base.tune.line_scan_points);
+  evaluations += base.tune.line_scan_points;
+  if (base.tune.pareto_points > 0)
+    r.pareto = ParetoFront(r.baseline_config, cases, r.variables, goal, r.tuned_x, options, threads, evaluations);
+  return r;
+}
+
+}  // namespace
+
+bool TuneResult::AllUsable() const {
+  return std::all_of(points.begin(), points.end(), [](const TunePointResult& p) { return p.tuned_usable; });
+}
+
+std::vector<std::vector<std::string>> OperatingPoints(const sim::TuneScheduleParams& schedule) {
+  auto or_unset = [](const std::vector<double>& v) {
+    std::vector<std::optional<double>> out(v.begin(), v.end());
+    if (out.empty()) out.push_back(std::nullopt);
+    return out;
+  };
+  std::vector<std::vector<std::string>> points;
+  for (const auto& ts : or_unset(schedule.sample_times_s))
+    for (const auto& temperature : or_unset(schedule.oil_temperatures_C)) {
+      std::vector<std::string> sets;
+      if (ts) sets.push_back("controller.sample_time_s=" + config::FormatNumber(*ts));
+      if (temperature) sets.push_back("scenario.oil_temperature_C=" + config::FormatNumber(*temperature));
+      points.push_back(sets);
+    }
+  return points;
+}
+
+Options OptimizerOptions(const config::Config& config) {
+  const auto& tune = config.tune;
+  Options o;
+  o.algorithm = tune.solver;
+  o.max_evaluations = tune.max_evaluations;
+  o.max_time_s = tune.max_time_s;
+  o.xtol_rel = tune.xtol_rel;
+  o.ftol_rel = tune.ftol_rel;
+  o.kkt_tolerance = 1.0e-4;
+  o.constraint_tolerance = 1.0e-6;
+  o.seed = config.seed;
+  o.multi_start = tune.multi_start;
+  o.threads = 1;  // evaluations in sequence; each one simulates its cases on tune.threads threads
+  o.fd_relative_step = tune.fd_relative_step;
+  return o;
+}
+
+void CheckTuneInput(const config::Config& base) {
+  try {
+    MakeOptimizer(base.tune.solver);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("tune.solver = \"" + base.tune.solver + "\"; " + e.what());
+  }
+  try {
+    ValidateOptions(OptimizerOptions(base));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("tune: ") + e.what());
+  }
+  DesignVector(VariablesOf(base), base, "tune.variables");
+}
+
+TuneResult RunTune(const config::Config& base, const CaseResolver& resolve, const ProgressCallback& progress) {
+  CheckTuneInput(base);
+  const auto started = std::chrono::steady_clock::now();
+  TuneResult result;
+  const auto points = OperatingPoints(base.tune.schedule);
+  // Every operating point's configuration and tuning set is resolved before the first simulation,
+  // so that bad input (a scenario name, a schedule value) stops the run before any work.
+  for (const auto& point : points) {
+    const config::Config at = resolve(std::nullopt, point);
+    CheckTuneInput(at);
+    BuildTuningCases(at, resolve, point);
+  }
+  for (const auto& point : points)
+    result.points.push_back(TuneOperatingPoint(base, resolve, point, progress, result.evaluations));
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+}  // namespace dctsync::optimize

@@ -1,0 +1,91 @@
+#pragma once
+// `dctsync tune`: for each operating point of the schedule, evaluate the baseline, optimize the
+// design vector over the tuning set, scan the objective along the line baseline → tuned, and
+// optionally trace the Pareto front engagement time vs end-stop speed.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "optimize/solver/options.hpp"
+#include "optimize/solver/summary.hpp"
+#include "optimize/tuning/tuning_problem.hpp"
+
+namespace dctsync::optimize {
+
+/// The physical lower bound of one engagement's synchronization time and the tuned time's ratio to
+/// it: t_min = J_i·|Δω|·sin θ / (r_m·μ_cone·n_r·F_max), F_max = A·p_max of the active line (the
+/// case's true plant; drag neglected).
+struct SyncTimeBound {
+  std::string case_name;
+  sim::Gear gear = sim::Gear::kPositive;
+  double slip_at_sync_start_rad_per_s = 0.0;
+  double sync_time_s = 0.0;   // NaN if it did not synchronize
+  double min_sync_time_s = 0.0;
+  double ratio = 0.0;         // sync_time_s / min_sync_time_s
+};
+
+/// One point of the objective along the line x(t) = baseline + t·(tuned − baseline), clamped to the bounds.
+struct LineScanPoint {
+  double t = 0.0;
+  double objective = 0.0;
+  double max_violation = 0.0;  // max(0, max_i g_i)
+};
+
+/// One point of the ε-constraint front: min engagement-time objective s.t. worst end-stop speed <= ε.
+struct ParetoPoint {
+  double end_stop_speed_cap_m_per_s = 0.0;
+  std::string status;
+  bool feasible = false;
+  int evaluations = 0;
+  std::vector<double> x;
+  TuningEvaluation evaluation;
+};
+
+/// The result of tuning one operating point.
+struct TunePointResult {
+  std::vector<std::string> operating_point;  // the "PATH=VALUE" overrides of this point (empty: the base)
+  config::Config baseline_config;             // the base at this point, derived gains frozen
+  config::Config tuned_config;                // the same with the tuned design vector applied
+  std::vector<DesignVariable> variables;
+  std::vector<std::string> case_names;
+  std::vector<sim::TruthFactors> monte_carlo_factors;  // one per Monte Carlo case, in case order
+  std::vector<std::string> constraint_names;
+  std::vector<double> baseline_x, tuned_x;
+  // Where the search began: baseline_x, or — when the baseline gains break a margin constraint —
+  // the closest point (scaled distance) that keeps them all, found without simulating.
+  std::vector<double> start_x;
+  TuningEvaluation baseline, tuned;
+  Summary summary;
+  bool tuned_usable = false;  // usable stop, feasible, every gear engaged
+  std::vector<SyncTimeBound> sync_time_bounds;  // tuned run's engagements
+  std::vector<LineScanPoint> line_scan;
+  std::vector<ParetoPoint> pareto;
+};
+
+/// The whole `dctsync tune` result.
+struct TuneResult {
+  std::vector<TunePointResult> points;  // one per operating point, in schedule order
+  double wall_s = 0.0;
+  int evaluations = 0;  // over every point, baseline, line scan and Pareto evaluations included
+  /// Returns true when every point's solver stopped usably with a feasible, all-engaging result.
+  bool AllUsable() const;
+};
+
+/// Returns the operating points of `schedule`: every (sample time, oil temperature) combination as
+/// "PATH=VALUE" overrides; one empty point when the schedule is empty.
+std::vector<std::vector<std::string>> OperatingPoints(const sim::TuneScheduleParams& schedule);
+
+/// Returns the optimizer options of the `tune` section (seed from config.seed, evaluations in sequence).
+Options OptimizerOptions(const config::Config& config);
+
+/// Checks the `tune` section before any simulation (the algorithm name, and the design vector
+/// against `base`); throws config::InputError naming the field.
+void CheckTuneInput(const config::Config& base);
+
+/// Runs `dctsync tune` on `base` (its tune section), resolving scenarios through `resolve`;
+/// `progress` (optional) sees every evaluation. Throws config::InputError on bad input before
+/// any simulation; solver trouble is a status in the result.
+TuneResult RunTune(const config::Config& base, const CaseResolver& resolve, const ProgressCallback& progress = {});
+
+}  // namespace dctsync::optimize

@@ -1,0 +1,164 @@
+#include "optimize/tuning/tuning_problem.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "optimize/parallel/parallel_map.hpp"
+#include "optimize/tuning/default_design_vector.hpp"
+#include "sim/config/format.hpp"
+#include "sim/config/input_error.hpp"
+
+namespace dctsync::optimize {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Scales that make the constraints O(1) per unit of violation.
+constexpr double kGainMarginScale_dB = 6.0;
+constexpr double kPhaseMarginScale_deg = 45.0;
+const char* const kStateNames[] = {"before_sync", "after_sync", "engaging", "disengaging"};
+
+// g <= 0 when `margin` >= `minimum`; a missing margin (no crossover) is infinitely large; an
+// unstable loop violates by 1.
+double MarginConstraint(bool stable, const std::optional<double>& margin, double minimum, double scale) {
+  if (!stable) return 1.0;
+  if (!margin) return -1.0;
+  return (minimum - *margin) / scale;
+}
+
+}  // namespace
+
+TuningGoal GoalOf(const sim::TuneParams& tune) {
+  TuningGoal g;
+  g.weights = tune.weights;
+  g.aggregation = tune.aggregation;
+  g.cvar_level = tune.cvar_level;
+  g.min_gain_margin_dB = tune.min_gain_margin_dB;
+  g.min_phase_margin_deg = tune.min_phase_margin_deg;
+  return g;
+}
+
+TuningProblem::TuningProblem(const config::Config& base, std::vector<TuningCase> cases,
+                             std::vector<DesignVariable> variables, TuningGoal goal, int threads)
+    : base_(base),
+      cases_(std::move(cases)),
+      vector_(std::move(variables), base, "tune.variables"),
+      goal_(std::move(goal)),
+      threads_(threads) {
+  for (const auto& c : cases_) case_json_.push_back(config::WriteJson(c.config));
+}
+
+std::vector<std::string> TuningProblem::ConstraintNames() const {
+  std::vector<std::string> names;
+  for (const char* state : kStateNames) {
+    names.push_back(std::string(state) + ".gain_margin");
+    names.push_back(std::string(state) + ".phase_margin");
+  }
+  names.push_back("sync_force_reachable");
+  if (goal_.no_worse_than)
+    for (const char* m : {"worst_sync_time", "worst_engagement_time", "worst_sleeve_speed_at_sync",
+                          "worst_sleeve_speed_at_end_stop"})
+      names.push_back(std::string("no_worse_than_baseline.") + m);
+  if (goal_.end_stop_speed_cap_m_per_s) names.push_back("end_stop_speed_cap");
+  return names;
+}
+
+std::vector<double> TuningProblem::MarginConstraintsOf(const std::vector<sim::StateLoopMargins>& margins) const {
+  std::vector<double> g;
+  for (const auto& m : margins) {
+    g.push_back(MarginConstraint(m.stable, m.gain_margin_dB, goal_.min_gain_margin_dB, kGainMarginScale_dB));
+    g.push_back(MarginConstraint(m.stable, m.phase_margin_deg, goal_.min_phase_margin_deg, kPhaseMarginScale_deg));
+  }
+  return g;
+}
+
+std::vector<double> TuningProblem::MarginConstraints(const std::vector<double>& x) const {
+  try {
+    const config::Config at = vector_.Apply(x);
+    return MarginConstraintsOf(sim::TransportLoopMargins(at.plant, at.controller));
+  } catch (const config::InputError&) {
+    return std::vector<double>(2 * std::size(kStateNames), kNaN);
+  }
+}
+
+std::vector<double> TuningProblem::Constraints(const config::Config& config, const TuningEvaluation& e) const {
+  using R = ScoreReferences;
+  std::vector<double> g = MarginConstraintsOf(e.margins);
+  g.push_back(config.controller.sync.f_max_N / ReachableSyncForceLimit_N(config) - 1.0);
+  if (const auto& b = goal_.no_worse_than) {
+    const auto& a = e.aggregate;
+    g.push_back((a.censored_worst_sync_time_s - b->censored_worst_sync_time_s) / R::kSyncTime_s);
+    g.push_back((a.censored_worst_engagement_time_s - b->censored_worst_engagement_time_s) / R::kEngagementTime_s);
+    g.push_back((a.worst_sleeve_speed_at_sync_m_per_s - b->worst_sleeve_speed_at_sync_m_per_s) /
+                R::kSleeveSpeedAtSync_m_per_s);
+    g.push_back((a.worst_sleeve_speed_at_end_stop_m_per_s - b->worst_sleeve_speed_at_end_stop_m_per_s) /
+                R::kEndStopSpeed_m_per_s);
+  }
+  if (const auto& cap = goal_.end_stop_speed_cap_m_per_s)
+    g.push_back((e.aggregate.worst_sleeve_speed_at_end_stop_m_per_s - *cap) / R::kEndStopSpeed_m_per_s);
+  return g;
+}
+
+TuningEvaluation TuningProblem::Evaluate(const std::vector<double>& x) const {
+  TuningEvaluation e;
+  e.objective = kNaN;
+  e.constraints.assign(ConstraintNames().size(), kNaN);
+  config::Config at;
+  try {
+    at = vector_.Apply(x);
+  } catch (const config::InputError& error) {
+    e.error = error.what();
+    return e;
+  }
+  e.margins = sim::TransportLoopMargins(at.plant, at.controller);
+  const double limit_N = ReachableSyncForceLimit_N(at);
+  if (at.controller.sync.f_max_N > limit_N) {
+    e.error = "controller.sync.f_max_N = " + config::FormatNumber(at.controller.sync.f_max_N) +
+              " N exceeds the reachable " + config::FormatNumber(limit_N) + " N";
+    return e;
+  }
+  e.cases = ParallelMap(
+      cases_.size(),
+      [&](std::size_t i) {
+        CaseOutcome o{cases_[i].name, {}, {}};
+        try {
+          o.result = sim::closed_loop::RunClosedLoop(vector_.ApplyTo(case_json_[i], x));
+        } catch (const config::InputError& error) {
+          o.result.message = error.what();
+        }
+        o.score = ScoreCase(o.result, cases_[i].config, goal_.weights);
+        return o;
+      },
+      threads_);
+  std::vector<CaseScore> scores;
+  std::vector<double> objectives;
+  for (const auto& c : e.cases) {
+    scores.push_back(c.score);
+    objectives.push_back(c.score.objective);
+  }
+  e.aggregate = Aggregate(scores, e.margins);
+  e.objective = AggregateValues(objectives, goal_.aggregation, goal_.cvar_level);
+  e.constraints = Constraints(at, e);
+  e.valid = true;
+  return e;
+}
+
+Problem TuningProblem::ToProblem() const {
+  Problem p;
+  for (const auto& v : vector_.variables()) {
+    p.lower.push_back(v.lower);
+    p.upper.push_back(v.upper);
+    p.scale.push_back(v.scale > 0.0 ? v.scale : 1.0);
+    p.variable_names.push_back(v.path);
+  }
+  p.start = vector_.start();
+  p.constraint_names = ConstraintNames();
+  p.num_constraints = static_cast<int>(p.constraint_names.size());
+  p.evaluate = [this](const std::vector<double>& x) {
+    const TuningEvaluation e = Evaluate(x);
+    return Evaluation{e.objective, e.constraints};
+  };
+  return p;
+}
+
+}  // namespace dctsync::optimize

@@ -1,0 +1,86 @@
+#pragma once
+// The tuning problem: a design vector, the tuning set, the objective over simulated cases and the
+// constraints (transport-loop margins, reachable synchronization force, no worse than baseline).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "optimize/solver/problem.hpp"
+#include "optimize/tuning/aggregate.hpp"
+#include "optimize/tuning/design_vector.hpp"
+#include "optimize/tuning/tuning_cases.hpp"
+
+namespace dctsync::optimize {
+
+/// One simulated case at one design point.
+struct CaseOutcome {
+  std::string name;
+  sim::closed_loop::ClosedLoopResult result;  // status "not_run" with the message when the case could not be built
+  CaseScore score;
+};
+
+/// Everything one evaluation of the tuning problem computed.
+struct TuningEvaluation {
+  bool valid = false;     // the design point gave a valid configuration (else `error` says why)
+  std::string error;
+  double objective = 0.0; // NaN when not valid
+  std::vector<double> constraints;  // g(x) <= 0, in the order of ConstraintNames()
+  std::vector<CaseOutcome> cases;
+  std::vector<sim::StateLoopMargins> margins;
+  AggregateMetrics aggregate;
+};
+
+/// The terms the tuning objective is made of and the extra constraints it carries.
+struct TuningGoal {
+  sim::TuneWeights weights;
+  sim::Aggregation aggregation = sim::Aggregation::kMean;
+  double cvar_level = 0.8;
+  double min_gain_margin_dB = 6.0;
+  double min_phase_margin_deg = 45.0;
+  // When set: the censored worst-case metrics may not exceed these (no worse than the baseline).
+  std::optional<AggregateMetrics> no_worse_than;
+  // When set: worst end-stop speed <= this (the ε of the ε-constraint Pareto front), m/s.
+  std::optional<double> end_stop_speed_cap_m_per_s;
+};
+
+/// Returns the goal of the `tune` section (weights, aggregation, margins; no baseline, no cap).
+TuningGoal GoalOf(const sim::TuneParams& tune);
+
+/// The tuning problem over a fixed tuning set; Evaluate is thread-safe and deterministic.
+class TuningProblem {
+ public:
+  /// Binds `variables` to `base` (throws config::InputError for a bad variable) and keeps the cases.
+  TuningProblem(const config::Config& base, std::vector<TuningCase> cases, std::vector<DesignVariable> variables,
+                TuningGoal goal, int threads);
+
+  /// Simulates every case at `x` (on `threads` threads, results in case order) and computes the
+  /// objective and constraints; never throws for a bad design point (valid = false instead).
+  TuningEvaluation Evaluate(const std::vector<double>& x) const;
+  /// Returns the margin constraints alone (the first 8 of ConstraintNames()) at `x`, without
+  /// simulating; NaN when `x` gives no valid configuration.
+  std::vector<double> MarginConstraints(const std::vector<double>& x) const;
+  /// Returns the names of the constraints, in order.
+  std::vector<std::string> ConstraintNames() const;
+  /// Returns the problem for the optimizer layer: bounds, start, scales, names, evaluate.
+  Problem ToProblem() const;
+
+  const DesignVector& vector() const { return vector_; }
+  const std::vector<TuningCase>& cases() const { return cases_; }
+  const TuningGoal& goal() const { return goal_; }
+  /// Returns the base configuration with the variables set to `x` (throws config::InputError).
+  config::Config ConfigAt(const std::vector<double>& x) const { return vector_.Apply(x); }
+
+ private:
+  std::vector<double> Constraints(const config::Config& config, const TuningEvaluation& e) const;
+  std::vector<double> MarginConstraintsOf(const std::vector<sim::StateLoopMargins>& margins) const;
+
+  config::Config base_;
+  std::vector<TuningCase> cases_;
+  std::vector<config::Json> case_json_;
+  DesignVector vector_;
+  TuningGoal goal_;
+  int threads_;
+};
+
+}  // namespace dctsync::optimize

@@ -1,0 +1,67 @@
+// The default design vector: the thesis baseline inside its bounds, and every point of the box a
+// valid manual controller (the force ordering and the actuator's reach hold by construction).
+
+#include "optimize/tuning/default_design_vector.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/config/config_loader.hpp"
+#include "sim/scenarios/builtin_scenarios.hpp"
+
+namespace dctsync::optimize {
+namespace {
+
+// The thesis baseline with its ZN gains resolved and frozen (as `dctsync tune` prepares it).
+config::Config Baseline() {
+  config::Config c = config::ResolveConfig({}, sim::BuiltinScenarioPatch).config;
+  c.controller.transport.derive_from_model = false;
+  return c;
+}
+
+TEST(DefaultDesignVector, HasTheTwelveGainsAndSevenManualParametersAroundTheBaseline) {
+  const config::Config base = Baseline();
+  const auto vars = DefaultDesignVariables(base);
+  ASSERT_EQ(vars.size(), 19u);
+  const DesignVector v(vars, base, "tune.variables");  // throws if the baseline is outside a box
+  EXPECT_EQ(vars[0].path, "controller.transport.before_sync.K_N_per_m");
+  EXPECT_EQ(vars[8].path, "controller.transport.engaging.Kd_s");
+  EXPECT_EQ(vars[18].path, "controller.sync.omega_end_rad_per_s");
+  EXPECT_DOUBLE_EQ(v.start()[12], 15.0);   // f_0, section 5
+  EXPECT_DOUBLE_EQ(v.start()[13], 75.0);   // f_ss
+  EXPECT_DOUBLE_EQ(v.start()[16], 4.0e3);  // k_s,lo
+  EXPECT_NEAR(v.start()[0], 0.3 * 3.74e4, 0.01 * 0.3 * 3.74e4);  // K = 0.3·K̃ (REFERENCE T1)
+}
+
+TEST(DefaultDesignVector, ForceLimitIsTheTighterSideOfTheActuator) {
+  const config::Config base;
+  const auto& h = base.plant.hydraulics;
+  const double back = base.controller.state_machine.back_pressure_Pa;
+  // By hand: A_1 p_max − A_2 p_back on the positive side; the negative side requests f_max A_2/A_1
+  // from line 2, which can give A_2 p_max − A_1 p_back.
+  const double positive = h.area_1_m2 * h.max_pressure_Pa - h.area_2_m2 * back;
+  const double negative = (h.area_2_m2 * h.max_pressure_Pa - h.area_1_m2 * back) * h.area_1_m2 / h.area_2_m2;
+  EXPECT_NEAR(ReachableSyncForceLimit_N(base), std::min(positive, negative), 1e-9);
+  EXPECT_NEAR(ReachableSyncForceLimit_N(base), 387.46, 0.01);  // 15 bar, 2 bar back pressure
+}
+
+TEST(DefaultDesignVector, EveryCornerOfTheBoxIsAValidController) {
+  const config::Config base = Baseline();
+  const auto vars = DefaultDesignVariables(base);
+  const DesignVector v(vars, base, "tune.variables");
+  // The seven manual parameters are the last seven: try all 2^7 corners (gains at the baseline).
+  for (int mask = 0; mask < 128; ++mask) {
+    std::vector<double> x = v.start();
+    for (int bit = 0; bit < 7; ++bit) {
+      const auto& var = vars[12 + bit];
+      x[12 + bit] = (mask >> bit) & 1 ? var.upper : var.lower;
+    }
+    config::Config c;
+    ASSERT_NO_THROW(c = v.Apply(x)) << "corner " << mask;
+    EXPECT_LE(c.controller.sync.f_max_N, ReachableSyncForceLimit_N(c) + 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace dctsync::optimize
