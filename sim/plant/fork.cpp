@@ -1,11 +1,13 @@
 #include "sim/plant/fork.hpp"
 
+#include <algorithm>
+
 namespace dctsync::sim::plant {
 
 Fork::Fork(const ForkParams& params)
     : mass_kg_(params.mass_kg),
       viscous_N_s_per_m_(params.viscous_friction_N_s_per_m),
-      static_N_(params.static_friction_N),
+      static_N_(std::max(params.static_friction_N, params.coulomb_friction_N)),
       coulomb_N_(params.coulomb_friction_N) {}
 
 double Fork::Friction(const PlantModes& mode, double velocity_m_per_s, double other_N) const {

@@ -185,7 +185,7 @@ Plant::Evaluation Plant::Evaluate(const PlantModes& m, const Kinematics& x) cons
     case SleeveMode::kBlocked:
       // Eq. 2.9: the blocker ring takes whatever pushes the sleeve outward.
       e.sync_force_N = sigma * std::max(0.0, sigma * e.sleeve_other_N);
-      e.sync_torque_Nm = synchronizer_.Torque(e.sync_force_N, Slip(x, m.side));
+      e.sync_torque_Nm = synchronizer_.Torque(e.sync_force_N, m.slip_sign_at_block);
       break;
     case SleeveMode::kAtEndStop:
       e.end_stop_force_N = -sigma * std::max(0.0, sigma * e.sleeve_other_N);
@@ -288,7 +288,10 @@ void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e
 
 double Plant::Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo,
                      double g_hi) const {
-  // Illinois regula falsi on the step length; returns a length at which the guard has fired.
+  // Illinois regula falsi on the step length; returns a length at which the guard has fired. A
+  // guard starting at zero (a contact left exactly at its boundary) fires only once it is positive:
+  // a length too short to move the state would otherwise count and repeat the last event forever.
+  const double g_start = g_lo;
   double lo = 0.0, hi = dt;
   int last = 0;
   Kinematics x;
@@ -299,7 +302,7 @@ double Plant::Locate(const PlantState& s, const Evaluation& k1, double dt, int g
     if (!(tau > lo && tau < hi)) tau = 0.5 * (lo + hi);
     Step(s, k1, tau, x, e);
     Guards(s, x, e, g);
-    if (g[guard] >= 0.0) {
+    if (Fires(g_start, g[guard])) {
       hi = tau;
       g_hi = g[guard];
       if (last == 1) g_lo *= 0.5;
@@ -377,7 +380,11 @@ void Plant::Transition(PlantState& s, int guard, std::vector<PlantEvent>* events
         s.dogging_done[Index(side)] = true;  // the shaft turns away faster than the chamfer asks
         return;
       }
-      const double after = dogging_.SpeedAfterTouch(outward, flank_slip);
+      // A chamfer turning into the sleeve throws it back (after < 0) and the fork pushes it in again:
+      // a Zeno series of ever weaker touches. A throw-back slower than contact_rest_speed_m_per_s
+      // rests on the chamfer instead (as at the end stops), losing J_i·k·|after| of shaft momentum.
+      double after = dogging_.SpeedAfterTouch(outward, flank_slip);
+      if (after < 0.0 && -after < simulation_.contact_rest_speed_m_per_s) after = 0.0;
       Log(events, PlantEventKind::kDoggingEntry, x, side, side * after);
       const double speed_before = x.input_speed_rad_per_s;
       x.sleeve_velocity_m_per_s = side * after;

@@ -12,10 +12,12 @@ class Synchronizer {
   /// Builds the cone from validated parameters.
   explicit Synchronizer(const SynchronizerParams& params);
 
-  /// Returns the torque M_a in N m on the input shaft for sync force `force_N` and `slip_rad_per_s`.
-  double Torque(double force_N, double slip_rad_per_s) const {
-    const double magnitude = gain_m_ * (force_N < 0.0 ? -force_N : force_N);
-    return slip_rad_per_s > 0.0 ? -magnitude : slip_rad_per_s < 0.0 ? magnitude : 0.0;
+  /// Returns the torque M_a in N m on the input shaft for sync force `force_N` while the slip has
+  /// sign `slip_sign` (±1). The sign is the blocking's mode, not the instantaneous slip: the slip
+  /// only reaches zero at the located synchronization, so sign(−slip) is constant over a blocking
+  /// and the integrator's stages never see the torque flip (which would delay that event).
+  double Torque(double force_N, int slip_sign) const {
+    return -slip_sign * gain_m_ * (force_N < 0.0 ? -force_N : force_N);
   }
   /// Returns r_m·μ_cone·n_r / sin θ_cone in m (N m of torque per N of axial force).
   double gain_m() const { return gain_m_; }

@@ -72,10 +72,6 @@ TEST(PlantClosedForm, BlockedSynchronizationTime) {
   const double m_a = plant.synchronizer().gain_m() * sync_force;
   const double m_drag = plant.shafts().Drag(1.0e3);  // the static part, < 0
   const double expected = p.shafts.input_inertia_kg_m2 * slip0 / (m_a - m_drag);
-  // KNOWN FAILURE, tracked in issue 3: since the cone recalibration (μ_cone 0.09, r_m 35 mm) the
-  // located synchronization comes 0.42% late against this closed form; the cause is not found yet.
-  if (std::abs(done->t_s - expected) > 1e-3 * expected)
-    GTEST_SKIP() << "known failure: sync at " << done->t_s << " s, closed form " << expected << " s";
   EXPECT_NEAR(done->t_s, expected, 1e-3 * expected);
 }
 
@@ -143,6 +139,49 @@ TEST(PlantClosedForm, StaticFrictionHoldsExactly) {
   EXPECT_NE(Find(events, PlantEventKind::kForkSlip), nullptr);
 }
 
+// Table 5.1's truth factors can make f_coulomb > f_static (simulation one: 7 N > 6.96 N). A force
+// between the two cannot make the fork slide (Coulomb friction would stop it at once): it stays
+// exactly still, and the integrator does not chatter; above f_coulomb it breaks away.
+TEST(PlantClosedForm, InvertedFrictionHoldsBelowCoulomb) {
+  PlantParams p;
+  p.fork.static_friction_N = 6.96;
+  p.fork.coulomb_friction_N = 7.0;
+  const Plant plant(p, PlantSetup{});
+  PlantState s = plant.InitialState(200.0);
+  plant.CommandPressures(s, 0.0, 6.98 / p.hydraulics.area_1_m2, 0.0);
+  std::vector<PlantEvent> events;
+  EXPECT_EQ(plant.Advance(s, 0.2, &events).status, AdvanceStatus::kOk);
+  EXPECT_EQ(s.x.fork_position_m, 0.0);
+  EXPECT_EQ(s.mode.fork, ForkMode::kStuck);
+  EXPECT_TRUE(events.empty());
+  plant.CommandPressures(s, 0.2, 7.1 / p.hydraulics.area_1_m2, 0.0);
+  EXPECT_EQ(plant.Advance(s, 0.3, &events).status, AdvanceStatus::kOk);
+  EXPECT_NE(Find(events, PlantEventKind::kForkSlip), nullptr);
+}
+
+// A sleeve leaving the chamfer zone exactly at its start, pushed back in, touches the chamfer when
+// it really returns (≈ 2·v/a later), not at once: a guard starting at zero fires only once crossed.
+TEST(PlantEvents, GuardStartingAtZeroFiresWhenCrossed) {
+  PlantParams p;
+  const Plant plant(p, PlantSetup{});
+  for (double speed = 0.002; speed < 0.02; speed += 0.0005) {
+    PlantState s = plant.InitialState(plant.shafts().Reference(1));  // no slip
+    const double push = 100.0, start = s.dogging_start_m[0];
+    s.x.sleeve_position_m = start;
+    s.x.sleeve_velocity_m_per_s = -speed;  // withdrawing
+    s.x.fork_position_m = start + push / p.coupling.stiffness_N_per_m;
+    s.p1_valve_request_Pa = s.x.p1_Pa = push / p.hydraulics.area_1_m2;  // holds the fork still
+    s.mode.passed_sync_side = 1;
+    plant.Settle(s, nullptr);
+    std::vector<PlantEvent> events;
+    ASSERT_EQ(plant.Advance(s, 1.0e-3, &events).status, AdvanceStatus::kOk);
+    const PlantEvent* entry = Find(events, PlantEventKind::kDoggingEntry);
+    ASSERT_NE(entry, nullptr) << speed;
+    EXPECT_GT(entry->t_s, 1.0e-6) << speed;
+    EXPECT_GT(entry->sleeve_velocity_m_per_s, 0.0) << speed;
+  }
+}
+
 // Runs the open loop of `c` with a fine trace and checks the invariants on every row.
 OpenLoopResult RunChecked(config::Config c) {
   c.simulation.trace_interval_s = 1.0e-4;
@@ -202,9 +241,6 @@ TEST(PlantConservation, ShaftMomentum) {
     last = i;
   }
   const double momentum = j * (t.Value(last, "input_speed_rad_per_s") - t.Value(0, "input_speed_rad_per_s"));
-  // KNOWN FAILURE, tracked in issue 3: 0.135% off since the cone recalibration (see above).
-  if (std::abs(integral - momentum) > 1e-3 * std::abs(momentum))
-    GTEST_SKIP() << "known failure: ∫torque dt = " << integral << " N m s, J_i·Δω = " << momentum;
   EXPECT_NEAR(integral, momentum, 1e-3 * std::abs(momentum));
 }
 
