@@ -42,11 +42,6 @@ class EveryScenario : public ::testing::TestWithParam<std::string> {};
 TEST_P(EveryScenario, KeepsThePhysicalInvariants) {
   const config::Config config = ScenarioConfig(GetParam());
   const ClosedLoopResult& r = TracedRun(GetParam());
-  // KNOWN FAILURE, tracked in issue 4: with these scenarios the plant integrator detects event
-  // chatter and stops with status "stalled" (a status, not a hang); the cause is not found yet.
-  if (r.status == RunStatus::kStalled &&
-      (GetParam() == "sample_time_double" || GetParam() == "param_variation_1" || GetParam() == "param_variation_2"))
-    GTEST_SKIP() << "known failure: " << GetParam() << " stalls (" << r.message << ")";
   ASSERT_EQ(r.status, RunStatus::kOk) << r.message;
   EXPECT_NEAR(r.end_time_s, config.scenario.duration_s, 1e-12);
   EXPECT_LT(r.max_end_stop_penetration_m, 0.05e-3);
