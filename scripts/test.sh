@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is needed, builds (Release) and runs the whole test suite; then the unit tests
-# once more under AddressSanitizer + UndefinedBehaviorSanitizer.
+# once more under AddressSanitizer + UndefinedBehaviorSanitizer (without the minutes-long default
+# `dctsync tune` acceptance run, TuneAcceptance).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -9,5 +10,5 @@ scripts/build.sh release
 if [[ "${DCTSYNC_SKIP_SANITIZERS:-0}" != 1 ]]; then
   scripts/build.sh asan
   (cd build/asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-     ctest --output-on-failure -j "$(nproc)" -E "${DCTSYNC_SANITIZER_EXCLUDE:-^$}")
+     ctest --output-on-failure -j "$(nproc)" -E "${DCTSYNC_SANITIZER_EXCLUDE:-TuneAcceptance}")
 fi

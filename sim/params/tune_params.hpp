@@ -66,8 +66,12 @@ struct TuneScheduleParams {
 
 /// The `tune` section.
 struct TuneParams {
-  std::string solver = "nlopt:LN_BOBYQA";
-  int max_evaluations = 300;
+  // COBYLA takes the margin and no-worse constraints natively; on the default tuning set it
+  // converged (xtol) in ≈400 evaluations to an all-engaging, feasible point, where BOBYQA (through
+  // AUGLAG) spent 1100 and left a Monte Carlo draw unengaged, and Ipopt's finite-difference
+  // gradients were defeated by the sampled metrics (closing note of issue 5).
+  std::string solver = "nlopt:LN_COBYLA";
+  int max_evaluations = 1500;
   double max_time_s = 240.0;
   int multi_start = 1;
   int threads = 0;  // 0: all cores

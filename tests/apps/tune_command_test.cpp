@@ -1,0 +1,105 @@
+// `dctsync tune`, run as a user would: bad input exits 2 before any work, every back end writes
+// the gain tables, the same seed gives the same result on 1 and 2 threads.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/apps/run_dctsync.hpp"
+
+namespace dctsync::testing {
+namespace {
+
+// A small, fast tuning set: the normal scenario and one Monte Carlo draw.
+std::vector<std::string> Small(std::vector<std::string> args) {
+  for (const char* s : {"tune.scenarios=[\"normal\"]", "tune.monte_carlo_draws=1", "tune.line_scan_points=3"}) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  return args;
+}
+
+struct BadInput {
+  std::vector<std::string> args;
+  std::string named;  // what the message must name
+};
+
+TEST(TuneCommand, BadInputExitsTwoNamingTheFieldAndWritesNothing) {
+  const std::vector<BadInput> cases = {
+      {{"--set", "tune.variables=[{\"path\":\"controller.sync.f_maxx_N\",\"lower\":100,\"upper\":300}]"},
+       "tune.variables[0].path"},
+      {{"--set", "tune.variables=[{\"path\":\"controller.sync.f_max_N\",\"lower\":300,\"upper\":100}]"},
+       "tune.variables[0].lower"},
+      {{"--set", "tune.variables=[{\"path\":\"controller.sync.f_max_N\",\"lower\":200,\"upper\":300}]"},
+       "outside [200, 300]"},
+      {{"--solver", "nlopt:LN_BOBYQAA"}, "tune.solver"},
+      {{"--max-evals", "0"}, "tune.max_evaluations"},
+      {{"--set", "tune.scenarios=[\"nromal\"]"}, "nromal"},
+      {{"--set", "tune.schedule.sample_times_s=[-0.001]"}, "tune.schedule.sample_times_s"},
+  };
+  for (const auto& c : cases) {
+    const std::string out = MakeTempFolder("dctsync_tune_bad");
+    std::vector<std::string> args = {"tune", "--out", out};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const auto run = RunDctsync(args);
+    EXPECT_EQ(run.status, 2) << c.named << ": " << run.err;
+    EXPECT_NE(run.err.find(c.named), std::string::npos) << run.err;
+    EXPECT_FALSE(std::filesystem::exists(out + "/tune.json")) << c.named;
+    EXPECT_FALSE(std::filesystem::exists(out + "/gain_table.csv")) << c.named;
+  }
+}
+
+nlohmann::json WithoutTimings(nlohmann::json j) {
+  if (j.is_object()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (auto& [key, value] : j.items())
+      if (key.size() < 6 || key.substr(key.size() - 6) != "wall_s") out[key] = WithoutTimings(value);
+    return out;
+  }
+  if (j.is_array())
+    for (auto& v : j) v = WithoutTimings(v);
+  return j;
+}
+
+TEST(TuneCommand, EveryBackEndFinishesAndWritesTheGainTables) {
+  for (const char* solver : {"nlopt:LN_BOBYQA", "nlopt:GN_ISRES", "ipopt"}) {
+    const std::string out = MakeTempFolder("dctsync_tune");
+    const auto run = RunDctsync(Small({"tune", "--solver", solver, "--max-evals", "30", "--out", out}));
+    ASSERT_TRUE(run.status == 0 || run.status == 1) << solver << ": " << run.err;
+    const auto tune = nlohmann::json::parse(ReadText(out + "/tune.json"));
+    EXPECT_EQ(tune["solver"], solver);
+    for (const char* key : {"status", "evaluations", "seed", "wall_s", "baseline", "tuned", "config"})
+      EXPECT_TRUE(tune.contains(key)) << solver << " " << key;
+    for (const char* key : {"all_engaged", "worst_sync_time_s", "worst_engagement_time_s",
+                            "worst_sleeve_speed_at_sync_m_per_s", "worst_sleeve_speed_at_end_stop_m_per_s",
+                            "mean_engagement_time_s", "min_gain_margin_dB", "min_phase_margin_deg"})
+      EXPECT_TRUE(tune["tuned"]["aggregate"].contains(key)) << solver << " " << key;
+    EXPECT_TRUE(tune["tuned"]["parameters"].contains("controller.sync.f_max_N"));
+    EXPECT_LE(tune["evaluations"].get<int>(), 30 + 10) << solver;  // budget + baseline, tuned and line scan
+    const std::string csv = ReadText(out + "/gain_table.csv");
+    EXPECT_NE(csv.find("before_sync.K_N_per_m.baseline"), std::string::npos);
+    EXPECT_NE(ReadText(out + "/gain_table.md").find("f_max"), std::string::npos);
+    EXPECT_TRUE(nlohmann::json::parse(ReadText(out + "/gain_table.json")).contains("points"));
+  }
+}
+
+TEST(TuneCommand, SameSeedSameResultOnOneAndTwoThreads) {
+  std::vector<nlohmann::json> results;
+  for (const char* threads : {"tune.threads=1", "tune.threads=2"}) {
+    const std::string out = MakeTempFolder("dctsync_tune_threads");
+    const auto run =
+        RunDctsync(Small({"tune", "--max-evals", "40", "--seed", "17", "--set", threads, "--out", out}));
+    ASSERT_TRUE(run.status == 0 || run.status == 1) << run.err;
+    auto j = WithoutTimings(nlohmann::json::parse(ReadText(out + "/tune.json")));
+    j["config"]["tune"].erase("threads");  // the one input that differs
+    for (auto& p : j["operating_points"]) p["tuned_config"]["tune"].erase("threads");
+    results.push_back(j);
+  }
+  EXPECT_EQ(results[0]["seed"], 17);
+  EXPECT_EQ(results[0], results[1]) << results[0].dump().substr(0, 400);
+}
+
+}  // namespace
+}  // namespace dctsync::testing
