@@ -110,24 +110,30 @@ TuningEvaluation TuningProblem::Evaluate(const std::vector<double>& x) const {
     e.error = error.what();
     return e;
   }
-  e.margins = sim::TransportLoopMargins(at.plant, at.controller);
   const double limit_N = ReachableSyncForceLimit_N(at);
   if (at.controller.sync.f_max_N > limit_N) {
+    e.margins = sim::TransportLoopMargins(at.plant, at.controller);
     e.error = "controller.sync.f_max_N = " + config::FormatNumber(at.controller.sync.f_max_N) +
               " N exceeds the reachable " + config::FormatNumber(limit_N) + " N";
     return e;
   }
-  e.cases = ParallelMap(
-      cases_.size(),
+  // Task i < n simulates case i; task n computes the loop margins (a quarter of the work).
+  e.cases.resize(cases_.size());
+  ParallelFor(
+      cases_.size() + 1,
       [&](std::size_t i) {
-        CaseOutcome o{cases_[i].name, {}, {}};
+        if (i == cases_.size()) {
+          e.margins = sim::TransportLoopMargins(at.plant, at.controller);
+          return;
+        }
+        CaseOutcome& o = e.cases[i];
+        o.name = cases_[i].name;
         try {
           o.result = sim::closed_loop::RunClosedLoop(vector_.ApplyTo(case_json_[i], x));
         } catch (const config::InputError& error) {
           o.result.message = error.what();
         }
         o.score = ScoreCase(o.result, cases_[i].config, goal_.weights);
-        return o;
       },
       threads_);
   std::vector<CaseScore> scores;

@@ -1,0 +1,46 @@
+// Tuning benchmark: one evaluation of the default tuning problem (3 scenarios + 4 Monte Carlo
+// draws simulated, transport-loop margins), on one thread and on all cores; and the margins alone.
+
+#include <benchmark/benchmark.h>
+
+#include "optimize/tuning/default_design_vector.hpp"
+#include "optimize/tuning/tuning_problem.hpp"
+#include "sim/config/config_loader.hpp"
+#include "sim/scenarios/builtin_scenarios.hpp"
+
+namespace {
+
+using namespace dctsync;
+
+config::Config Resolve(const std::optional<std::string>& scenario, const std::vector<std::string>& sets) {
+  config::ConfigRequest request{scenario, std::nullopt, sets};
+  config::Config c = config::ResolveConfig(request, sim::BuiltinScenarioPatch).config;
+  c.controller.transport.derive_from_model = false;
+  return c;
+}
+
+optimize::TuningProblem DefaultProblem(int threads) {
+  const config::Config base = Resolve(std::nullopt, {});
+  return optimize::TuningProblem(base, optimize::BuildTuningCases(base, Resolve, {}),
+                                 optimize::DefaultDesignVariables(base), optimize::GoalOf(base.tune), threads);
+}
+
+void BM_TuningEvaluation(benchmark::State& state) {
+  const auto problem = DefaultProblem(static_cast<int>(state.range(0)));
+  const auto x = problem.vector().start();
+  for (auto _ : state) {
+    auto e = problem.Evaluate(x);
+    benchmark::DoNotOptimize(e.objective);
+  }
+  state.counters["cases"] = static_cast<double>(problem.cases().size());
+}
+BENCHMARK(BM_TuningEvaluation)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_TransportMarginConstraints(benchmark::State& state) {
+  const auto problem = DefaultProblem(1);
+  const auto x = problem.vector().start();
+  for (auto _ : state) benchmark::DoNotOptimize(problem.MarginConstraints(x));
+}
+BENCHMARK(BM_TransportMarginConstraints)->Unit(benchmark::kMillisecond);
+
+}  // namespace
