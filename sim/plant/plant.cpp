@@ -12,6 +12,9 @@ constexpr double kInactive = -1.0;         // guard value of a guard that cannot
 constexpr double kLocateTolerance_s = 2e-13;
 constexpr std::size_t kPendingReserve = 64;
 constexpr std::uint64_t kStallSteps = 20000;  // steps beyond the regular ones before an Advance is stalled
+// A held step (Plant::Held) may be this many times max_step_s: only ω_i is integrated then, whose
+// rate varies with the drag law alone (relative change < 1e-3 over 3.2 ms at the default step).
+constexpr double kHeldStepFactor = 32.0;
 
 // A guard fires when it reaches zero from below, or leaves zero upwards (a contact that was
 // released exactly at its boundary and is pushed back into it).
@@ -214,6 +217,19 @@ Plant::Evaluation Plant::Evaluate(const PlantModes& m, const Kinematics& x) cons
 }
 
 
+bool Plant::Held(const PlantModes& m) {
+  return m.fork == ForkMode::kStuck && (m.sleeve == SleeveMode::kBlocked || m.sleeve == SleeveMode::kAtEndStop);
+}
+
+std::array<double, 6> Plant::Rates(const PlantModes& m, const Evaluation& k1, const Kinematics& y) const {
+  if (!Held(m)) return Evaluate(m, y).rate;
+  // Fork and sleeve rest, so every force on them but the actuator's (which moves nothing while the
+  // fork is stuck) is that of k1; the same sums as Evaluate's, so the result is bitwise the same.
+  if (m.locked_gear != Gear::kNeutral) return {};
+  const double torque = k1.sync_torque_Nm + k1.dogging_torque_Nm + shafts_.Drag(y.input_speed_rad_per_s);
+  return {0.0, 0.0, 0.0, 0.0, torque / shafts_.inertia_kg_m2(), torque};
+}
+
 void Plant::Step(const PlantState& s, const Evaluation& k1, double dt, Kinematics& out, Evaluation& out_eval) const {
   const bool full = dt == simulation_.max_step_s;
   const double half_decay = full ? decay_half_ : hydraulics_.Decay(0.5 * dt);
@@ -236,12 +252,12 @@ void Plant::Step(const PlantState& s, const Evaluation& k1, double dt, Kinematic
   };
   Kinematics y = mid;
   set(y, k1.rate, 0.5 * dt);
-  const std::array<double, 6> k2 = Evaluate(s.mode, y).rate;
+  const std::array<double, 6> k2 = Rates(s.mode, k1, y);
   set(y, k2, 0.5 * dt);
-  const std::array<double, 6> k3 = Evaluate(s.mode, y).rate;
+  const std::array<double, 6> k3 = Rates(s.mode, k1, y);
   y = end;
   set(y, k3, dt);
-  const std::array<double, 6> k4 = Evaluate(s.mode, y).rate;
+  const std::array<double, 6> k4 = Rates(s.mode, k1, y);
   std::array<double, 6> r;
   for (std::size_t i = 0; i < r.size(); ++i) r[i] = (k1.rate[i] + 2.0 * (k2[i] + k3[i]) + k4[i]) / 6.0;
   out = end;
@@ -481,9 +497,17 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
   while (s.x.t_s < t_end_s) {
     if (s.steps > step_budget) return {AdvanceStatus::kStalled, "the integrator stalled: located events chatter"};
     ApplyArrivedRequests(s);
-    double t_next = std::min(t_end_s, s.x.t_s + simulation_.max_step_s);
-    if (s.pending_head < s.pending.size()) t_next = std::min(t_next, s.pending[s.pending_head].arrival_s);
-    const double dt = t_next - s.x.t_s;
+    // Step lengths are exact (not t_next − t) so that full steps reuse the cached valve decay.
+    double dt = Held(s.mode) ? kHeldStepFactor * simulation_.max_step_s : simulation_.max_step_s;
+    double t_next = s.x.t_s + dt;
+    auto stop_at = [&](double t) {
+      if (t < t_next) {
+        t_next = t;
+        dt = t - s.x.t_s;
+      }
+    };
+    stop_at(t_end_s);
+    if (s.pending_head < s.pending.size()) stop_at(s.pending[s.pending_head].arrival_s);
     Step(s, k1, dt, x1, e1);
     Guards(s, x1, e1, g1);
     double tau = dt;

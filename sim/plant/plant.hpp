@@ -10,7 +10,8 @@
 //   plant.Advance(state, t_k + T_s, &events, recorder);         // integrate to the next sample
 // (the control delay T_cd is the caller's: it issues at t_k what it computed from earlier samples).
 //
-// Advance integrates with classical RK4 and a step bounded by SimulationParams::max_step_s. The
+// Advance integrates with classical RK4 and a step bounded by SimulationParams::max_step_s (32 times
+// that while the fork is stuck and the sleeve held, when only ω_i is integrated). The
 // valve lag is solved exactly inside each step, and steps end exactly at the arrival instants
 // of delayed pressure requests. Every other discontinuity is located by root finding on a guard
 // function (to ≈1e-13 s) and handled there: fork stick↔slip, arrival at ±l_synch (blocking or
@@ -106,7 +107,12 @@ class Plant {
   static constexpr int kGuardCount = 13;
   using GuardValues = std::array<double, kGuardCount>;
 
+  // True when the fork is stuck and the sleeve blocked or at an end stop: nothing stiff moves, only
+  // the pressures (solved exactly) and ω_i change, so the step may exceed max_step_s.
+  static bool Held(const PlantModes& mode);
   Evaluation Evaluate(const PlantModes& mode, const Kinematics& x) const;
+  // The RK4 stage rates at `y`; in a held mode only ω_i's, with the other forces taken from `k1`.
+  std::array<double, 6> Rates(const PlantModes& mode, const Evaluation& k1, const Kinematics& y) const;
   void Step(const PlantState& s, const Evaluation& k1, double dt, Kinematics& out, Evaluation& out_eval) const;
   void Guards(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& g) const;
   double Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo, double g_hi) const;

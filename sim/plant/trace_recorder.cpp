@@ -41,8 +41,10 @@ void TraceRecorder::OnStep(const Plant& plant, const Kinematics& before, const P
     auto mix = [w](double a, double b) { return a + w * (b - a); };
     Kinematics x;
     x.t_s = t;
-    x.p1_Pa = mix(before.p1_Pa, after.x.p1_Pa);
-    x.p2_Pa = mix(before.p2_Pa, after.x.p2_Pa);
+    // Pressures follow the valve lag exactly (a held step is long against a_h); the rest linearly.
+    const double decay = plant.hydraulics().Decay(t - before.t_s);
+    x.p1_Pa = Hydraulics::PressureAfter(before.p1_Pa, after.p1_valve_request_Pa, decay);
+    x.p2_Pa = Hydraulics::PressureAfter(before.p2_Pa, after.p2_valve_request_Pa, decay);
     x.fork_position_m = mix(before.fork_position_m, after.x.fork_position_m);
     x.fork_velocity_m_per_s = mix(before.fork_velocity_m_per_s, after.x.fork_velocity_m_per_s);
     x.sleeve_position_m = mix(before.sleeve_position_m, after.x.sleeve_position_m);

@@ -182,6 +182,38 @@ TEST(PlantEvents, GuardStartingAtZeroFiresWhenCrossed) {
   }
 }
 
+// While the fork is stuck and the sleeve blocked the plant takes long (held) steps; trace rows
+// between them still follow the valve lag of eq. 2.1 exactly, and ω_i the closed form of (a).
+TEST(PlantTrace, RowsWithinHeldStepsFollowTheClosedForms) {
+  PlantParams p;
+  p.shafts.drag.viscous_coefficient_N_m_s = 0.0;  // drag constant in ω, as in (a)
+  p.shafts.drag.churning_coefficient = 0.0;
+  const Plant plant(p, PlantSetup{});
+  PlantState s = plant.InitialState(plant.shafts().Reference(1) + 150.0);
+  const double pressure = 5.0e5, force = p.hydraulics.area_1_m2 * pressure, l = p.sleeve.sync_position_m;
+  s.p1_valve_request_Pa = s.x.p1_Pa = pressure;
+  s.x.sleeve_position_m = l;
+  s.x.fork_position_m = l + force / p.coupling.stiffness_N_per_m;
+  s.mode.sleeve = SleeveMode::kBlocked;
+  s.mode.side = 1;
+  s.mode.slip_sign_at_block = 1;
+  plant.Settle(s, nullptr);
+  const double step = 0.02e5;  // 0.6 N more: static friction keeps holding the fork
+  plant.CommandPressures(s, 0.0, pressure + step, 0.0);
+  TraceRecorder trace(1.0e-4);
+  ASSERT_EQ(plant.Advance(s, 0.05, nullptr, &trace).status, AdvanceStatus::kOk);
+  ASSERT_EQ(s.mode.fork, ForkMode::kStuck);
+  EXPECT_LT(s.steps, 0.05 / PlantSetup{}.simulation.max_step_s / 4.0);  // held steps exceed max_step_s
+  const double m_total = plant.synchronizer().gain_m() * (force + p.sleeve.detent.ForceAt(l)) - plant.shafts().Drag(1.0e3);
+  for (std::size_t i = 0; i < trace.rows(); ++i) {
+    const double t = trace.Value(i, "t_s"), since = t - p.hydraulics.delay_s;
+    const double lag = since > 0.0 ? 1.0 - std::exp(-since / p.hydraulics.valve_time_constant_s) : 0.0;
+    EXPECT_NEAR(trace.Value(i, "p1_Pa"), pressure + step * lag, 1e-6) << t;
+    EXPECT_NEAR(trace.Value(i, "input_speed_rad_per_s"), s.x.input_speed_rad_per_s + m_total * (s.x.t_s - t) /
+                p.shafts.input_inertia_kg_m2, 1e-3) << t;
+  }
+}
+
 // Runs the open loop of `c` with a fine trace and checks the invariants on every row.
 OpenLoopResult RunChecked(config::Config c) {
   c.simulation.trace_interval_s = 1.0e-4;
