@@ -212,7 +212,8 @@ config::Json TuneJson(const optimize::TuneResult& result, const config::Config& 
   if (result.points.empty()) throw std::invalid_argument("TuneJson: the result has no operating point");
   const TunePointResult& first = result.points.front();
   Json out = Envelope(base);
-  out["solver"] = base.tune.solver;
+  // The algorithm that ran (as MakeOptimizer names it); the configured name if none ran.
+  out["solver"] = first.summary.algorithm.empty() ? base.tune.solver : first.summary.algorithm;
   out["status"] = StatusName(first.summary.status);
   out["evaluations"] = result.evaluations;
   out["seed"] = base.seed;
