@@ -12,8 +12,7 @@ const ControllerParams& Checked(const ControllerParams& params, const PlantParam
 }  // namespace
 
 ControlSoftware::ControlSoftware(const PlantParams& nominal, const ControllerParams& params, double oil_temperature_C)
-    : nominal_(nominal),
-      params_(WithDerivedTransportGains(Checked(params, nominal), nominal)),
+    : params_(WithDerivedTransportGains(Checked(params, nominal), nominal)),
       oil_temperature_C_(oil_temperature_C),
       state_machine_(MakeStateMachineGeometry(nominal), params_, nominal),
       observer_(nominal, params_),
@@ -22,7 +21,7 @@ ControlSoftware::ControlSoftware(const PlantParams& nominal, const ControllerPar
 
 void ControlSoftware::Reset() {
   state_machine_.Reset();
-  observer_ = Observer(nominal_, params_);
+  observer_.Reset();
   controller_.Reset();
   saturated_at_nominal_ = false;
 }

@@ -37,7 +37,6 @@ class ControlSoftware {
   const ControllerBlock& controller() const { return controller_; }
 
  private:
-  PlantParams nominal_;
   ControllerParams params_;
   double oil_temperature_C_;
   StateMachine state_machine_;

@@ -19,9 +19,13 @@ double Horner(const std::array<double, 5>& c, double x) {
 double DragModel::K(double temperature_C) const { return Horner(c_k, temperature_C); }
 double DragModel::M(double temperature_C) const { return Horner(c_m, temperature_C); }
 
-double DragModel::TorqueAt(double speed_rad_per_s, double temperature_C) const {
+double AffineDragTorque(double k_N_m_s, double m_N_m, double speed_rad_per_s) {
   const double sign = speed_rad_per_s > 0 ? 1.0 : (speed_rad_per_s < 0 ? -1.0 : 0.0);
-  return K(temperature_C) * speed_rad_per_s + sign * M(temperature_C);
+  return k_N_m_s * speed_rad_per_s + sign * m_N_m;
+}
+
+double DragModel::TorqueAt(double speed_rad_per_s, double temperature_C) const {
+  return AffineDragTorque(K(temperature_C), M(temperature_C), speed_rad_per_s);
 }
 
 std::array<double, 2> FitAffine(const std::vector<double>& speeds, const std::vector<double>& torques) {

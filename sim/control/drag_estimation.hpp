@@ -24,6 +24,10 @@ struct DragModel {
   double TorqueAt(double speed_rad_per_s, double temperature_C) const;
 };
 
+/// Returns the drag torque in N m of the affine model k ω + sign(ω) m at `speed_rad_per_s`, with k
+/// in N m per rad/s and m in N m (eq. 2.16, extended antisymmetrically to negative speeds).
+double AffineDragTorque(double k_N_m_s, double m_N_m, double speed_rad_per_s);
+
 /// Returns the least-squares affine fit (k, m) of `torque` over `speeds` at one temperature.
 std::array<double, 2> FitAffine(const std::vector<double>& speeds, const std::vector<double>& torques);
 

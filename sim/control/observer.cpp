@@ -68,12 +68,25 @@ ObserverOutputs Observer::Estimate(double y1, double y2, double temperature_C) {
   const ForkMotion& at = params_.observer.prediction_for_detent ? out.prediction : measured;
   out.detent_estimate_N = model_.Detent(at.position_m);
   if (params_.observer.friction_compensation) {
-    // Eq. 2.3 at standstill needs F_a,r: the controller's last force plus the detent estimate
-    // (the force the fork is being asked to move against static friction).
-    out.friction_estimate_N = model_.Friction(at.velocity_m_per_s, last_controller_force_N_ + out.detent_estimate_N);
+    // Eq. 2.3 at standstill needs F_a,r. With the detent compensated (eq. 4.15) the force left to
+    // move the fork against static friction is the controller's force u, so the estimate opposes u
+    // (F_a,r = u + detent would make it oppose the detent and cancel the push it should add).
+    out.friction_estimate_N = model_.Friction(at.velocity_m_per_s, last_controller_force_N_);
   }
-  out.drag_estimate_N_m = drag_.TorqueAt(y2, temperature_C);
+  if (temperature_C != drag_temperature_C_) {
+    drag_temperature_C_ = temperature_C;
+    drag_k_N_m_s_ = drag_.K(temperature_C);
+    drag_m_N_m_ = drag_.M(temperature_C);
+  }
+  out.drag_estimate_N_m = AffineDragTorque(drag_k_N_m_s_, drag_m_N_m_, y2);
   return out;
+}
+
+void Observer::Reset() {
+  requests_.Fill({});
+  last_y1_ = 0.0;
+  has_last_y1_ = false;
+  last_controller_force_N_ = 0.0;
 }
 
 void Observer::Record(double p1, double p2, double controller_force_N) {

@@ -2,6 +2,7 @@
 // Observer block (section 4.2): fork velocity/position prediction (eqs. 4.2–4.5), detent and
 // static/Coulomb friction estimation (4.2.2, eq. 2.3), input-shaft drag estimation (4.2.3).
 
+#include <limits>
 #include <optional>
 
 #include "sim/control/drag_estimation.hpp"
@@ -65,6 +66,8 @@ class Observer {
   ObserverOutputs Estimate(double y1_m, double y2_rad_per_s, double temperature_C);
   /// Stores this sample's pressure requests and controller force (after the pressure calculation).
   void Record(double p1_req_Pa, double p2_req_Pa, double controller_force_N);
+  /// Forgets the stored requests and measurements; keeps the fitted drag model (no allocation).
+  void Reset();
 
   /// Number of stored requests the prediction iterates over: T_cd/T_s + round(T_ad/T_s).
   int horizon_samples() const { return static_cast<int>(requests_.capacity()); }
@@ -79,6 +82,10 @@ class Observer {
   double last_y1_ = 0.0;
   bool has_last_y1_ = false;
   double last_controller_force_N_ = 0.0;
+  // k(τ), m(τ) of eq. 4.6 at the last oil temperature seen (the quartics change only with it).
+  double drag_temperature_C_ = std::numeric_limits<double>::quiet_NaN();
+  double drag_k_N_m_s_ = 0.0;
+  double drag_m_N_m_ = 0.0;
 };
 
 }  // namespace dctsync::sim

@@ -157,7 +157,11 @@ struct StateMachineParams {
   // Position reference ramp of ±4 and 10 (section 5: 0.1 mm/ms).
   double ramp_rate_m_per_s = 0.1;
   // HandleCounter(): band around the reference and the time to stay in it before StateShift.
-  double settle_band_m = 0.2e-3;
+  // 0.5 mm: the sleeve comes into neutral at ≈0.35 m/s at the end of Disengaging (10) and the
+  // detent stops it ≈0.3 mm past neutral (the ±0.3 mm groove of the detent table); with 0.2 mm the
+  // fork never settled there, the integral (wound up while the fork lagged the ramp) pushed the
+  // sleeve on to −2.4 mm and back, and the negative gear of 5.1 took 464 ms instead of ≈300 ms.
+  double settle_band_m = 0.5e-3;
   double settle_time_s = 10.0e-3;
   // dω of fig. 4.2: |slip| below this ends the synchronization state.
   double sync_done_slip_rad_per_s = 2.0;

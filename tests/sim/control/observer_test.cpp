@@ -103,6 +103,31 @@ TEST(Observer, UsesStoredRequestsAndSwitches) {
   EXPECT_NEAR(table.Estimate(0.5, 200.0, 60.0).detent_estimate_N, -3.5, 1e-12);
 }
 
+// At standstill the static-friction estimate opposes the controller's force u (eq. 2.3 with the
+// detent compensated): u = +3 N against a detent pulling back −30 N at 2 mm still gives −3 N, so the
+// compensation adds to the push; Reset forgets the history but keeps the drag model.
+TEST(Observer, StaticFrictionOpposesTheControllerForceAndResetForgets) {
+  PlantParams plant;
+  ControllerParams params;
+  Observer obs(plant, params);
+  obs.Estimate(2.0e-3, 200.0, 60.0);
+  obs.Record(0.0, 0.0, 3.0);
+  ObserverOutputs o = obs.Estimate(2.0e-3, 200.0, 60.0);
+  ASSERT_LT(o.detent_estimate_N, -3.0);
+  EXPECT_NEAR(o.friction_estimate_N, -3.0, 1e-12);
+  obs.Record(0.0, 0.0, -20.0);
+  EXPECT_NEAR(obs.Estimate(2.0e-3, 200.0, 60.0).friction_estimate_N, plant.fork.static_friction_N, 1e-12);
+
+  const double drag = o.drag_estimate_N_m;
+  obs.Record(10.0e5, 0.0, 50.0);
+  obs.Reset();
+  o = obs.Estimate(2.0e-3, 200.0, 60.0);
+  EXPECT_EQ(o.velocity_estimate_m_per_s, 0.0);
+  EXPECT_EQ(o.friction_estimate_N, 0.0);  // u = 0 after Reset
+  EXPECT_EQ(o.drag_estimate_N_m, drag);
+  EXPECT_NEAR(o.drag_estimate_N_m, obs.drag_model().TorqueAt(200.0, 60.0), 1e-15);
+}
+
 // A truth exactly affine in ω with quartic coefficients in τ must be recovered exactly.
 TEST(DragEstimation, RecoversKnownQuarticAffineModel) {
   const std::array<double, 5> ck = {-1.0e-3, 2.0e-5, -3.0e-7, 4.0e-9, -1.0e-11};

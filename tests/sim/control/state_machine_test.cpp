@@ -10,9 +10,16 @@ namespace {
 
 constexpr double kTs = 3.125e-3;
 
+// The scripted positions below are chosen for a 0.2 mm settle band, independent of the default.
+ControllerParams ScriptParams() {
+  ControllerParams p;
+  p.state_machine.settle_band_m = 0.2e-3;
+  return p;
+}
+
 struct Rig {
   PlantParams plant;
-  ControllerParams params;
+  ControllerParams params = ScriptParams();
   StateMachine sm{MakeStateMachineGeometry(plant), params, plant};
   // Positive gear ratio 2, negative 0.75, ω_o = 100 rad/s: RotSpeedReference 200 / 75 rad/s.
   StateMachineOutputs Step(double y1_m, double slip_rad_per_s, Gear request, bool saturated = false) {
