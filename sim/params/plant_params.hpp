@@ -105,13 +105,19 @@ struct SensorParams {
 struct DetentTable {
   // Shape of fig. 2.8 as the thesis describes it (2.2.1, 5.1, fig. 5.3): pulls towards neutral
   // right after neutral (steep), about constant to 3.5 mm where it is smallest, rises through
-  // zero at 4.5 mm, pushes towards the end stop (counteracting when disengaging) from 4.5 to
-  // 7.5 mm. Peak 50 N: REFERENCE.md range 30–150 N. Antisymmetric: F(−l) = −F(l).
+  // zero at 4.5 mm, pushes towards the end stop (counteracting when disengaging) beyond 4.5 mm.
+  // The push keeps rising to 100 N at the end stop (REFERENCE.md range 30–150 N): 5.1 says the
+  // detent accelerates the sleeve "the last interval towards the end stop" to ≈0.4 m/s, and the
+  // fork and sleeve follow a force within m/(μ_a,vf + μ_s,df) ≈ 2 ms, so the impact speed is about
+  // the push at impact over 300 N s/m; with a push falling to 20 N at the stop (the earlier table,
+  // peak 50 N at 5.5–7 mm) the speeds were 0.04–0.13 m/s and the fork, lagging the sleeve, had
+  // its detent over-compensated on the 7–8 mm slope and stopped short of the negative end stop.
+  // Antisymmetric: F(−l) = −F(l).
   std::vector<double> positions_m = {-8.0e-3, -7.5e-3, -7.0e-3, -5.5e-3, -4.5e-3, -3.5e-3, -3.0e-3, -0.8e-3,
                                      -0.3e-3, 0.0,     0.3e-3,  0.8e-3,  3.0e-3,  3.5e-3,  4.5e-3,  5.5e-3,
                                      7.0e-3,  7.5e-3,  8.0e-3};
-  std::vector<double> forces_N = {-20.0, -30.0, -50.0, -50.0, 0.0,  40.0, 30.0, 30.0, 40.0, 0.0,
-                                  -40.0, -30.0, -30.0, -40.0, 0.0, 50.0, 50.0, 30.0, 20.0};
+  std::vector<double> forces_N = {-100.0, -90.0, -70.0, -50.0, 0.0,  40.0, 30.0, 30.0, 40.0, 0.0,
+                                  -40.0,  -30.0, -30.0, -40.0, 0.0, 50.0, 70.0, 90.0, 100.0};
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {

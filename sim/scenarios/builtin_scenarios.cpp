@@ -14,7 +14,8 @@ struct ScenarioText {
 // Chapter 5, in its order. Cold cases (5.2): positive gear requested at 0 s, slip +/-30 rad/s at
 // 10 degC; fig. 5.4 ends before 0.6 s. detent_wrong (5.4): the compensation uses a table that
 // differs from the plant's in magnitude and break points (fig. 5.7: a weaker pull near neutral,
-// the rise towards the end stop starting 0.3 mm earlier and peaking at 70 N instead of 50 N);
+// the rise towards the end stop starting 0.3 mm earlier, 70 N from 5 to 6.5 mm falling to 30 N at
+// the end stop, where the plant's keeps rising from 50 N at 5.5 mm to 100 N);
 // both detent cases use f_ss = 150 N, f_end = 100 N as 5.4 states. Parameter variations (5.5):
 // table 5.1 factors on the plant truth, the controller unchanged, 0.2 mm sensor backlash.
 const ScenarioText kScenarios[] = {
