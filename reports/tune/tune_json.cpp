@@ -187,6 +187,18 @@ Json ParetoJson(const TunePointResult& p) {
   return out;
 }
 
+// The top-level groups the design vector changed (e.g. {"controller": {...}}), whole: a file that
+// `--config` merges onto any scenario without overriding the scenario's own sections.
+Json TunedGroups(const TunePointResult& p) {
+  const Json full = config::WriteJson(p.tuned_config);
+  Json out = Json::object();
+  for (const auto& v : p.variables) {
+    const std::string group = v.path.substr(0, v.path.find_first_of(".["));
+    out[group] = full.at(group);
+  }
+  return out;
+}
+
 Json PointJson(const TunePointResult& p) {
   return {{"operating_point", p.operating_point},
           {"sample_time_s", p.baseline_config.controller.sample_time_s},
@@ -203,7 +215,7 @@ Json PointJson(const TunePointResult& p) {
           {"history", HistoryJson(p.summary.history)},
           {"line_scan", LineScanJson(p.line_scan)},
           {"pareto", ParetoJson(p)},
-          {"tuned_config", config::WriteJson(p.tuned_config)}};
+          {"tuned_config", TunedGroups(p)}};
 }
 
 }  // namespace

@@ -94,7 +94,6 @@ TEST(TuneCommand, SameSeedSameResultOnOneAndTwoThreads) {
     ASSERT_TRUE(run.status == 0 || run.status == 1) << run.err;
     auto j = WithoutTimings(nlohmann::json::parse(ReadText(out + "/tune.json")));
     j["config"]["tune"].erase("threads");  // the one input that differs
-    for (auto& p : j["operating_points"]) p["tuned_config"]["tune"].erase("threads");
     results.push_back(j);
   }
   EXPECT_EQ(results[0]["seed"], 17);

@@ -125,6 +125,10 @@ TEST(TuneJson, TunedConfigLoadsBackAsTheTunedController) {
   EXPECT_DOUBLE_EQ(loaded.controller.transport.before_sync.K_N_per_m, 1500.0);
   EXPECT_DOUBLE_EQ(loaded.controller.sync.f_max_N, 200.0);
   EXPECT_DOUBLE_EQ(loaded.controller.sync.k_s_hi_N_per_s, 2.5e4);
+  // Only the groups the design vector touches: merged with --config it leaves a scenario's own
+  // sections (oil temperature, slip, gear requests) alone.
+  EXPECT_EQ(point.at("tuned_config").size(), 1u);
+  EXPECT_TRUE(point.at("tuned_config").contains("controller"));
 }
 
 TEST(TuneJson, OnlyTheWallSFieldsDependOnTiming) {
