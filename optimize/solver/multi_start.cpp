@@ -9,12 +9,27 @@ namespace dctsync::optimize {
 
 namespace {
 
-StartOutcome RunOne(const StartRunner& runner, int start, const std::vector<double>& point,
+bool IsConverged(Status s) {
+  return s == Status::converged || s == Status::converged_ftol || s == Status::converged_xtol ||
+         s == Status::roundoff_limited;
+}
+
+StartOutcome RunOne(const StartRunner& runner, int start, const std::vector<double>& point, int restarts,
                     StartRecorder& recorder) {
   StartOutcome outcome;
   if (!recorder.MustStop()) {
     try {
       outcome = runner(start, point, recorder);
+      int restarted = 0;
+      while (restarted < restarts && IsConverged(outcome.status) && recorder.Evaluations() > 0 &&
+             !recorder.MustStop()) {
+        const double before = recorder.Best().objective;
+        const StartOutcome again = runner(start, recorder.Best().x, recorder);
+        ++restarted;
+        if (again.status != Status::not_run) outcome = again;
+        if (!(recorder.Best().objective < before)) break;  // no progress: a converged stop
+      }
+      if (restarted > 0) outcome.message += " (" + std::to_string(restarted) + " restarts from the best point)";
     } catch (const std::exception& e) {  // a back end must not throw; be safe anyway
       outcome = {Status::solver_failure, std::string("internal error: ") + e.what()};
     }
@@ -46,7 +61,7 @@ Summary RunStarts(const std::string& algorithm, const Problem& problem, const Op
   ParallelFor(
       static_cast<std::size_t>(k),
       [&](std::size_t s) {
-        outcomes[s] = RunOne(runner, static_cast<int>(s), points[s], *recorders[s]);
+        outcomes[s] = RunOne(runner, static_cast<int>(s), points[s], options.restarts, *recorders[s]);
       },
       parallel_starts ? ResolveThreadCount(options.threads) : 1);
 

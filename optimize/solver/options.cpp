@@ -43,6 +43,8 @@ void ValidateOptions(const Options& o) {
     throw std::invalid_argument("options.multi_start = " + std::to_string(o.multi_start) +
                                 " > options.max_evaluations = " + std::to_string(o.max_evaluations) +
                                 "; every start needs at least one evaluation");
+  if (o.restarts < 0)
+    throw std::invalid_argument("options.restarts = " + std::to_string(o.restarts) + "; must be >= 0");
   if (o.threads < 0)
     throw std::invalid_argument("options.threads = " + std::to_string(o.threads) +
                                 "; must be >= 0 (0 = hardware_concurrency)");

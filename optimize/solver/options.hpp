@@ -34,6 +34,10 @@ struct Options {
   double constraint_tolerance = 1e-6;  ///< >= 0; g_i(x) <= this counts as satisfied (user units).
   std::uint64_t seed = 1;      ///< seeds every random draw (start points, stochastic NLopt algorithms).
   int multi_start = 1;         ///< >= 1; number of starts; the first is Problem::start.
+  /// >= 0; when a start converges with budget left, restart it from its best point (a fresh
+  /// trust region or simplex) up to this many times, while each restart improves on the best
+  /// objective. Helps on objectives with small jumps (e.g. from sampled simulations).
+  int restarts = 0;
   StartSampling start_sampling = StartSampling::latin_hypercube;  ///< how starts 2..k are drawn.
   int threads = 0;             ///< >= 0; 0 = hardware_concurrency. Results never depend on it.
   /// >= 0; objective value NLopt sees at a failed point (NaN/inf); 0 = automatic: the largest

@@ -24,12 +24,16 @@ std::vector<DesignVariable> DefaultDesignVariables(const config::Config& base) {
   std::vector<DesignVariable> out;
   const sim::StatePid* pids[] = {&base.controller.transport.before_sync, &base.controller.transport.after_sync,
                                  &base.controller.transport.engaging, &base.controller.transport.disengaging};
+  double largest_K = 0.0;
+  for (const sim::StatePid* pid : pids) largest_K = std::max(largest_K, pid->K_N_per_m);
   for (std::size_t i = 0; i < 4; ++i) {
     const std::string& group = TransportStatePaths()[i];
     const sim::StatePid& pid = *pids[i];
-    // K up to 3× the seed reaches past the largest stable gain (≈2.8× for 0.3·K̃, table 4.5): the
-    // margin constraints, not the bounds, keep the loop stable. K_i = 0 (a PD) and K_d = 0 are allowed.
-    out.push_back({group + ".K_N_per_m", 0.1 * pid.K_N_per_m, 3.0 * pid.K_N_per_m});
+    // K up to 3× the largest seed (0.3·K̃) reaches past the largest stable gain (≈2.8×, table 4.5)
+    // in every state — the engaging state's soft 0.05·K̃ seed included, so that it can hold the
+    // sleeve against the detent's push: the margin constraints, not the bounds, keep the loops
+    // stable. K_i = 0 (a PD) and K_d = 0 are allowed.
+    out.push_back({group + ".K_N_per_m", 0.1 * pid.K_N_per_m, 3.0 * largest_K});
     out.push_back({group + ".Ki_per_s", 0.0, 4.0 * pid.Ki_per_s});
     out.push_back({group + ".Kd_s", 0.0, 3.0 * pid.Kd_s});
   }

@@ -84,6 +84,7 @@ std::vector<double> MarginFeasibleStart(const TuningProblem& problem, const std:
   o.algorithm = "nlopt:LN_COBYLA";
   o.max_evaluations = 4000;
   o.multi_start = 1;
+  o.restarts = 0;
   o.progress = {};
   o.record_history = false;
   const Summary s = Minimize(p, o);
@@ -223,6 +224,7 @@ Options OptimizerOptions(const config::Config& config) {
   o.constraint_tolerance = 1.0e-6;
   o.seed = config.seed;
   o.multi_start = tune.multi_start;
+  o.restarts = tune.restarts;
   o.threads = 1;  // evaluations in sequence; each one simulates its cases on tune.threads threads
   o.fd_relative_step = tune.fd_relative_step;
   return o;

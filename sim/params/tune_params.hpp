@@ -66,14 +66,19 @@ struct TuneScheduleParams {
 
 /// The `tune` section.
 struct TuneParams {
-  // COBYLA takes the margin and no-worse constraints natively; on the default tuning set it
-  // converged (xtol) in ≈400 evaluations to an all-engaging, feasible point, where BOBYQA (through
-  // AUGLAG) spent 1100 and left a Monte Carlo draw unengaged, and Ipopt's finite-difference
-  // gradients were defeated by the sampled metrics (closing note of issue 5).
-  std::string solver = "nlopt:LN_COBYLA";
-  int max_evaluations = 1500;
+  // Controlled random search (CRS2, global, seeded) with the exact-penalty route for the
+  // constraints. On the default tuning set (2026-12-14, 2-core machine) it reached 1.983 from the
+  // baseline's 2.644 (−25%) in 5000 evaluations, all gears engaged, margins kept; SBPLX reached
+  // 2.033 (−23%, 4756 evaluations), COBYLA with restarts 2.159 (−18%), MLSL+COBYLA 2.259, and
+  // Ipopt's finite-difference gradients were defeated by the small jumps of the sampled metrics
+  // (closing note of issue 5). The local methods stop in the first of many shallow minima.
+  std::string solver = "nlopt:GN_CRS2_LM";
+  int max_evaluations = 5000;
   double max_time_s = 240.0;
   int multi_start = 1;
+  // Restarts of a converged local search from its best point while they improve (the sampled
+  // metrics have small jumps that shrink a trust region early).
+  int restarts = 10;
   int threads = 0;  // 0: all cores
   // Empty: the default design vector (transport PID per state and the seven manual parameters).
   std::vector<TuneVariableParams> variables;
@@ -106,6 +111,7 @@ struct TuneParams {
     v.Integer("max_evaluations", s.max_evaluations, Rule::AtLeast(1));
     v.Number("max_time_s", s.max_time_s, Rule::Positive(), "s");
     v.Integer("multi_start", s.multi_start, Rule::AtLeast(1));
+    v.Integer("restarts", s.restarts, Rule::Between(0, 1000));
     v.Integer("threads", s.threads, Rule::NonNegative());
     v.List("variables", s.variables);
     v.Strings("scenarios", s.scenarios);
