@@ -18,7 +18,20 @@ int Count(const std::string& text, const std::string& what) {
   return n;
 }
 
-// Small hand-made result files in the formats of CONTRACTS.md.
+// The output `name` of a short real `dctsync tune` run (made once: tune.json has too many parts to
+// write by hand).
+std::string TuneOutput(const std::string& name) {
+  static const std::string dir = [] {
+    const std::string out = MakeTempFolder("report_tune");
+    const RunResult r = RunDctsync({"tune", "--out", out, "--max-evals", "6", "--set", "tune.scenarios=[\"normal\"]",
+                                    "--set", "tune.monte_carlo_draws=0", "--set", "tune.line_scan_points=2"});
+    EXPECT_LE(r.status, 1) << r.err;
+    return out;
+  }();
+  return ReadText(dir + "/" + name);
+}
+
+// Small result files in the formats of CONTRACTS.md (hand-made but for the tune outputs).
 void WriteFixtures(const std::string& dir) {
   WriteText(dir + "/metrics.json", R"({"dctsync_version": "0.1.0", "status": "ok", "scenario": "normal",
     "engagements": [{"gear": "positive", "engaged": true, "sync_time_s": 0.081, "peak_sync_force_N": 812.5}],
@@ -34,12 +47,7 @@ void WriteFixtures(const std::string& dir) {
     {"id": "T1", "quantity": "k_max PID", "unit": "-", "thesis": 3.1e4, "ours": 3.135e4, "tolerance": "5 %", "pass": true},
     {"id": "F7", "quantity": "sync time <b>", "unit": "s", "thesis": 0.08, "ours": 0.11, "tolerance": "10 %", "pass": false}],
     "all_pass": false})");
-  WriteText(dir + "/tune.json", R"({"solver": "nlopt:LN_BOBYQA", "status": "converged", "evaluations": 120, "seed": 7,
-    "wall_s": 3.5, "baseline": {"objective": 1.0, "aggregate": {"all_engaged": true, "worst_sync_time_s": 0.09}},
-    "tuned": {"objective": 0.8, "aggregate": {"all_engaged": true, "worst_sync_time_s": 0.07},
-              "parameters": {"controller.transport.K": 12000.0}}})");
-  WriteText(dir + "/gain_table.json", R"({"rows": [{"state": "transport", "oil_temperature_C": 20, "K": 11220.8},
-    {"state": "transport", "oil_temperature_C": 80, "K": 9800.1}]})");
+  for (const char* name : {"tune.json", "gain_table.json"}) WriteText(dir + "/" + name, TuneOutput(name));
   WriteText(dir + "/results.csv",
             "case,plant.hydraulics.delay_s,scenario.oil_temperature_C,status,positive.sync_time_s,"
             "positive.sleeve_speed_at_sync_m_per_s\n"
@@ -73,9 +81,10 @@ TEST(ReportCommand, IndexOverHandMadeResultFiles) {
   EXPECT_NE(html.find("<title>positive.sleeve_speed_at_sync_m_per_s</title>"), std::string::npos);
   EXPECT_NE(html.find(">scenario.oil_temperature_C = 80</text>"), std::string::npos);
   EXPECT_NE(html.find("<td class=\"fail\">failed</td>"), std::string::npos);
-  EXPECT_NE(html.find("controller.transport.K"), std::string::npos);
+  EXPECT_NE(html.find("f_max (f_max_N)"), std::string::npos);  // the gain table
   EXPECT_NE(html.find("not reported: notes.txt"), std::string::npos);
-  EXPECT_EQ(Count(html, "<svg xmlns"), 8 + 2);
+  // The plots of the other files, and those the tune command put into its own tune.html.
+  EXPECT_EQ(Count(html, "<svg xmlns"), 10 + Count(TuneOutput("tune.html"), "<svg xmlns"));
   fs::remove_all(dir);
 }
 
