@@ -164,10 +164,11 @@ TEST(ClosedLoop, HalvingTheStepChangesSyncTimeAndImpactSpeedsByLessThanPointTwoP
     // The negative gear may lock before reaching the end stop within the scenario: then neither
     // step size may show an impact.
     ASSERT_EQ(std::isfinite(a.sleeve_speed_at_end_stop_m_per_s), std::isfinite(b.sleeve_speed_at_end_stop_m_per_s));
-    if (std::isfinite(b.sleeve_speed_at_end_stop_m_per_s))
+    if (std::isfinite(b.sleeve_speed_at_end_stop_m_per_s)) {
       EXPECT_NEAR(a.sleeve_speed_at_end_stop_m_per_s, b.sleeve_speed_at_end_stop_m_per_s,
                   2e-3 * b.sleeve_speed_at_end_stop_m_per_s)
-        << "gear " << i;
+          << "gear " << i;
+    }
   }
 }
 
