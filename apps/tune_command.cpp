@@ -1,7 +1,6 @@
 // `dctsync tune`: tune the transport PID and the manual synchronization controller over the
 // tuning set; write tune.json and the gain tables.
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
