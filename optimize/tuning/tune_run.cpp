@@ -157,8 +157,7 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
   std::vector<TuningCase> cases = BuildTuningCases(r.baseline_config, resolve, point);
   for (auto& c : cases) {
     FreezeTunedGains(c.config, r.variables);
-    r.case_names.push_back(c.name);
-    if (c.monte_carlo) r.monte_carlo_factors.push_back(c.config.scenario.truth.factors);
+    r.monte_carlo_factors.push_back(c.monte_carlo ? std::optional(c.config.scenario.truth.factors) : std::nullopt);
   }
   const int threads = ResolveThreadCount(base.tune.threads);
   TuningGoal goal = GoalOf(base.tune);
@@ -168,8 +167,8 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
   if (base.tune.no_worse_than_baseline && first.valid) goal.no_worse_than = first.aggregate;
   const TuningProblem problem(r.baseline_config, cases, r.variables, goal, threads);
   r.constraint_names = problem.ConstraintNames();
-  r.baseline = goal.no_worse_than ? problem.Evaluate(r.baseline_x) : first;
-  evaluations += goal.no_worse_than ? 2 : 1;
+  r.baseline = problem.Reconstrained(first, r.baseline_x);
+  ++evaluations;
 
   Options options = OptimizerOptions(base);
   r.start_x = MarginFeasibleStart(problem, r.baseline_x, options);

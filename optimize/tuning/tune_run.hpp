@@ -48,8 +48,8 @@ struct TunePointResult {
   config::Config baseline_config;             // the base at this point, derived gains frozen
   config::Config tuned_config;                // the same with the tuned design vector applied
   std::vector<DesignVariable> variables;
-  std::vector<std::string> case_names;
-  std::vector<sim::TruthFactors> monte_carlo_factors;  // one per Monte Carlo case, in case order
+  // Per case of the tuning set, in order: the truth factors of a Monte Carlo draw, nullopt for a scenario.
+  std::vector<std::optional<sim::TruthFactors>> monte_carlo_factors;
   std::vector<std::string> constraint_names;
   std::vector<double> baseline_x, tuned_x;
   // Where the search began: baseline_x, or — when the baseline gains break a margin constraint —

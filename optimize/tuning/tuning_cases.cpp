@@ -42,7 +42,7 @@ std::vector<TuningCase> BuildTuningCases(const config::Config& base, const CaseR
   for (const auto& name : tune.scenarios) cases.push_back({name, resolve(name, extra_sets)});
   const config::Config nominal = resolve(std::nullopt, extra_sets);
   for (int k = 0; k < tune.monte_carlo_draws; ++k) {
-    TuningCase c{"monte_carlo_" + std::to_string(k + 1), nominal, true, base.seed};
+    TuningCase c{"monte_carlo_" + std::to_string(k + 1), nominal, true};
     const auto drawn =
         DrawTruthFactors(base.seed, k, tune.monte_carlo_factor_low, tune.monte_carlo_factor_high, nominal.plant);
     for (Factor m : kTable51) c.config.scenario.truth.factors.*m *= drawn.*m;

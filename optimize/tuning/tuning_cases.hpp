@@ -22,7 +22,6 @@ struct TuningCase {
   std::string name;         // the scenario name, or "monte_carlo_<k>"
   config::Config config;    // resolved; the design vector is applied onto it
   bool monte_carlo = false;
-  std::uint64_t seed = 0;   // the seed the draw's factors came from (Monte Carlo only)
 };
 
 /// Returns the truth factors of Monte Carlo draw `draw`: each table 5.1 factor uniform in

@@ -149,6 +149,12 @@ TuningEvaluation TuningProblem::Evaluate(const std::vector<double>& x) const {
   return e;
 }
 
+TuningEvaluation TuningProblem::Reconstrained(TuningEvaluation e, const std::vector<double>& x) const {
+  if (e.valid) e.constraints = Constraints(vector_.Apply(x), e);
+  else e.constraints.assign(ConstraintNames().size(), kNaN);
+  return e;
+}
+
 Problem TuningProblem::ToProblem() const {
   Problem p;
   for (const auto& v : vector_.variables()) {

@@ -57,6 +57,9 @@ class TuningProblem {
   /// Simulates every case at `x` (on `threads` threads, results in case order) and computes the
   /// objective and constraints; never throws for a bad design point (valid = false instead).
   TuningEvaluation Evaluate(const std::vector<double>& x) const;
+  /// Returns `e` (an evaluation at `x`, possibly of a problem with another goal) with its
+  /// constraints recomputed for this problem's goal from what it simulated: no simulation.
+  TuningEvaluation Reconstrained(TuningEvaluation e, const std::vector<double>& x) const;
   /// Returns the margin constraints alone (the first 8 of ConstraintNames()) at `x`, without
   /// simulating; NaN when `x` gives no valid configuration.
   std::vector<double> MarginConstraints(const std::vector<double>& x) const;

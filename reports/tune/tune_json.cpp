@@ -64,10 +64,8 @@ Json MarginsJson(const std::vector<sim::StateLoopMargins>& margins) {
   return out;
 }
 
-// One evaluation; the Monte Carlo cases are the last monte_carlo_factors.size() of the tuning set.
+// One evaluation, with the truth factors of each Monte Carlo case.
 Json EvaluationJson(const TuningEvaluation& e, const TunePointResult& point) {
-  const std::size_t draws = point.monte_carlo_factors.size();
-  const std::size_t first_monte_carlo = point.case_names.size() >= draws ? point.case_names.size() - draws : 0;
   Json cases = Json::array();
   for (std::size_t i = 0; i < e.cases.size(); ++i) {
     const auto& c = e.cases[i];
@@ -77,8 +75,8 @@ Json EvaluationJson(const TuningEvaluation& e, const TunePointResult& point) {
                  {"objective", NumberOrNull(c.score.objective)},
                  {"run_ok", c.score.run_ok},
                  {"all_engaged", c.score.all_engaged}};
-    if (i >= first_monte_carlo && i - first_monte_carlo < draws)
-      item["monte_carlo_factors"] = config::WriteJson(point.monte_carlo_factors[i - first_monte_carlo]);
+    if (i < point.monte_carlo_factors.size() && point.monte_carlo_factors[i])
+      item["monte_carlo_factors"] = config::WriteJson(*point.monte_carlo_factors[i]);
     cases.push_back(std::move(item));
   }
   return {{"valid", e.valid},

@@ -86,10 +86,9 @@ optimize::TunePointResult FixturePoint(double T_s, double oil_C) {
                  {"controller.transport.before_sync.K_N_per_m", 100.0, 5000.0, 500.0}};
   p.baseline_x = {160.0, 1000.0};
   p.tuned_x = {200.0, 1500.0};
-  p.case_names = {"normal", "monte_carlo_0"};
   sim::TruthFactors factors;
   factors.cone_friction = 1.2;
-  p.monte_carlo_factors = {factors};
+  p.monte_carlo_factors = {std::nullopt, factors};
   p.constraint_names = {"gain_margin_before_sync", "phase_margin_before_sync"};
 
   p.baseline.valid = true;
