@@ -168,7 +168,7 @@ struct StateMachineParams {
   // Idle-line pressure (CalcBackPressure): enough braking force without saturating the active line.
   double back_pressure_Pa = 2.0e5;
   // Position reference of ±1 (Before Synchronization): l_synch + this, stepped. The fork leads
-  // the sleeve by F_fs/k_fs while it pushes (0.3 mm at 30 N of detent with the nominal k_fs), so
+  // the sleeve by F_fs/k_fs while it pushes (0.03 mm at 30 N of detent with the nominal k_fs), so
   // a reference of exactly l_synch would leave the sleeve short of the synchronization position.
   double before_sync_reference_offset_m = 0.5e-3;
   // ±1 -> ±2 when direction·y1 >= l_synch + this (fig. 4.2: the fork has reached the

@@ -44,7 +44,7 @@ struct HydraulicsParams {
 /// Piston and fork as one mass with viscous, static and Coulomb friction (section 2.1.2).
 struct ForkParams {
   // m_f: REFERENCE.md range 0.3–1.0 kg for fork + piston. With m_s = 0.25 kg, a_h = 1.5 ms and
-  // k_fs = 1e5 N/m the discrete loop of 4.3.1 has k_max = 3.14e4 (PID) and 3.59e4 (PD),
+  // k_fs = 1e6 N/m the discrete loop of 4.3.1 has k_max = 3.01e4 (PID) and 3.49e4 (PD),
   // against the thesis' 3.1e4 (fig. 4.6) and 3.5e4.
   double mass_kg = 0.30;
   // μ_a,vf: table 4.5 gives b = 1/(μ_a,vf + μ_s,df) = 3.33e-3 m/(N s), so the two add to 300;
@@ -70,10 +70,16 @@ struct ForkParams {
 
 /// Fork–sleeve spring and damper (eq. 2.5): k_fs = f_app/x_fork, c_fs = 1e-3·k_fs.
 struct CouplingParams {
-  // k_fs: estimate, 100 N displaces the fork 1 mm against the sleeve (fig. 2.4).
-  double stiffness_N_per_m = 1.0e5;
+  // k_fs: estimate, 150 N of synchronization force displaces the fork 0.15 mm against the
+  // sleeve (fig. 2.4). The thesis' fork stays close to its sleeve: at the end stop l_f ≈ l_s
+  // (fig. 5.3), and only the softer springs of 5.5 (k_fs × 0.61…0.80) leave a gap large enough to
+  // spoil the detent estimate, which reads the fork but acts on the sleeve. With 1e5 N/m the fork
+  // sat 1.5 mm ahead of the blocked sleeve, the detent estimate was 30 N off during every
+  // synchronization, so compensating the true profile, none or a wrong one gave the same sync
+  // times (5.4: ≈80 ms apart) and the prediction of 5.6 had nothing to improve.
+  double stiffness_N_per_m = 1.0e6;
   // c_fs = 1e-3 s · k_fs, as section 2.1.2 approximates it.
-  double damping_N_s_per_m = 100.0;
+  double damping_N_s_per_m = 1.0e3;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
