@@ -112,18 +112,19 @@ struct DetentTable {
   // Shape of fig. 2.8 as the thesis describes it (2.2.1, 5.1, fig. 5.3): pulls towards neutral
   // right after neutral (steep), about constant to 3.5 mm where it is smallest, rises through
   // zero at 4.5 mm, pushes towards the end stop (counteracting when disengaging) beyond 4.5 mm.
-  // The push keeps rising to 100 N at the end stop (REFERENCE.md range 30–150 N): 5.1 says the
-  // detent accelerates the sleeve "the last interval towards the end stop" to ≈0.4 m/s, and the
-  // fork and sleeve follow a force within m/(μ_a,vf + μ_s,df) ≈ 2 ms, so the impact speed is about
-  // the push at impact over 300 N s/m; with a push falling to 20 N at the stop (the earlier table,
-  // peak 50 N at 5.5–7 mm) the speeds were 0.04–0.13 m/s and the fork, lagging the sleeve, had
-  // its detent over-compensated on the 7–8 mm slope and stopped short of the negative end stop.
+  // The push is a 120 N plateau from 5.5 mm to the end stop (REFERENCE.md range 30–150 N): 5.1
+  // says the detent accelerates the sleeve "the last interval towards the end stop" to ≈0.4 m/s.
+  // The compensation reads the detent T_ad + T_cd late, so on the rise from 4.5 to 5.5 mm it
+  // lags the push, and the sleeve leaves the rise fast; fork and sleeve then follow the plateau's
+  // residual within m/(μ_a,vf + μ_s,df) ≈ 2 ms. End-stop speeds of the normal case (positive /
+  // negative gear): plateau 100 N 0.23 / 0.39 m/s, 110 N 0.26 / 0.43, 120 N 0.30 / 0.46, 130 N
+  // 0.34 / 0.50; the earlier table rising 50 → 100 N over 5.5–8 mm gave 0.18 / 0.25 once the
+  // coupling was stiffened (k_fs) and the fork no longer lagged its sleeve by a millimetre.
   // Antisymmetric: F(−l) = −F(l).
-  std::vector<double> positions_m = {-8.0e-3, -7.5e-3, -7.0e-3, -5.5e-3, -4.5e-3, -3.5e-3, -3.0e-3, -0.8e-3,
-                                     -0.3e-3, 0.0,     0.3e-3,  0.8e-3,  3.0e-3,  3.5e-3,  4.5e-3,  5.5e-3,
-                                     7.0e-3,  7.5e-3,  8.0e-3};
-  std::vector<double> forces_N = {-100.0, -90.0, -70.0, -50.0, 0.0,  40.0, 30.0, 30.0, 40.0, 0.0,
-                                  -40.0,  -30.0, -30.0, -40.0, 0.0, 50.0, 70.0, 90.0, 100.0};
+  std::vector<double> positions_m = {-8.0e-3, -5.5e-3, -4.5e-3, -3.5e-3, -3.0e-3, -0.8e-3, -0.3e-3, 0.0,
+                                     0.3e-3,  0.8e-3,  3.0e-3,  3.5e-3,  4.5e-3,  5.5e-3,  8.0e-3};
+  std::vector<double> forces_N = {-120.0, -120.0, 0.0, 40.0, 30.0, 30.0, 40.0, 0.0,
+                                  -40.0,  -30.0,  -30.0, -40.0, 0.0, 120.0, 120.0};
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {

@@ -351,9 +351,9 @@ TEST(PlantBadInput, RejectedNamingTheField) {
   ExpectRejected("plant.hydraulics.area_1_m2=0", "plant.hydraulics.area_1_m2");
   ExpectRejected("plant.shafts.input_inertia_kg_m2=-1", "plant.shafts.input_inertia_kg_m2");
   ExpectRejected("plant.hydraulics.max_pressure_Pa=0", "plant.hydraulics.max_pressure_Pa");
-  ExpectRejected("plant.sleeve.detent.positions_m=[-8e-3,-7.5e-3,-7e-3,-5.5e-3,-4.5e-3,-3.5e-3,-3e-3,-0.8e-3,"
-                 "-0.3e-3,0,0.8e-3,0.3e-3,3e-3,3.5e-3,4.5e-3,5.5e-3,7e-3,7.5e-3,8e-3]",
-                 "plant.sleeve.detent.positions_m[11]");
+  ExpectRejected("plant.sleeve.detent.positions_m=[-8e-3,-5.5e-3,-4.5e-3,-3.5e-3,-3e-3,-0.8e-3,-0.3e-3,0,"
+                 "0.8e-3,0.3e-3,3e-3,3.5e-3,4.5e-3,5.5e-3,8e-3]",
+                 "plant.sleeve.detent.positions_m[9]");
   ExpectRejected("plant.sleeve.detent.forces_N=[-20,-30,-50,-50,0,40,30,30,40,0,-40,-30,-30,-40,0,50,50,30,25]",
                  "plant.sleeve.detent.forces_N");
   ExpectRejected("plant.sleeve.sync_position_m=0.004", "plant.sleeve.sync_position_m");
