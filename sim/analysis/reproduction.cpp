@@ -142,12 +142,6 @@ ReproductionRow ForceShapeRow(const ClosedLoopResult& normal, const config::Conf
                          " N for " + F(100 * held_fraction) + "% of " + F(duration_s * 1e3) + " ms");
 }
 
-double SlipAt(const plant::TraceRecorder& t, double time_s, const char* column) {
-  for (std::size_t i = 0; i < t.rows(); ++i)
-    if (t.Value(i, "t_s") >= time_s) return t.Value(i, column);
-  return NAN;
-}
-
 double PeakAbsAfter(const plant::TraceRecorder& t, double time_s, double until_s, const char* column) {
   double best = 0.0;
   for (std::size_t i = 0; i < t.rows(); ++i) {
@@ -216,19 +210,21 @@ std::vector<ReproductionRow> RunReproduction(const config::Config& base, const S
   {  // C1: cold, slip −30 rad/s (5.2).
     const auto& r = runs["cold_negative_slip"];
     const auto& t = *r.trace;
-    const double t_req = configs["cold_negative_slip"].scenario.gear_requests.front().time_s;
-    const double slip0 = std::abs(SlipAt(t, t_req, "slip_positive_rad_per_s"));
+    // The slip grows after the sleeve arrives, until the requested force reaches the rings (5.2).
     const double sync_start = Metric(r, Gear::kPositive, [](const EngagementMetrics& e) { return e.sync_start_s; });
-    const double peak = PeakAbsAfter(t, t_req, std::isfinite(sync_start) ? sync_start + 0.05 : t_req + 0.1,
-                                     "slip_positive_rad_per_s");
+    const double slip0 = std::abs(Metric(r, Gear::kPositive, [](const EngagementMetrics& e) {
+      return e.slip_at_sync_start_rad_per_s;
+    }));
+    const double peak = PeakAbsAfter(t, sync_start, sync_start + 0.05, "slip_positive_rad_per_s");
     const double v_end = Metric(r, Gear::kPositive, EndStopSpeed);
     const double v_end_normal = Metric(normal, Gear::kPositive, EndStopSpeed);
     const double f_peak = Metric(r, Gear::kPositive, PeakForce);
     rows.push_back(Qualitative(
         "C1", "cold (10 °C), slip −30 rad/s",
         "slip magnitude first grows, sleeve released under large force, hits the end stop hard",
-        "peak |slip| > |slip| at the request, and end-stop speed > normal's", peak > slip0 && v_end > v_end_normal,
-        "|slip| at request " + F(slip0) + ", peak after " + F(peak) + " rad/s; peak sync force " + F(f_peak) +
+        "peak |slip| within 50 ms of the sync start > |slip| at the sync start, and end-stop speed > normal's",
+        peak > slip0 && v_end > v_end_normal,
+        "|slip| at sync start " + F(slip0) + ", peak after " + F(peak) + " rad/s; peak sync force " + F(f_peak) +
             " N; end-stop speed " + F(v_end) + " m/s (normal " + F(v_end_normal) + ")"));
   }
   {  // C2: cold, slip +30 rad/s: drag helps, lower force request.

@@ -213,6 +213,18 @@ TEST(Scenarios, ExampleFilesEqualTheBuiltins) {
   }
 }
 
+// 5.2's ±30 rad/s is the slip the cold synchronizations start from (builtin_scenarios.cpp): the
+// initial slips are chosen so that the 10 °C drag brings them there while the sleeve travels.
+TEST(Scenarios, ColdCasesReachTheSynchronizationPositionWithThirtyRadPerSecondOfSlip) {
+  for (const auto& [name, slip] : {std::pair{"cold_positive_slip", 30.0}, std::pair{"cold_negative_slip", -30.0}}) {
+    const ClosedLoopResult& r = TracedRun(name);
+    ASSERT_FALSE(r.engagements.empty()) << name;
+    const EngagementMetrics& e = r.engagements.front();
+    EXPECT_TRUE(e.blocked) << name;
+    EXPECT_NEAR(e.slip_at_sync_start_rad_per_s, slip, 0.1 * std::abs(slip)) << name;
+  }
+}
+
 TEST(Scenarios, SampleTimeCasesRecomputeTheTransportGains) {
   const ClosedLoop normal(ScenarioConfig("normal"));
   const ClosedLoop half(ScenarioConfig("sample_time_half"));
