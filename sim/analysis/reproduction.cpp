@@ -30,7 +30,8 @@ bool Within(double ours, double thesis, double fraction) {
 
 ReproductionRow Relative(std::string id, std::string quantity, std::string unit, double thesis, double ours,
                          double fraction) {
-  ReproductionRow r{std::move(id), std::move(quantity), std::move(unit), thesis, "", ours};
+  ReproductionRow r;
+  r.id = std::move(id), r.quantity = std::move(quantity), r.unit = std::move(unit), r.thesis = thesis, r.ours = ours;
   r.tolerance = "±" + F(fraction * 100.0, 2) + "%";
   r.pass = Within(ours, thesis, fraction);
   r.measured = "ours " + F(ours, 4) + " vs thesis " + F(thesis, 4) + " (" +
@@ -41,7 +42,9 @@ ReproductionRow Relative(std::string id, std::string quantity, std::string unit,
 ReproductionRow Qualitative(std::string id, std::string quantity, std::string statement, std::string tolerance,
                             bool pass, std::string measured, std::optional<double> ours = std::nullopt,
                             std::string unit = "") {
-  ReproductionRow r{std::move(id), std::move(quantity), std::move(unit), std::nullopt, std::move(statement), ours};
+  ReproductionRow r;
+  r.id = std::move(id), r.quantity = std::move(quantity), r.unit = std::move(unit);
+  r.thesis_text = std::move(statement), r.ours = ours;
   r.tolerance = std::move(tolerance);
   r.pass = pass;
   r.measured = std::move(measured);
@@ -183,8 +186,8 @@ std::vector<ReproductionRow> RunReproduction(const config::Config& base, const S
   {
     const double pos = Metric(normal, Gear::kPositive, EngagementTime);
     const double neg = Metric(normal, Gear::kNegative, EngagementTime);
-    ReproductionRow r{"S3", "engagement time, positive / negative gear", "s", 0.400, "≈ 400 ms / ≈ 300 ms", pos};
-    r.tolerance = "±20% each";
+    ReproductionRow r{"S3", "engagement time, positive / negative gear", "s", 0.400, "≈ 400 ms / ≈ 300 ms", pos,
+                      "±20% each", false, ""};
     r.pass = Within(pos, 0.400, 0.20) && Within(neg, 0.300, 0.20);
     r.measured = "positive " + F(pos * 1e3) + " ms (thesis 400), negative " + F(neg * 1e3) + " ms (thesis 300)";
     rows.push_back(r);
@@ -199,8 +202,8 @@ std::vector<ReproductionRow> RunReproduction(const config::Config& base, const S
   }
   {
     const double pos = Metric(normal, Gear::kPositive, EndStopSpeed), neg = Metric(normal, Gear::kNegative, EndStopSpeed);
-    ReproductionRow r{"S5", "sleeve speed at the end stop (both gears)", "m/s", 0.4, "≈ 0.4 m/s", pos};
-    r.tolerance = "0.25–0.55 m/s each";
+    ReproductionRow r{"S5", "sleeve speed at the end stop (both gears)", "m/s", 0.4, "≈ 0.4 m/s", pos,
+                      "0.25–0.55 m/s each", false, ""};
     r.pass = pos >= 0.25 && pos <= 0.55 && neg >= 0.25 && neg <= 0.55;
     r.measured = "positive " + F(pos) + " m/s, negative " + F(neg) + " m/s";
     rows.push_back(r);

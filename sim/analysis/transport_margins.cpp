@@ -18,7 +18,7 @@ std::vector<StateLoopMargins> TransportLoopMargins(const PlantParams& plant, con
                                                             {"disengaging", &controller.transport.disengaging}};
   std::vector<StateLoopMargins> out;
   for (const auto& [name, pid] : states) {
-    StateLoopMargins m{name, pid->K_N_per_m, pid->Ki_per_s, pid->Kd_s};
+    StateLoopMargins m{name, pid->K_N_per_m, pid->Ki_per_s, pid->Kd_s, false, std::nullopt, std::nullopt};
     if (pid->K_N_per_m > 0.0) {
       const auto open_loop =
           design::Series(design::DiscretePid({pid->K_N_per_m, pid->Ki_per_s, pid->Kd_s}, ts), loop_plant);
