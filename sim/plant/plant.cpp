@@ -12,8 +12,9 @@ constexpr double kInactive = -1.0;         // guard value of a guard that cannot
 constexpr double kLocateTolerance_s = 2e-13;
 constexpr std::size_t kPendingReserve = 64;
 constexpr std::uint64_t kStallSteps = 20000;  // steps beyond the regular ones before an Advance is stalled
-// A held step (Plant::Held) may be this many times max_step_s: only ω_i is integrated then, whose
-// rate varies with the drag law alone (relative change < 1e-3 over 3.2 ms at the default step).
+// A step with the sleeve held (Plant::Held, Plant::Anchored) may be this many times max_step_s: the
+// fork is at rest or in closed form, and only ω_i is integrated, whose rate varies with the drag
+// law alone (relative change < 1e-3 over 3.2 ms at the default step).
 constexpr double kHeldStepFactor = 32.0;
 
 // A guard fires when it reaches zero from below, or leaves zero upwards (a contact that was
@@ -24,6 +25,7 @@ int SideOf(double position_m) { return position_m >= 0.0 ? 1 : -1; }
 std::size_t Index(int side) { return side > 0 ? 0 : 1; }
 Gear GearOf(int side) { return side > 0 ? Gear::kPositive : Gear::kNegative; }
 int SideOf(Gear gear) { return gear == Gear::kPositive ? 1 : gear == Gear::kNegative ? -1 : 0; }
+bool SleeveHeld(const PlantModes& m) { return m.sleeve == SleeveMode::kBlocked || m.sleeve == SleeveMode::kAtEndStop; }
 
 // splitmix64: a small, fast generator whose whole state is one integer in PlantState.
 double NextUniform(std::uint64_t& state) {
@@ -104,6 +106,7 @@ enum Plant::Guard : int {
 Plant::Plant(const PlantParams& params, const PlantSetup& setup)
     : hydraulics_(params.hydraulics),
       fork_(params.fork),
+      anchored_fork_(params.fork, params.coupling, params.hydraulics),
       coupling_(params.coupling),
       sensor_(params.sensor),
       sleeve_(params.sleeve, params.sleeve.detent),
@@ -217,8 +220,14 @@ Plant::Evaluation Plant::Evaluate(const PlantModes& m, const Kinematics& x) cons
 }
 
 
-bool Plant::Held(const PlantModes& m) {
-  return m.fork == ForkMode::kStuck && (m.sleeve == SleeveMode::kBlocked || m.sleeve == SleeveMode::kAtEndStop);
+bool Plant::Held(const PlantModes& m) { return m.fork == ForkMode::kStuck && SleeveHeld(m); }
+
+bool Plant::Anchored(const PlantModes& m) const {
+  // Not at an end stop: a fork relaxing there after the pressures are removed approaches its
+  // equilibrium x_eq = l_s − f_coulomb/k_fs, which lies on a half count of the position sensor at the
+  // default parameters (5 µm); the closed form reaches x_eq's double where RK4 stops short of it, and
+  // y1 then differs by one count (the controller's metrics by up to 2 %).
+  return m.fork == ForkMode::kSliding && m.sleeve == SleeveMode::kBlocked && anchored_fork_.available();
 }
 
 std::array<double, 6> Plant::Rates(const PlantModes& m, const Evaluation& k1, const Kinematics& y) const {
@@ -242,6 +251,15 @@ void Plant::Step(const PlantState& s, const Evaluation& k1, double dt, Kinematic
   mid.p2_Pa = Hydraulics::PressureAfter(x.p2_Pa, s.p2_valve_request_Pa, half_decay);
   end.p1_Pa = Hydraulics::PressureAfter(x.p1_Pa, s.p1_valve_request_Pa, full_decay);
   end.p2_Pa = Hydraulics::PressureAfter(x.p2_Pa, s.p2_valve_request_Pa, full_decay);
+  out = end;
+  if (Anchored(s.mode)) StepAnchored(s, k1, dt, half_decay, full_decay, out);
+  else StepRk4(s, k1, dt, mid, out);
+  out_eval = Evaluate(s.mode, out);
+}
+
+void Plant::StepRk4(const PlantState& s, const Evaluation& k1, double dt, const Kinematics& mid,
+                    Kinematics& end) const {
+  const Kinematics& x = s.x;
   auto set = [&x](Kinematics& y, const std::array<double, 6>& r, double h) {
     y.fork_position_m = x.fork_position_m + h * r[0];
     y.fork_velocity_m_per_s = x.fork_velocity_m_per_s + h * r[1];
@@ -260,9 +278,39 @@ void Plant::Step(const PlantState& s, const Evaluation& k1, double dt, Kinematic
   const std::array<double, 6> k4 = Rates(s.mode, k1, y);
   std::array<double, 6> r;
   for (std::size_t i = 0; i < r.size(); ++i) r[i] = (k1.rate[i] + 2.0 * (k2[i] + k3[i]) + k4[i]) / 6.0;
-  out = end;
-  set(out, r, dt);
-  out_eval = Evaluate(s.mode, out);
+  set(end, r, dt);
+}
+
+void Plant::StepAnchored(const PlantState& s, const Evaluation& k1, double dt, double half_decay, double full_decay,
+                         Kinematics& end) const {
+  const Kinematics& x = s.x;
+  const PlantModes& m = s.mode;
+  const double constant_N = hydraulics_.PistonForce(s.p1_valve_request_Pa, s.p2_valve_request_Pa);
+  const double decaying_N =
+      hydraulics_.PistonForce(x.p1_Pa - s.p1_valve_request_Pa, x.p2_Pa - s.p2_valve_request_Pa);
+  auto motion = [&](double t, double decay) {
+    return anchored_fork_.After(t, decay, x.fork_position_m, x.fork_velocity_m_per_s, x.sleeve_position_m,
+                                m.fork_direction, constant_N, decaying_N);
+  };
+  const AnchoredFork::Motion half = motion(0.5 * dt, half_decay), full = motion(dt, full_decay);
+  end.fork_position_m = full.position_m;
+  end.fork_velocity_m_per_s = full.velocity_m_per_s;
+  if (m.locked_gear != Gear::kNeutral) return;
+  // Sync impulse ∫M_a dt in closed form (M_a is linear in F_s,r = F_fs + F_s,det while blocked, eq. 2.9;
+  // the sleeve rests, so its friction is zero); the drag, slow in ω_i, by RK4 on ω_i − ∫M_a dt / J_i.
+  auto sync_impulse = [&](const AnchoredFork::Motion& f, double t) {
+    if (m.sleeve != SleeveMode::kBlocked) return 0.0;
+    return -m.slip_sign_at_block * synchronizer_.gain_m() * m.side * (f.coupling_impulse_N_s + k1.detent_N * t);
+  };
+  const double j = shafts_.inertia_kg_m2();
+  const double half_sync = sync_impulse(half, 0.5 * dt), full_sync = sync_impulse(full, dt);
+  const double d1 = k1.drag_torque_Nm;
+  const double d2 = shafts_.Drag(x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d1) / j);
+  const double d3 = shafts_.Drag(x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d2) / j);
+  const double d4 = shafts_.Drag(x.input_speed_rad_per_s + (full_sync + dt * d3) / j);
+  const double impulse = full_sync + dt * (d1 + 2.0 * (d2 + d3) + d4) / 6.0;
+  end.input_speed_rad_per_s = x.input_speed_rad_per_s + impulse / j;
+  end.shaft_impulse_N_m_s = x.shaft_impulse_N_m_s + impulse;
 }
 
 void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& g) const {
@@ -498,7 +546,7 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     if (s.steps > step_budget) return {AdvanceStatus::kStalled, "the integrator stalled: located events chatter"};
     ApplyArrivedRequests(s);
     // Step lengths are exact (not t_next − t) so that full steps reuse the cached valve decay.
-    double dt = Held(s.mode) ? kHeldStepFactor * simulation_.max_step_s : simulation_.max_step_s;
+    double dt = Held(s.mode) || Anchored(s.mode) ? kHeldStepFactor * simulation_.max_step_s : simulation_.max_step_s;
     double t_next = s.x.t_s + dt;
     auto stop_at = [&](double t) {
       if (t < t_next) {
@@ -555,6 +603,19 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
   }
   ApplyArrivedRequests(s);
   return {AdvanceStatus::kOk, "reached the end time"};
+}
+
+Kinematics Plant::Within(const Kinematics& before, const PlantState& after, double t_s) const {
+  PlantState s;
+  s.x = before;
+  s.mode = after.mode;
+  s.p1_valve_request_Pa = after.p1_valve_request_Pa;
+  s.p2_valve_request_Pa = after.p2_valve_request_Pa;
+  Kinematics x;
+  Evaluation e;
+  Step(s, Evaluate(s.mode, before), t_s - before.t_s, x, e);
+  x.t_s = t_s;
+  return x;
 }
 
 Measurement Plant::Measure(const Kinematics& x, std::mt19937_64* rng) const {

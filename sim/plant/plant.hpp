@@ -11,7 +11,9 @@
 // (the control delay T_cd is the caller's: it issues at t_k what it computed from earlier samples).
 //
 // Advance integrates with classical RK4 and a step bounded by SimulationParams::max_step_s (32 times
-// that while the fork is stuck and the sleeve held, when only ω_i is integrated). The
+// that while the sleeve is held: with the fork stuck only ω_i is integrated; with the sleeve
+// blocked and the fork sliding the fork follows its closed form, AnchoredFork, and ω_i takes the
+// sync impulse from it). The
 // valve lag is solved exactly inside each step, and steps end exactly at the arrival instants
 // of delayed pressure requests. Every other discontinuity is located by root finding on a guard
 // function (to ≈1e-13 s) and handled there: fork stick↔slip, arrival at ±l_synch (blocking or
@@ -27,6 +29,7 @@
 #include "sim/config/config.hpp"
 #include "sim/params/plant_params.hpp"
 #include "sim/params/simulation_params.hpp"
+#include "sim/plant/anchored_fork.hpp"
 #include "sim/plant/coupling.hpp"
 #include "sim/plant/dogging.hpp"
 #include "sim/plant/fork.hpp"
@@ -86,6 +89,10 @@ class Plant {
   /// Makes the modes of `state` consistent with its continuous part (stick/slip, contacts), logging to `events`.
   void Settle(PlantState& state, std::vector<PlantEvent>* events) const;
 
+  /// Returns the state at `t_s` inside a step from `before` to `after` (the modes and valve requests of `after`
+  /// held throughout), as the integrator moves it: dense output for traces.
+  Kinematics Within(const Kinematics& before, const PlantState& after, double t_s) const;
+
   /// Returns y1 (eq. 2.7, quantised), y2 = ω_i and y3 = ω_o at `x`; adds seeded sensor noise when `rng` is given.
   Measurement Measure(const Kinematics& x, std::mt19937_64* rng) const;
 
@@ -110,10 +117,17 @@ class Plant {
   // True when the fork is stuck and the sleeve blocked or at an end stop: nothing stiff moves, only
   // the pressures (solved exactly) and ω_i change, so the step may exceed max_step_s.
   static bool Held(const PlantModes& mode);
+  // True when the fork slides against the blocked sleeve and AnchoredFork moves it in closed form.
+  bool Anchored(const PlantModes& mode) const;
   Evaluation Evaluate(const PlantModes& mode, const Kinematics& x) const;
   // The RK4 stage rates at `y`; in a held mode only ω_i's, with the other forces taken from `k1`.
   std::array<double, 6> Rates(const PlantModes& mode, const Evaluation& k1, const Kinematics& y) const;
   void Step(const PlantState& s, const Evaluation& k1, double dt, Kinematics& out, Evaluation& out_eval) const;
+  // The RK4 step of Step from `s` to `end` (pressures of `mid` and `end` already set).
+  void StepRk4(const PlantState& s, const Evaluation& k1, double dt, const Kinematics& mid, Kinematics& end) const;
+  // The closed-form step of Step for an Anchored mode, given the valve decays over dt/2 and dt.
+  void StepAnchored(const PlantState& s, const Evaluation& k1, double dt, double half_decay, double full_decay,
+                    Kinematics& end) const;
   void Guards(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& g) const;
   double Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo, double g_hi) const;
   void Transition(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
@@ -124,6 +138,7 @@ class Plant {
 
   Hydraulics hydraulics_;
   Fork fork_;
+  AnchoredFork anchored_fork_;
   Coupling coupling_;
   PositionSensor sensor_;
   Sleeve sleeve_;

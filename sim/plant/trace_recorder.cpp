@@ -35,22 +35,9 @@ void TraceRecorder::Record(const Plant& plant, const PlantState& state) {
 }
 
 void TraceRecorder::OnStep(const Plant& plant, const Kinematics& before, const PlantState& after) {
-  const double span = after.x.t_s - before.t_s;
   for (double t = next_index_ * interval_s_; t <= after.x.t_s; t = ++next_index_ * interval_s_) {
-    const double w = span > 0.0 ? std::clamp((t - before.t_s) / span, 0.0, 1.0) : 1.0;
-    auto mix = [w](double a, double b) { return a + w * (b - a); };
-    Kinematics x;
+    Kinematics x = t >= after.x.t_s ? after.x : plant.Within(before, after, std::max(t, before.t_s));
     x.t_s = t;
-    // Pressures follow the valve lag exactly (a held step is long against a_h); the rest linearly.
-    const double decay = plant.hydraulics().Decay(t - before.t_s);
-    x.p1_Pa = Hydraulics::PressureAfter(before.p1_Pa, after.p1_valve_request_Pa, decay);
-    x.p2_Pa = Hydraulics::PressureAfter(before.p2_Pa, after.p2_valve_request_Pa, decay);
-    x.fork_position_m = mix(before.fork_position_m, after.x.fork_position_m);
-    x.fork_velocity_m_per_s = mix(before.fork_velocity_m_per_s, after.x.fork_velocity_m_per_s);
-    x.sleeve_position_m = mix(before.sleeve_position_m, after.x.sleeve_position_m);
-    x.sleeve_velocity_m_per_s = mix(before.sleeve_velocity_m_per_s, after.x.sleeve_velocity_m_per_s);
-    x.input_speed_rad_per_s = mix(before.input_speed_rad_per_s, after.x.input_speed_rad_per_s);
-    x.shaft_impulse_N_m_s = mix(before.shaft_impulse_N_m_s, after.x.shaft_impulse_N_m_s);
     Append(plant, after, x);
   }
 }

@@ -1,10 +1,10 @@
 #pragma once
 // Records plant trajectories as rows at a fixed interval, with the trace.csv columns of
-// CONTRACTS.md that the plant knows. Rows between integration steps are interpolated linearly,
-// the pressures along the exact valve lag (steps never straddle an event, so no discontinuity is
-// smeared). A closed loop adds its own
-// columns (state, gear_request, controller_force_N, ...) as "extra" columns: it names them at
-// construction and sets their held values with SetExtra before each Advance.
+// CONTRACTS.md that the plant knows. Rows between integration steps come from Plant::Within, the
+// step repeated to the row's time (steps never straddle an event, so no discontinuity is smeared;
+// long held steps keep their closed forms). A closed loop adds its own columns (state,
+// gear_request, controller_force_N, ...) as "extra" columns: it names them at construction and
+// sets their held values with SetExtra before each Advance.
 
 #include <cstddef>
 #include <string>

@@ -1,0 +1,62 @@
+#include "sim/plant/anchored_fork.hpp"
+
+#include <cmath>
+
+namespace dctsync::sim::plant {
+
+namespace {
+
+// |m/a_h² − C/a_h + k| below this fraction of m/a_h² + C/a_h + k leaves the closed form to RK4.
+constexpr double kResonanceMargin = 1e-3;
+
+}  // namespace
+
+AnchoredFork::AnchoredFork(const ForkParams& fork, const CouplingParams& coupling, const HydraulicsParams& hydraulics)
+    : mass_kg_(fork.mass_kg),
+      stiffness_N_per_m_(coupling.stiffness_N_per_m),
+      coupling_damping_N_s_per_m_(coupling.damping_N_s_per_m),
+      damping_N_s_per_m_(coupling.damping_N_s_per_m + fork.viscous_friction_N_s_per_m),
+      coulomb_N_(fork.coulomb_friction_N),
+      time_constant_s_(hydraulics.valve_time_constant_s) {
+  const double m = mass_kg_, c = damping_N_s_per_m_, k = stiffness_N_per_m_, a = time_constant_s_;
+  const double resonance = m / (a * a) - c / a + k;
+  available_ = std::abs(resonance) > kResonanceMargin * (m / (a * a) + c / a + k);
+  particular_per_N_ = 1.0 / resonance;
+  real_part_per_s_ = -c / (2.0 * m);
+  delta_squared_ = real_part_per_s_ * real_part_per_s_ - k / m;
+}
+
+AnchoredFork::Motion AnchoredFork::After(double t, double decay, double x0, double v0, double sleeve_m,
+                                         int direction, double piston_constant_N, double piston_decaying_N) const {
+  const double k = stiffness_N_per_m_, s = real_part_per_s_;
+  const double offset = (piston_constant_N - direction * coulomb_N_) / k;  // equilibrium x_eq − l_s
+  const double w = piston_decaying_N * particular_per_N_;
+  // Homogeneous part h = e^(st)·(C(t)·h0 + S(t)·(ḣ0 − s·h0)), with C' = δ²·S and S' = C.
+  const double h0 = x0 - sleeve_m - offset - w, hd0 = v0 + w / time_constant_s_;
+  double c_t = 1.0, s_t = t;
+  if (delta_squared_ > 0.0) {
+    const double delta = std::sqrt(delta_squared_);
+    c_t = std::cosh(delta * t);
+    s_t = std::sinh(delta * t) / delta;
+  } else if (delta_squared_ < 0.0) {
+    const double omega = std::sqrt(-delta_squared_);
+    c_t = std::cos(omega * t);
+    s_t = std::sin(omega * t) / omega;
+  }
+  const double envelope = std::exp(s * t), beta = hd0 - s * h0;
+  const double h = envelope * (c_t * h0 + s_t * beta);
+  const double hd = envelope * (s * (c_t * h0 + s_t * beta) + delta_squared_ * s_t * h0 + c_t * beta);
+  // The position advances by its increment, as an integrator's does: near the equilibrium a motion
+  // below the position's rounding leaves it where it is instead of snapping it onto x_eq.
+  const double displacement = w * (decay - 1.0) + (h - h0);
+  Motion out;
+  out.position_m = x0 + displacement;
+  out.velocity_m_per_s = -w * decay / time_constant_s_ + hd;
+  // k·∫h dt follows from the homogeneous equation: m·ḧ + C·ḣ + k·h = 0.
+  const double k_integral_h = -mass_kg_ * (hd - hd0) - damping_N_s_per_m_ * (h - h0);
+  out.coupling_impulse_N_s = k * (offset * t + w * time_constant_s_ * (1.0 - decay)) + k_integral_h +
+                             coupling_damping_N_s_per_m_ * displacement;
+  return out;
+}
+
+}  // namespace dctsync::sim::plant
