@@ -167,9 +167,11 @@ struct StateMachineParams {
   double sync_done_slip_rad_per_s = 2.0;
   // Idle-line pressure (CalcBackPressure): enough braking force without saturating the active line.
   double back_pressure_Pa = 2.0e5;
-  // Position reference of ±1 (Before Synchronization): l_synch + this, stepped. The fork leads
-  // the sleeve by F_fs/k_fs while it pushes (0.03 mm at 30 N of detent with the nominal k_fs), so
-  // a reference of exactly l_synch would leave the sleeve short of the synchronization position.
+  // Position reference of ±1 (Before Synchronization): l_synch + this, stepped. Aimed at l_synch
+  // itself, the PD part slows the fork as it nears the target while the detent pulls back
+  // (30–40 N from 0.8 to 3.5 mm), and the sleeve creeps the last tenths of a millimetre: in the
+  // normal case it arrives 75 ms after the request with 0, 60 ms with 0.2 mm, 52 ms with 0.5 mm,
+  // at 0.04 m/s (S4: < 0.1 m/s). The cold scenarios' initial slips assume this arrival time.
   double before_sync_reference_offset_m = 0.5e-3;
   // ±1 -> ±2 when direction·y1 >= l_synch + this (fig. 4.2: the fork has reached the
   // synchronization position), or on StateShift.
