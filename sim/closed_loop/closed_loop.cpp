@@ -12,6 +12,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kEventReserve = 256;
+// Step of the backward drag integration in InputSpeedForSlipAtSyncStart (the drag changes ω_i by
+// at most a few hundred rad/s²; RK4 at 0.1 ms is exact to far below a µrad/s).
+constexpr double kBackwardDragStep_s = 1.0e-4;
 constexpr std::uint64_t kWallClockCheckSamples = 64;
 
 using plant::PlantEvent;
@@ -67,11 +70,54 @@ ClosedLoop::ClosedLoop(const config::Config& config)
       control_(config.plant, config.controller, config.scenario.oil_temperature_C),
       sample_time_s_(config.controller.sample_time_s),
       delay_samples_(config.controller.control_delay_samples),
-      state_(plant_.InitialState(plant::InitialInputSpeed(config, plant_))),
-      delayed_(static_cast<std::size_t>(config.controller.control_delay_samples) + 1) {}
+      initial_input_speed_rad_per_s_(plant::InitialInputSpeed(config, plant_)),
+      state_(plant_.InitialState(initial_input_speed_rad_per_s_)),
+      delayed_(static_cast<std::size_t>(config.controller.control_delay_samples) + 1) {
+  if (config.scenario.slip_at_sync_start_rad_per_s)
+    initial_input_speed_rad_per_s_ = InputSpeedForSlipAtSyncStart(*config.scenario.slip_at_sync_start_rad_per_s);
+}
+
+double ClosedLoop::InputSpeedForSlipAtSyncStart(double slip_rad_per_s) {
+  int side = 0;
+  for (const GearRequest& r : config_.scenario.gear_requests)
+    if (r.gear != Gear::kNeutral) {
+      side = SideOf(r.gear);
+      break;
+    }
+  const double at_arrival = plant_.shafts().Reference(side >= 0 ? 1 : -1) + slip_rad_per_s;
+  if (side == 0) return at_arrival;
+  // Until the sleeve reaches l_synch nothing the controller does depends on ω_i (the state
+  // machine of ±1 follows y1; the drag compensation acts in ±2 only), so one run to the arrival
+  // gives its time whatever the initial speed.
+  initial_input_speed_rad_per_s_ = at_arrival;
+  Start();
+  std::vector<PlantEvent> events;
+  double arrival_s = kNaN;
+  while (std::isnan(arrival_s) && state_.x.t_s < config_.scenario.duration_s) {
+    events.clear();
+    if (StepSample(&events, nullptr).status != plant::AdvanceStatus::kOk) break;
+    for (const PlantEvent& e : events)
+      if ((e.kind == PlantEventKind::kSyncArrival || e.kind == PlantEventKind::kSyncPassed) && e.side == side) {
+        arrival_s = e.t_s;
+        break;
+      }
+  }
+  if (std::isnan(arrival_s)) return at_arrival;  // never arrives: the slip holds from t = 0
+  // Only the drag turns the shaft before the arrival: J_i dω/dt = M_drag(ω), integrated back to 0.
+  const plant::Shafts& shafts = plant_.shafts();
+  const auto rate = [&shafts](double w) { return shafts.Drag(w) / shafts.inertia_kg_m2(); };
+  const int steps = std::max(1, static_cast<int>(std::ceil(arrival_s / kBackwardDragStep_s)));
+  const double h = -arrival_s / steps;
+  double w = at_arrival;
+  for (int i = 0; i < steps; ++i) {
+    const double k1 = rate(w), k2 = rate(w + 0.5 * h * k1), k3 = rate(w + 0.5 * h * k2), k4 = rate(w + h * k3);
+    w += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  return w;
+}
 
 void ClosedLoop::Start() {
-  state_ = plant_.InitialState(plant::InitialInputSpeed(config_, plant_));
+  state_ = plant_.InitialState(initial_input_speed_rad_per_s_);
   control_.Reset();
   outputs_ = ControlOutputs{};
   std::fill(delayed_.begin(), delayed_.end(), ControlOutputs{});

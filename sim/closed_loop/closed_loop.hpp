@@ -131,12 +131,15 @@ class ClosedLoop {
   void SetTraceColumns(plant::TraceRecorder& recorder) const;
   std::vector<EngagementMetrics> Summarize(const std::vector<plant::PlantEvent>& events) const;
   void RecordWorkLeft(EngagementMetrics& m) const;
+  // Returns ω_i(0) that makes the slip `slip_rad_per_s` when the sleeve first reaches l_synch.
+  double InputSpeedForSlipAtSyncStart(double slip_rad_per_s);
 
   config::Config config_;
   plant::Plant plant_;
   ControlSoftware control_;
   double sample_time_s_;
   int delay_samples_;
+  double initial_input_speed_rad_per_s_;
   plant::PlantState state_;
   ControlOutputs outputs_;
   // Requests computed but not yet issued (control delay), a ring of delay_samples_ + 1 entries.

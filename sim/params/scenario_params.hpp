@@ -96,6 +96,10 @@ struct ScenarioParams {
   double output_speed_rad_per_s = 100.0;
   // Slip ω_i − RotSpeedReference to the first requested gear at t = 0; sets ω_i(0).
   double initial_slip_rad_per_s = 300.0;
+  // When set, replaces initial_slip_rad_per_s: ω_i(0) is solved so that the slip to the first
+  // requested gear is this when the sleeve first reaches the synchronization position (only the
+  // drag turns the input shaft until then). Closed loop only.
+  std::optional<double> slip_at_sync_start_rad_per_s;
   double duration_s = 1.2;
   std::vector<GearRequest> gear_requests = {{0.1, Gear::kPositive}, {0.7, Gear::kNegative}};
   TruthParams truth;
@@ -108,6 +112,7 @@ struct ScenarioParams {
     v.Number("oil_temperature_C", s.oil_temperature_C, Rule::Between(-40.0, 150.0), "degC");
     v.Number("output_speed_rad_per_s", s.output_speed_rad_per_s, Rule::NonNegative(), "rad/s");
     v.Number("initial_slip_rad_per_s", s.initial_slip_rad_per_s, Rule::Any(), "rad/s");
+    v.Number("slip_at_sync_start_rad_per_s", s.slip_at_sync_start_rad_per_s, Rule::Any(), "rad/s");
     v.Number("duration_s", s.duration_s, Rule::Positive(), "s");
     v.List("gear_requests", s.gear_requests);
     v.Group("truth", s.truth);

@@ -12,29 +12,29 @@ struct ScenarioText {
 };
 
 // Chapter 5, in its order. Cold cases (5.2): positive gear requested at 0 s, 10 degC. Their
-// +/-30 rad/s is read as the slip the synchronization starts from (5.1 quotes its slips there
-// too): at 10 degC the drag (≈1.5 N m, ≈500 rad/s² on J_i) changes the slip by ≈27 rad/s in the
-// 52 ms the sleeve needs to reach l_synch, so +30 rad/s at the request would arrive as ≈+4 rad/s,
-// below the 20 rad/s that blocks, and there would be no synchronization, where fig. 5.5 shows one
-// in both cases. The initial slips +57 / -7 rad/s arrive as +30.0 / -30.3 rad/s (checked by
-// tests/sim/closed_loop); fig. 5.4 ends before 0.6 s. detent_wrong (5.4): the compensation uses
-// a table that differs from the plant's in magnitude and break points (fig. 5.7): a weaker pull
-// near neutral (the sleeve sticks there until the integral enters), a pull over-estimated by
-// 20 N (-50 against -30 N) in the synchronization position, the rise towards the end stop
-// starting 0.3 mm earlier, 70 N from 5 to 6.5 mm falling to 30 N at the end stop, where the
-// plant's holds 120 N from 5.5 mm. The synchronization time then follows the force the estimate
-// adds or steals at l_synch (5.4, fig. 5.8): with the pull estimated at -25 N (5 N stolen) this
-// case synchronized 38 ms faster than detent_none (30 N stolen), at -40 N 48 ms, at -50 N 59 ms,
-// at -60 N 70 ms (thesis ≈80 ms). Both detent cases use f_ss = 150 N, f_end = 100 N as 5.4
-// states. Parameter variations (5.5): table 5.1 factors on the plant truth, the controller
-// unchanged, 0.2 mm sensor backlash.
+// +/-30 rad/s is the slip the synchronization starts from (scenario.slip_at_sync_start_rad_per_s;
+// 5.1 quotes its slips there too): at 10 degC the drag (≈1.5 N m, ≈500 rad/s² on J_i) changes
+// the slip by ≈27 rad/s in the 52 ms the sleeve needs to reach l_synch, so +30 rad/s at the
+// request would arrive as ≈+4 rad/s, below the 20 rad/s that blocks, and there would be no
+// synchronization, where fig. 5.5 shows one in both cases; fixing the slip at the arrival also
+// keeps it there for a controller that moves the sleeve more slowly. fig. 5.4 ends before 0.6 s.
+// detent_wrong (5.4): the compensation uses a table that differs from the plant's in magnitude and
+// break points (fig. 5.7): a weaker pull near neutral (the sleeve sticks there until the integral
+// enters), a pull over-estimated by 20 N (-50 against -30 N) in the synchronization position, the
+// rise towards the end stop starting 0.3 mm earlier, 70 N from 5 to 6.5 mm falling to 30 N at the
+// end stop, where the plant's holds 120 N from 5.5 mm. The synchronization time then follows the
+// force the estimate adds or steals at l_synch (5.4, fig. 5.8): with the pull estimated at -25 N
+// (5 N stolen) this case synchronized 38 ms faster than detent_none (30 N stolen), at -40 N 48 ms,
+// at -50 N 59 ms, at -60 N 70 ms (thesis ≈80 ms). Both detent cases use f_ss = 150 N, f_end = 100
+// N as 5.4 states. Parameter variations (5.5): table 5.1 factors on the plant truth, the
+// controller unchanged, 0.2 mm sensor backlash.
 const ScenarioText kScenarios[] = {
       {"normal", "Normal conditions (5.1): 60 °C, positive gear at 0.1 s, negative gear at 0.7 s",
        R"json({})json"},
       {"cold_positive_slip", "Cold oil (5.2): 10 °C, positive gear at 0 s, slip +30 rad/s at the synchronization start (the drag helps)",
-       R"json({"scenario": {"oil_temperature_C": 10.0, "initial_slip_rad_per_s": 57.0, "duration_s": 0.6, "gear_requests": [{"time_s": 0.0, "gear": "positive"}]}})json"},
+       R"json({"scenario": {"oil_temperature_C": 10.0, "slip_at_sync_start_rad_per_s": 30.0, "duration_s": 0.6, "gear_requests": [{"time_s": 0.0, "gear": "positive"}]}})json"},
       {"cold_negative_slip", "Cold oil (5.2): 10 °C, positive gear at 0 s, slip -30 rad/s at the synchronization start (the drag opposes)",
-       R"json({"scenario": {"oil_temperature_C": 10.0, "initial_slip_rad_per_s": -7.0, "duration_s": 0.6, "gear_requests": [{"time_s": 0.0, "gear": "positive"}]}})json"},
+       R"json({"scenario": {"oil_temperature_C": 10.0, "slip_at_sync_start_rad_per_s": -30.0, "duration_s": 0.6, "gear_requests": [{"time_s": 0.0, "gear": "positive"}]}})json"},
       {"sample_time_half", "Sample time T_s/2 (5.3), PID gains recomputed by eq. 4.9 / table 4.5",
        R"json({"controller": {"sample_time_s": 0.0015625}})json"},
       {"sample_time_double", "Sample time 2 T_s (5.3), PID gains recomputed by eq. 4.9 / table 4.5",
