@@ -171,7 +171,7 @@ struct StateMachineParams {
   // itself, the PD part slows the fork as it nears the target while the detent pulls back
   // (30–40 N from 0.8 to 3.5 mm), and the sleeve creeps the last tenths of a millimetre: in the
   // normal case it arrives 75 ms after the request with 0, 60 ms with 0.2 mm, 52 ms with 0.5 mm,
-  // at 0.04 m/s (S4: < 0.1 m/s). The cold scenarios' initial slips assume this arrival time.
+  // at 0.04 m/s (S4: < 0.1 m/s).
   double before_sync_reference_offset_m = 0.5e-3;
   // ±1 -> ±2 when direction·y1 >= l_synch + this (fig. 4.2: the fork has reached the
   // synchronization position), or on StateShift.
