@@ -3,7 +3,9 @@
 // Measured on the shared 2-core machine (load ≈ 6), CPU time: 10 273 steps, 2.2 ms (165 M
 // instructions under callgrind) with every step ≤ max_step_s; 2 018 steps, 0.39–0.41 ms (37 M
 // instructions) once held steps (fork stuck, sleeve blocked or at an end stop) integrate only ω_i
-// with up to 32·max_step_s.
+// with up to 32·max_step_s. With k_fs = 1e6 N/m: 8 475 steps, 1.1 ms; 1.5 k steps once the sliding
+// fork against a blocked sleeve or an end stop follows its closed form (AnchoredFork) with the same
+// long steps.
 
 #include <benchmark/benchmark.h>
 

@@ -1,6 +1,7 @@
 #include "sim/plant/anchored_fork.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace dctsync::sim::plant {
 
@@ -8,6 +9,8 @@ namespace {
 
 // |m/a_h² − C/a_h + k| below this fraction of m/a_h² + C/a_h + k leaves the closed form to RK4.
 constexpr double kResonanceMargin = 1e-3;
+// A step moving the fork by less than this many roundings (ε·|x|) of its position leaves it at rest.
+constexpr double kRestRoundings = 8.0;
 
 }  // namespace
 
@@ -46,9 +49,13 @@ AnchoredFork::Motion AnchoredFork::After(double t, double decay, double x0, doub
   const double envelope = std::exp(s * t), beta = hd0 - s * h0;
   const double h = envelope * (c_t * h0 + s_t * beta);
   const double hd = envelope * (s * (c_t * h0 + s_t * beta) + delta_squared_ * s_t * h0 + c_t * beta);
-  // The position advances by its increment, as an integrator's does: near the equilibrium a motion
-  // below the position's rounding leaves it where it is instead of snapping it onto x_eq.
+  // The position advances by its increment, as an integrator's does. A fork that would move by less
+  // than a few roundings of its position is at rest on its equilibrium and is left as it is: RK4's
+  // increments round away there too, while the closed form would snap it onto x_eq's double (which
+  // at the defaults lies on a half count of the position sensor, l_s − f_coulomb/k_fs = 7.995 mm).
   const double displacement = w * (decay - 1.0) + (h - h0);
+  if (std::abs(displacement) < kRestRoundings * std::numeric_limits<double>::epsilon() * std::abs(x0))
+    return {x0, v0, (k * (x0 - sleeve_m) + coupling_damping_N_s_per_m_ * v0) * t};
   Motion out;
   out.position_m = x0 + displacement;
   out.velocity_m_per_s = -w * decay / time_constant_s_ + hd;

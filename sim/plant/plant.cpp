@@ -16,6 +16,8 @@ constexpr std::uint64_t kStallSteps = 20000;  // steps beyond the regular ones b
 // fork is at rest or in closed form, and only ω_i is integrated, whose rate varies with the drag
 // law alone (relative change < 1e-3 over 3.2 ms at the default step).
 constexpr double kHeldStepFactor = 32.0;
+// Bisections locating the sync-force maximum inside a long blocked step (to dt·2⁻²⁴ ≈ 0.2 ns).
+constexpr int kPeakBisections = 24;
 
 // A guard fires when it reaches zero from below, or leaves zero upwards (a contact that was
 // released exactly at its boundary and is pushed back into it).
@@ -223,11 +225,7 @@ Plant::Evaluation Plant::Evaluate(const PlantModes& m, const Kinematics& x) cons
 bool Plant::Held(const PlantModes& m) { return m.fork == ForkMode::kStuck && SleeveHeld(m); }
 
 bool Plant::Anchored(const PlantModes& m) const {
-  // Not at an end stop: a fork relaxing there after the pressures are removed approaches its
-  // equilibrium x_eq = l_s − f_coulomb/k_fs, which lies on a half count of the position sensor at the
-  // default parameters (5 µm); the closed form reaches x_eq's double where RK4 stops short of it, and
-  // y1 then differs by one count (the controller's metrics by up to 2 %).
-  return m.fork == ForkMode::kSliding && m.sleeve == SleeveMode::kBlocked && anchored_fork_.available();
+  return m.fork == ForkMode::kSliding && SleeveHeld(m) && anchored_fork_.available();
 }
 
 std::array<double, 6> Plant::Rates(const PlantModes& m, const Evaluation& k1, const Kinematics& y) const {
@@ -281,18 +279,45 @@ void Plant::StepRk4(const PlantState& s, const Evaluation& k1, double dt, const 
   set(end, r, dt);
 }
 
+AnchoredFork::Motion Plant::AnchoredMotion(const PlantState& s, double t, double decay) const {
+  const Kinematics& x = s.x;
+  const double constant_N = hydraulics_.PistonForce(s.p1_valve_request_Pa, s.p2_valve_request_Pa);
+  const double decaying_N =
+      hydraulics_.PistonForce(x.p1_Pa - s.p1_valve_request_Pa, x.p2_Pa - s.p2_valve_request_Pa);
+  return anchored_fork_.After(t, decay, x.fork_position_m, x.fork_velocity_m_per_s, x.sleeve_position_m,
+                              s.mode.fork_direction, constant_N, decaying_N);
+}
+
+double Plant::PeakSyncForce(const PlantState& s, double dt) const {
+  const Kinematics& x = s.x;
+  const int sigma = s.mode.side;
+  // Returns σ·dF_s,r/dt at t and sets `force` to F_s,r (the sleeve rests: its friction is zero, its detent constant).
+  auto rise = [&](double t, double& force) {
+    const double decay = hydraulics_.Decay(t);
+    const AnchoredFork::Motion f = AnchoredMotion(s, t, decay);
+    const double coupling = coupling_.Force(f.position_m, f.velocity_m_per_s, x.sleeve_position_m, 0.0);
+    const double piston = hydraulics_.PistonForce(Hydraulics::PressureAfter(x.p1_Pa, s.p1_valve_request_Pa, decay),
+                                                  Hydraulics::PressureAfter(x.p2_Pa, s.p2_valve_request_Pa, decay));
+    const double accel = fork_.Acceleration(s.mode, f.velocity_m_per_s, piston - coupling);
+    force = coupling + sleeve_.Detent(x.sleeve_position_m);
+    return sigma * coupling_.Force(f.velocity_m_per_s, accel, 0.0, 0.0);  // F_fs is linear: k_fs·v + c_fs·a
+  };
+  double force = 0.0;
+  if (rise(0.0, force) <= 0.0 || rise(dt, force) >= 0.0) return 0.0;  // no maximum inside the step
+  double lo = 0.0, hi = dt;
+  for (int i = 0; i < kPeakBisections; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (rise(mid, force) > 0.0 ? lo : hi) = mid;
+  }
+  rise(lo, force);
+  return std::max(0.0, sigma * force);
+}
+
 void Plant::StepAnchored(const PlantState& s, const Evaluation& k1, double dt, double half_decay, double full_decay,
                          Kinematics& end) const {
   const Kinematics& x = s.x;
   const PlantModes& m = s.mode;
-  const double constant_N = hydraulics_.PistonForce(s.p1_valve_request_Pa, s.p2_valve_request_Pa);
-  const double decaying_N =
-      hydraulics_.PistonForce(x.p1_Pa - s.p1_valve_request_Pa, x.p2_Pa - s.p2_valve_request_Pa);
-  auto motion = [&](double t, double decay) {
-    return anchored_fork_.After(t, decay, x.fork_position_m, x.fork_velocity_m_per_s, x.sleeve_position_m,
-                                m.fork_direction, constant_N, decaying_N);
-  };
-  const AnchoredFork::Motion half = motion(0.5 * dt, half_decay), full = motion(dt, full_decay);
+  const AnchoredFork::Motion half = AnchoredMotion(s, 0.5 * dt, half_decay), full = AnchoredMotion(s, dt, full_decay);
   end.fork_position_m = full.position_m;
   end.fork_velocity_m_per_s = full.velocity_m_per_s;
   if (m.locked_gear != Gear::kNeutral) return;
@@ -574,12 +599,16 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
       Guards(s, x1, e1, g1);
     }
     if (!fired || tau == dt) x1.t_s = t_next;  // land exactly on the end or the valve switch
+    if (s.mode.sleeve == SleeveMode::kBlocked) {
+      // At the start (the fork's damper force jumps at arrival), inside and at the end of the step.
+      const double inside = Anchored(s.mode) ? PeakSyncForce(s, x1.t_s - s.x.t_s) : 0.0;
+      s.peak_sync_force_N =
+          std::max({s.peak_sync_force_N, std::abs(k1.sync_force_N), inside, std::abs(e1.sync_force_N)});
+    }
     const Kinematics before = s.x;
     s.x = x1;
     ++s.steps;
     s.peak_pressure_Pa = std::max({s.peak_pressure_Pa, x1.p1_Pa, x1.p2_Pa});
-    if (s.mode.sleeve == SleeveMode::kBlocked)
-      s.peak_sync_force_N = std::max(s.peak_sync_force_N, std::abs(e1.sync_force_N));
     if (s.mode.passed_sync_side != 0 && s.mode.passed_sync_side * s.x.sleeve_position_m < sleeve_.sync_position_m())
       s.mode.passed_sync_side = 0;
     if (recorder) recorder->OnStep(*this, before, s);

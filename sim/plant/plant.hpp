@@ -125,6 +125,10 @@ class Plant {
   void Step(const PlantState& s, const Evaluation& k1, double dt, Kinematics& out, Evaluation& out_eval) const;
   // The RK4 step of Step from `s` to `end` (pressures of `mid` and `end` already set).
   void StepRk4(const PlantState& s, const Evaluation& k1, double dt, const Kinematics& mid, Kinematics& end) const;
+  // The AnchoredFork motion `t_s` after `s` (valve decay `decay` over t_s).
+  AnchoredFork::Motion AnchoredMotion(const PlantState& s, double t_s, double decay) const;
+  // The largest |F_s,s| strictly inside an Anchored blocked step of length dt from `s` (0 if F_s,s is monotone).
+  double PeakSyncForce(const PlantState& s, double dt) const;
   // The closed-form step of Step for an Anchored mode, given the valve decays over dt/2 and dt.
   void StepAnchored(const PlantState& s, const Evaluation& k1, double dt, double half_decay, double full_decay,
                     Kinematics& end) const;

@@ -276,7 +276,7 @@ TEST(PlantConservation, ShaftMomentum) {
   EXPECT_NEAR(integral, momentum, 1e-3 * std::abs(momentum));
 }
 
-// Halving max_step_s changes the sync time and both impact speeds by less than 0.2 %.
+// Halving max_step_s changes the sync time, both impact speeds and the peak sync force by less than 0.2 %.
 TEST(PlantConvergence, HalvingTheStep) {
   for (const config::Config& base : {EngagingPositive(), EngagingNegativeCold()}) {
     std::optional<EngagementSummary> previous;
@@ -293,6 +293,8 @@ TEST(PlantConvergence, HalvingTheStep) {
                     2e-3 * previous->sleeve_speed_at_sync_m_per_s);
         EXPECT_NEAR(e.sleeve_speed_at_end_stop_m_per_s, previous->sleeve_speed_at_end_stop_m_per_s,
                     2e-3 * previous->sleeve_speed_at_end_stop_m_per_s);
+        // The peak includes the damper's jump at arrival and maxima inside long blocked steps.
+        EXPECT_NEAR(e.peak_sync_force_N, previous->peak_sync_force_N, 2e-3 * previous->peak_sync_force_N);
       }
       previous = e;
     }
