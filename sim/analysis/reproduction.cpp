@@ -30,8 +30,7 @@ bool Within(double ours, double thesis, double fraction) {
 
 ReproductionRow Relative(std::string id, std::string quantity, std::string unit, double thesis, double ours,
                          double fraction) {
-  ReproductionRow r;
-  r.id = std::move(id), r.quantity = std::move(quantity), r.unit = std::move(unit), r.thesis = thesis, r.ours = ours;
+  ReproductionRow r{std::move(id), std::move(quantity), std::move(unit), thesis, "", ours, "", false, ""};
   r.tolerance = "±" + F(fraction * 100.0, 2) + "%";
   r.pass = Within(ours, thesis, fraction);
   r.measured = "ours " + F(ours, 4) + " vs thesis " + F(thesis, 4) + " (" +
@@ -42,13 +41,8 @@ ReproductionRow Relative(std::string id, std::string quantity, std::string unit,
 ReproductionRow Qualitative(std::string id, std::string quantity, std::string statement, std::string tolerance,
                             bool pass, std::string measured, std::optional<double> ours = std::nullopt,
                             std::string unit = "") {
-  ReproductionRow r;
-  r.id = std::move(id), r.quantity = std::move(quantity), r.unit = std::move(unit);
-  r.thesis_text = std::move(statement), r.ours = ours;
-  r.tolerance = std::move(tolerance);
-  r.pass = pass;
-  r.measured = std::move(measured);
-  return r;
+  return {std::move(id),        std::move(quantity), std::move(unit), std::nullopt, std::move(statement), ours,
+          std::move(tolerance), pass,                std::move(measured)};
 }
 
 const LoopStudy* FindLoop(const DesignStudy& s, const std::string& name) {

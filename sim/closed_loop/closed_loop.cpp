@@ -78,13 +78,8 @@ ClosedLoop::ClosedLoop(const config::Config& config)
 }
 
 double ClosedLoop::InputSpeedForSlipAtSyncStart(double slip_rad_per_s) {
-  int side = 0;
-  for (const GearRequest& r : config_.scenario.gear_requests)
-    if (r.gear != Gear::kNeutral) {
-      side = SideOf(r.gear);
-      break;
-    }
-  const double at_arrival = plant_.shafts().Reference(side >= 0 ? 1 : -1) + slip_rad_per_s;
+  const int side = plant::FirstRequestedSide(config_.scenario);
+  const double at_arrival = plant_.shafts().Reference(side != 0 ? side : 1) + slip_rad_per_s;
   if (side == 0) return at_arrival;
   // Until the sleeve reaches l_synch nothing the controller does depends on ω_i (the state
   // machine of ±1 follows y1; the drag compensation acts in ±2 only), so one run to the arrival

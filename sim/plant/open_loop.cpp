@@ -49,14 +49,15 @@ std::vector<EngagementSummary> SummarizeEngagements(const std::vector<PlantEvent
   return out;
 }
 
+int FirstRequestedSide(const ScenarioParams& scenario) {
+  for (const GearRequest& r : scenario.gear_requests)
+    if (r.gear != Gear::kNeutral) return r.gear == Gear::kPositive ? 1 : -1;
+  return 0;
+}
+
 double InitialInputSpeed(const config::Config& config, const Plant& plant) {
-  int side = 1;
-  for (const GearRequest& r : config.scenario.gear_requests)
-    if (r.gear != Gear::kNeutral) {
-      side = r.gear == Gear::kPositive ? 1 : -1;
-      break;
-    }
-  return plant.shafts().Reference(side) + config.scenario.initial_slip_rad_per_s;
+  const int side = FirstRequestedSide(config.scenario);
+  return plant.shafts().Reference(side != 0 ? side : 1) + config.scenario.initial_slip_rad_per_s;
 }
 
 OpenLoopResult RunOpenLoop(const config::Config& config, bool record_trace) {

@@ -38,6 +38,9 @@ struct OpenLoopResult {
   double max_end_stop_penetration_m = 0.0;
 };
 
+/// Returns +1 or −1 for the side of the first non-neutral gear request, 0 when there is none.
+int FirstRequestedSide(const ScenarioParams& scenario);
+
 /// Returns the input-shaft speed at t = 0: the first requested gear's reference plus the initial slip.
 double InitialInputSpeed(const config::Config& config, const Plant& plant);
 

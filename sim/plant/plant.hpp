@@ -11,9 +11,9 @@
 // (the control delay T_cd is the caller's: it issues at t_k what it computed from earlier samples).
 //
 // Advance integrates with classical RK4 and a step bounded by SimulationParams::max_step_s (32 times
-// that while the sleeve is held: with the fork stuck only ω_i is integrated; with the sleeve
-// blocked and the fork sliding the fork follows its closed form, AnchoredFork, and ω_i takes the
-// sync impulse from it). The
+// that while the sleeve is held: with the fork stuck only ω_i is integrated; with the fork sliding
+// against the blocked or end-stopped sleeve the fork follows its closed form, AnchoredFork, and ω_i
+// takes the sync impulse from it). The
 // valve lag is solved exactly inside each step, and steps end exactly at the arrival instants
 // of delayed pressure requests. Every other discontinuity is located by root finding on a guard
 // function (to ≈1e-13 s) and handled there: fork stick↔slip, arrival at ±l_synch (blocking or
@@ -117,7 +117,8 @@ class Plant {
   // True when the fork is stuck and the sleeve blocked or at an end stop: nothing stiff moves, only
   // the pressures (solved exactly) and ω_i change, so the step may exceed max_step_s.
   static bool Held(const PlantModes& mode);
-  // True when the fork slides against the blocked sleeve and AnchoredFork moves it in closed form.
+  // True when the fork slides against a held sleeve (blocked or at an end stop) and AnchoredFork
+  // moves it in closed form.
   bool Anchored(const PlantModes& mode) const;
   Evaluation Evaluate(const PlantModes& mode, const Kinematics& x) const;
   // The RK4 stage rates at `y`; in a held mode only ω_i's, with the other forces taken from `k1`.
