@@ -12,8 +12,14 @@ void RegisterScenariosCommand(CLI::App& app, CommandBody& selected) {
   CLI::App* command = app.add_subcommand("scenarios", "List the built-in scenarios (chapter 5 cases)");
   command->callback([&selected] {
     selected = [] {
-      for (const auto& scenario : sim::BuiltinScenarios())
-        std::cout << std::left << std::setw(22) << scenario.name << " " << scenario.summary << "\n";
+      // Every scenario starts from a fixed initial condition, whatever controller is simulated.
+      for (const auto& scenario : sim::BuiltinScenarios()) {
+        const double slip = scenario.patch.contains("scenario") && scenario.patch["scenario"].contains("initial_slip_rad_per_s")
+                                ? scenario.patch["scenario"]["initial_slip_rad_per_s"].get<double>()
+                                : sim::ScenarioParams{}.initial_slip_rad_per_s;
+        std::cout << std::left << std::setw(22) << scenario.name << " " << scenario.summary << " [initial slip "
+                  << slip << " rad/s]\n";
+      }
       return kSuccess;
     };
   });

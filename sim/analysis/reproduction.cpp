@@ -80,13 +80,15 @@ void DesignRows(const config::Config& base, std::vector<ReproductionRow>& rows) 
   const double s_pd = bands[0].first_max_s, s_pid = bands[0].second_max_s;
   const double t_pd = bands[2].first_max_t, t_pid = bands[2].second_max_t;
   const double ms_pd = pd->analysis.margins.ms, ms_pid = pid->analysis.margins.ms;
+  // REFERENCE.md erratum: the thesis' low-frequency half cannot hold (|S_PID| ~ ω² against ~ω for PD
+  // below crossover), so the row checks the half that holds and shows the low band as information.
   rows.push_back(Qualitative(
-      "T7", "S at low and T at high frequency, PD vs PID",
-      "PD has lower S at low and lower T at high frequency than PID (fig. 4.8)",
-      "max|S| over [ω_c/20, ω_c/2] and max|T| over [2ω_c, π/T_s] both lower for PD", s_pd < s_pid && t_pd < t_pid,
-      "max|S| low band PD " + F(s_pd) + " vs PID " + F(s_pid) + "; max|T| high band PD " + F(t_pd) + " vs PID " +
-          F(t_pid) + "; peak Ms PD " + F(ms_pd) + " vs PID " + F(ms_pid) + " (ω_c = " + F(wc) +
-          " rad/s). Integral action makes |S_PID| ~ ω² below crossover, so PID must have the lower |S| there"));
+      "T7", "T at high frequency and peak |S|, PD vs PID",
+      "PD has lower T at high frequency (above 2ω_c) and a lower peak |S| than PID (fig. 4.8; low-band S erratum)",
+      "max|T| over [2ω_c, π/T_s] and Ms both lower for PD", t_pd < t_pid && ms_pd < ms_pid,
+      "max|T| high band PD " + F(t_pd) + " vs PID " + F(t_pid) + "; peak Ms PD " + F(ms_pd) + " vs PID " + F(ms_pid) +
+          " (ω_c = " + F(wc) + " rad/s); information: max|S| over [ω_c/20, ω_c/2] PD " + F(s_pd) + " vs PID " +
+          F(s_pid) + " (integral action gives the PID the lower |S| there)"));
 }
 
 const EngagementMetrics* Engagement(const ClosedLoopResult& r, Gear gear) {
@@ -121,9 +123,9 @@ ReproductionRow ForceShapeRow(const ClosedLoopResult& normal, const config::Conf
   const auto& t = *normal.trace;
   const double f_max = c.controller.sync.f_max_N;
   double start = NAN, end = NAN, held_s = 0.0, duration_s = 0.0;
-  const double dt = c.controller.sample_time_s;
-  for (std::size_t i = 0; i < t.rows(); ++i) {
+  for (std::size_t i = 0; i + 1 < t.rows(); ++i) {
     if (t.Value(i, "state") != 2.0) continue;
+    const double dt = t.Value(i + 1, "t_s") - t.Value(i, "t_s");  // the row holds until the next
     const double u = std::abs(t.Value(i, "controller_force_N"));
     if (!std::isfinite(start)) start = u;
     end = u;
@@ -146,6 +148,40 @@ double PeakAbsAfter(const plant::TraceRecorder& t, double time_s, double until_s
     if (ti >= time_s && ti <= until_s) best = std::max(best, std::abs(t.Value(i, column)));
   }
   return best;
+}
+
+// Table 5.1's case 2 may leave its positive gear unengaged: it only has to finish synchronizing
+// before the request changes (V1, E1).
+bool MustEngage(const std::string& scenario, const EngagementMetrics& e) {
+  return !(scenario == "param_variation_2" && e.gear == Gear::kPositive);
+}
+
+std::string GearName(Gear gear) { return gear == Gear::kPositive ? "positive" : "negative"; }
+
+// The gears of `scenario` that had to engage and did not (or the run's failure), in words; empty if none.
+std::string Unengaged(const std::string& scenario, const ClosedLoopResult& r) {
+  if (r.status != closed_loop::RunStatus::kOk)
+    return scenario + " ended " + closed_loop::RunStatusName(r.status) + " at " + F(r.end_time_s) + " s";
+  std::string out;
+  for (const auto& e : r.engagements)
+    if (!e.engaged && MustEngage(scenario, e))
+      out += (out.empty() ? "" : ", ") + scenario + ": the " + GearName(e.gear) + " gear requested at " +
+             F(e.requested_at_s) + " s did not engage";
+  return out;
+}
+
+// A row passes only on the thesis' whole statement: one that reads a scenario in which a gear
+// did not engage fails with it (REFERENCE.md).
+void FailWithUnengaged(ReproductionRow& row, const std::vector<std::string>& scenarios,
+                       const std::map<std::string, ClosedLoopResult>& runs) {
+  std::string missing;
+  for (const auto& name : scenarios) {
+    const std::string m = Unengaged(name, runs.at(name));
+    if (!m.empty()) missing += (missing.empty() ? "" : "; ") + m;
+  }
+  if (missing.empty()) return;
+  row.pass = false;
+  row.measured += "; fails with " + missing;
 }
 
 }  // namespace
@@ -251,8 +287,9 @@ std::vector<ReproductionRow> RunReproduction(const config::Config& base, const S
     const double v_normal = MaxOverGears(normal, SyncSpeed);
     rows.push_back(Qualitative(
         "D2", "no / wrong detent compensation",
-        "sleeve stuck near neutral until the integral part enters; sync times differ by ≈ 80 ms; higher impact speeds",
-        "sync times differ by 40–120 ms and both sync-position speeds above normal's",
+        "both gears still engage in both cases; sleeve stuck near neutral until the integral part enters; sync "
+        "times differ by ≈ 80 ms; higher impact speeds",
+        "every gear engages in both cases, sync times differ by 40–120 ms and both sync-position speeds above normal's",
         diff_ms >= 40 && diff_ms <= 120 && v_none > v_normal && v_wrong > v_normal,
         "positive sync time " + F(none * 1e3) + " ms (none) vs " + F(wrong * 1e3) + " ms (wrong), difference " +
             F(diff_ms) + " ms; sync-position speed " + F(v_none) + " / " + F(v_wrong) + " m/s (normal " + F(v_normal) +
@@ -276,13 +313,17 @@ std::vector<ReproductionRow> RunReproduction(const config::Config& base, const S
                                    F(end2) + " s, next request at " + F(next) + " s"));
   }
   {  // P1: prediction as detent-estimation input (5.6).
-    const double p = MaxOverGears(runs["prediction"], EndStopSpeed);
-    const double n = MaxOverGears(normal, EndStopSpeed);
+    const auto& pred = runs["prediction"];
+    const double p = Metric(pred, Gear::kPositive, EndStopSpeed), n = Metric(normal, Gear::kPositive, EndStopSpeed);
+    const double p_neg = Metric(pred, Gear::kNegative, EndStopSpeed), p_sync = MaxOverGears(pred, SyncSpeed);
     rows.push_back(Qualitative("P1", "prediction used for detent estimation",
-                               "end-stop speed ≈ 0.25 m/s (vs ≈ 0.4), ≈ 0 at the synchronization position",
-                               "lower max end-stop speed than normal", p < n,
-                               "max end-stop speed " + F(p) + " m/s vs normal " + F(n) + " m/s; sync-position " +
-                                   F(MaxOverGears(runs["prediction"], SyncSpeed)) + " m/s",
+                               "both gears engage; positive end-stop speed ≈ 0.25 m/s (vs ≈ 0.4 without); close to "
+                               "zero at the negative end stop and at the synchronization position",
+                               "both engage; positive end-stop speed below normal's; negative end-stop and both "
+                               "sync-position speeds < 0.1 m/s",
+                               p < n && p_neg < 0.1 && p_sync < 0.1,
+                               "positive end-stop speed " + F(p) + " m/s vs normal " + F(n) + " m/s; negative " +
+                                   F(p_neg) + " m/s; sync-position (max) " + F(p_sync) + " m/s",
                                p, "m/s"));
   }
   {  // G1: the whole process 200–500 ms in every case that engages.
@@ -300,6 +341,49 @@ std::vector<ReproductionRow> RunReproduction(const config::Config& base, const S
                                "engagement times " + F(lo * 1e3) + "–" + F(hi * 1e3) + " ms" +
                                    (outside.empty() ? "" : "; outside:" + outside)));
   }
+  {  // E1: every chapter-5 gear engages before the next request (case 2's positive gear may only synchronize).
+    const double end2 = Metric(runs["param_variation_2"], Gear::kPositive, SyncEnd);
+    const double next2 = configs["param_variation_2"].scenario.gear_requests.at(1).time_s;
+    int gears = 0, engaged = 0;
+    for (const auto& [name, r] : runs)
+      for (const auto& e : r.engagements) gears += 1, engaged += e.engaged ? 1 : 0;
+    rows.push_back(Qualitative("E1", "every chapter-5 case engages every gear it requests",
+                               "all cases; table 5.1 case 2's positive gear only finishes synchronizing before the "
+                               "request changes",
+                               "every requested gear engaged before the next request; case 2's positive sync ends "
+                               "before it",
+                               std::isfinite(end2) && end2 < next2,
+                               F(engaged) + " of " + F(gears) + " requested gears engaged; case 2 positive sync ends at " +
+                                   F(end2) + " s (next request " + F(next2) + " s)"));
+  }
+  {  // Q1: normal conditions, the dogging zone does not disturb the sleeve and the lock slip is small.
+    const auto& tol = configs["normal"].simulation.clean_engagement;
+    bool pass = normal.status == closed_loop::RunStatus::kOk && !normal.engagements.empty();
+    std::string measured;
+    for (const auto& e : normal.engagements) {
+      pass = pass && e.engaged && e.max_throw_back_speed_m_per_s <= tol.max_throw_back_speed_m_per_s &&
+             std::abs(e.slip_at_lock_rad_per_s) <= tol.max_slip_at_lock_rad_per_s;
+      measured += (measured.empty() ? "" : "; ") + GearName(e.gear) + ": " + F(e.chamfer_contacts) +
+                  " chamfer contacts, fastest throw-back " + F(e.max_throw_back_speed_m_per_s) + " m/s, slip at lock " +
+                  F(e.slip_at_lock_rad_per_s) + " rad/s, " + F(e.end_stop_bounces) + " end-stop bounces" +
+                  (e.unclean_reason.empty() ? "" : " (" + e.unclean_reason + ")");
+    }
+    rows.push_back(Qualitative("Q1", "engagement quality, normal conditions",
+                               "the dogging zone does not disturb the sleeve (no throw-back from the chamfers) and "
+                               "the gear locks at a small slip (fig. 5.1)",
+                               "both gears: throw-back ≤ " + F(tol.max_throw_back_speed_m_per_s) + " m/s and |slip at lock| ≤ " +
+                                   F(tol.max_slip_at_lock_rad_per_s) + " rad/s (simulation.clean_engagement)",
+                               pass, measured));
+  }
+  std::vector<std::string> all;
+  for (const auto& [name, r] : runs) all.push_back(name);
+  const std::map<std::string, std::vector<std::string>> reads = {
+      {"S1", {"normal"}}, {"S2", {"normal"}}, {"S3", {"normal"}}, {"S4", {"normal"}}, {"S5", {"normal"}},
+      {"S6", {"normal"}}, {"C1", {"cold_negative_slip", "normal"}}, {"C2", {"cold_positive_slip", "cold_negative_slip"}},
+      {"D1", {"sample_time_half", "normal", "sample_time_double"}}, {"D2", {"detent_none", "detent_wrong", "normal"}},
+      {"P1", {"prediction", "normal"}}, {"G1", all}, {"E1", all}, {"Q1", {"normal"}}};
+  for (ReproductionRow& row : rows)
+    if (const auto it = reads.find(row.id); it != reads.end()) FailWithUnengaged(row, it->second, runs);
   return rows;
 }
 

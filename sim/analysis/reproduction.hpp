@@ -28,7 +28,8 @@ struct ReproductionRow {
 using ScenarioResolver = std::function<config::Config(const std::string& scenario)>;
 
 /// Runs the design analysis on `base` and every chapter-5 scenario through `resolve`, and
-/// returns the rows T1–T7, S1–S6, C1, C2, D1, D2, V1, P1, G1 in that order.
+/// returns the rows T1–T7, S1–S6, C1, C2, D1, D2, V1, P1, G1, E1, Q1 in that order; a row
+/// that reads a scenario in which a gear did not engage fails with it.
 std::vector<ReproductionRow> RunReproduction(const config::Config& base, const ScenarioResolver& resolve);
 
 }  // namespace dctsync::sim

@@ -1,6 +1,8 @@
 #include "sim/closed_loop/closed_loop.hpp"
 
-#include "sim/config/json_number.hpp"
+#include "sim/control/manual_sync_controller.hpp"
+#include "sim/control/transport_gains.hpp"
+#include "sim/model/force_lag.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,8 +23,6 @@ using plant::PlantEvent;
 using plant::PlantEventKind;
 
 int SideOf(Gear gear) { return GearDirection(gear); }
-
-using config::NumberOrNull;
 
 RunStatus StatusOf(plant::AdvanceStatus status) {
   switch (status) {
@@ -47,18 +47,6 @@ const char* RunStatusName(RunStatus status) {
   return "unknown";
 }
 
-EngagementMetrics::EngagementMetrics()
-    : sync_start_s(kNaN),
-      sync_end_s(kNaN),
-      slip_at_sync_start_rad_per_s(kNaN),
-      engaged_at_s(kNaN),
-      sleeve_speed_at_sync_m_per_s(kNaN),
-      sleeve_speed_at_end_stop_m_per_s(kNaN),
-      peak_sync_force_N(kNaN),
-      slip_at_request_rad_per_s(kNaN),
-      sleeve_travel_left_m(kNaN),
-      slip_left_rad_per_s(kNaN) {}
-
 bool ClosedLoopResult::AllEngaged() const {
   if (status != RunStatus::kOk) return false;
   return std::all_of(engagements.begin(), engagements.end(), [](const EngagementMetrics& e) { return e.engaged; });
@@ -73,42 +61,52 @@ ClosedLoop::ClosedLoop(const config::Config& config)
       initial_input_speed_rad_per_s_(plant::InitialInputSpeed(config, plant_)),
       state_(plant_.InitialState(initial_input_speed_rad_per_s_)),
       delayed_(static_cast<std::size_t>(config.controller.control_delay_samples) + 1) {
-  if (config.scenario.slip_at_sync_start_rad_per_s)
-    initial_input_speed_rad_per_s_ = InputSpeedForSlipAtSyncStart(*config.scenario.slip_at_sync_start_rad_per_s);
+  if (config.scenario.slip_at_sync_start_rad_per_s) {
+    const int side = plant::FirstRequestedSide(config.scenario);
+    initial_input_speed_rad_per_s_ = plant_.shafts().Reference(side != 0 ? side : 1) + InitialSlipForSlipAtSyncStart(config);
+  }
 }
 
-double ClosedLoop::InputSpeedForSlipAtSyncStart(double slip_rad_per_s) {
-  const int side = plant::FirstRequestedSide(config_.scenario);
-  const double at_arrival = plant_.shafts().Reference(side != 0 ? side : 1) + slip_rad_per_s;
-  if (side == 0) return at_arrival;
+double InitialSlipForSlipAtSyncStart(const config::Config& config) {
+  const double slip = config.scenario.slip_at_sync_start_rad_per_s.value_or(config.scenario.initial_slip_rad_per_s);
+  const int side = plant::FirstRequestedSide(config.scenario);
+  if (side == 0) return slip;
+  // The initial condition belongs to the scenario, not to the controller simulated: the arrival
+  // time comes from the thesis controller (built-in defaults, transport gains derived from the
+  // nominal plant), so every candidate controller starts from the same ω_i(0).
+  config::Config thesis = config;
+  thesis.controller = WithDerivedTransportGains(ControllerParams{}, config.plant);
+  thesis.scenario.slip_at_sync_start_rad_per_s.reset();
+  thesis.scenario.initial_slip_rad_per_s = slip;
+  ClosedLoop loop(thesis);
+  loop.Start();
   // Until the sleeve reaches l_synch nothing the controller does depends on ω_i (the state
   // machine of ±1 follows y1; the drag compensation acts in ±2 only), so one run to the arrival
-  // gives its time whatever the initial speed.
-  initial_input_speed_rad_per_s_ = at_arrival;
-  Start();
+  // with the slip at t = 0 gives its time whatever the initial speed.
   std::vector<PlantEvent> events;
   double arrival_s = kNaN;
-  while (std::isnan(arrival_s) && state_.x.t_s < config_.scenario.duration_s) {
+  while (std::isnan(arrival_s) && loop.plant_state().x.t_s < thesis.scenario.duration_s) {
     events.clear();
-    if (StepSample(&events, nullptr).status != plant::AdvanceStatus::kOk) break;
+    if (loop.StepSample(&events, nullptr).status != plant::AdvanceStatus::kOk) break;
     for (const PlantEvent& e : events)
       if ((e.kind == PlantEventKind::kSyncArrival || e.kind == PlantEventKind::kSyncPassed) && e.side == side) {
         arrival_s = e.t_s;
         break;
       }
   }
-  if (std::isnan(arrival_s)) return at_arrival;  // never arrives: the slip holds from t = 0
+  if (std::isnan(arrival_s)) return slip;  // never arrives: the slip holds from t = 0
   // Only the drag turns the shaft before the arrival: J_i dω/dt = M_drag(ω), integrated back to 0.
-  const plant::Shafts& shafts = plant_.shafts();
+  const plant::Shafts& shafts = loop.plant().shafts();
   const auto rate = [&shafts](double w) { return shafts.Drag(w) / shafts.inertia_kg_m2(); };
   const int steps = std::max(1, static_cast<int>(std::ceil(arrival_s / kBackwardDragStep_s)));
   const double h = -arrival_s / steps;
-  double w = at_arrival;
+  const double reference = shafts.Reference(side);
+  double w = reference + slip;
   for (int i = 0; i < steps; ++i) {
     const double k1 = rate(w), k2 = rate(w + 0.5 * h * k1), k3 = rate(w + 0.5 * h * k2), k4 = rate(w + h * k3);
-    w += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    w += h / 6.0 * (k1 + 2.0 * (k2 + k3) + k4);
   }
-  return w;
+  return w - reference;
 }
 
 void ClosedLoop::Start() {
@@ -182,56 +180,6 @@ plant::AdvanceSummary ClosedLoop::StepSample(std::vector<PlantEvent>* events, pl
   return plant_.Advance(state_, t_next, events, recorder);
 }
 
-std::vector<EngagementMetrics> ClosedLoop::Summarize(const std::vector<PlantEvent>& events) const {
-  std::vector<EngagementMetrics> out;
-  const auto& requests = config_.scenario.gear_requests;
-  for (std::size_t i = 0; i < requests.size(); ++i) {
-    if (requests[i].gear == Gear::kNeutral) continue;
-    EngagementMetrics m;
-    m.gear = requests[i].gear;
-    m.requested_at_s = requests[i].time_s;
-    const double until = i + 1 < requests.size() ? requests[i + 1].time_s : std::numeric_limits<double>::infinity();
-    const int side = SideOf(m.gear);
-    double passed_at = kNaN;  // reached the synchronization position with too little slip to block
-    for (const PlantEvent& e : events) {
-      if (e.t_s < m.requested_at_s || e.t_s >= until || e.side != side) continue;
-      switch (e.kind) {
-        case PlantEventKind::kSyncArrival:
-        case PlantEventKind::kSyncPassed:
-          if (m.engaged) break;
-          if (m.sync_arrivals++ == 0) {
-            m.sync_start_s = e.t_s;
-            m.slip_at_sync_start_rad_per_s = e.slip_rad_per_s;
-            m.sleeve_speed_at_sync_m_per_s = std::abs(e.sleeve_velocity_m_per_s);
-          }
-          if (e.kind == PlantEventKind::kSyncArrival) m.blocked = true;
-          else passed_at = e.t_s;
-          break;
-        case PlantEventKind::kSynchronized:
-        case PlantEventKind::kSyncReleased:
-          if (m.engaged) break;
-          m.peak_sync_force_N = std::isnan(m.peak_sync_force_N) ? e.value : std::max(m.peak_sync_force_N, e.value);
-          if (e.kind == PlantEventKind::kSynchronized) m.sync_end_s = e.t_s;
-          break;
-        case PlantEventKind::kGearLocked:
-          if (m.engaged) break;
-          m.engaged = true;
-          m.engaged_at_s = e.t_s;
-          if (std::isnan(m.sync_end_s)) m.sync_end_s = passed_at;  // nothing to synchronize
-          break;
-        case PlantEventKind::kEndStopImpact:
-          if (m.engaged && std::isnan(m.sleeve_speed_at_end_stop_m_per_s))
-            m.sleeve_speed_at_end_stop_m_per_s = std::abs(e.sleeve_velocity_m_per_s);
-          break;
-        default:
-          break;
-      }
-    }
-    out.push_back(m);
-  }
-  return out;
-}
-
 void ClosedLoop::RecordWorkLeft(EngagementMetrics& m) const {
   const int side = m.gear == Gear::kPositive ? 1 : -1;
   m.sleeve_travel_left_m =
@@ -255,7 +203,8 @@ ClosedLoopResult ClosedLoop::Run(const ClosedLoopOptions& options) {
   }
   plant::TraceRecorder* recorder = result.trace ? &*result.trace : nullptr;
   // Per-sample diagnostics during synchronization, attributed to the request interval they fall in.
-  result.engagements = Summarize({});
+  const std::vector<metrics::EngagementWindow> windows = metrics::RequestWindows(config_.scenario);
+  result.engagements = metrics::Summarize({}, windows, config_.simulation.clean_engagement);
   const double duration = config_.scenario.duration_s;
   std::size_t window = 0;
   std::size_t started = 0;  // engagements whose request time has come
@@ -298,7 +247,8 @@ ClosedLoopResult ClosedLoop::Run(const ClosedLoopOptions& options) {
     }
   }
   if (started > 0) RecordWorkLeft(result.engagements[started - 1]);
-  const std::vector<EngagementMetrics> located = Summarize(result.events);
+  const std::vector<EngagementMetrics> located =
+      metrics::Summarize(result.events, windows, config_.simulation.clean_engagement);
   for (std::size_t i = 0; i < located.size(); ++i) {
     EngagementMetrics m = located[i];
     const EngagementMetrics& sampled = result.engagements[i];
@@ -313,9 +263,9 @@ ClosedLoopResult ClosedLoop::Run(const ClosedLoopOptions& options) {
   result.samples = sample_;
   result.integration_steps = state_.steps;
   result.max_pressure_Pa = state_.peak_pressure_Pa;
-  for (const PlantEvent& e : result.events)
-    if (e.kind == PlantEventKind::kEndStopImpact)
-      result.max_end_stop_penetration_m = std::max(result.max_end_stop_penetration_m, e.value);
+  result.max_end_stop_penetration_m = metrics::MaxEndStopPenetration(result.events);
+  result.assumed_force_delay_s = MakeManualSyncSettings(config_.controller, config_.plant).delay_s;
+  result.identified_force_delay_s = IdentifiedForceDelay(plant::TruePlantParams(config_), config_.controller);
   result.wall_s = wall();
   return result;
 }
@@ -326,47 +276,13 @@ ClosedLoopResult RunClosedLoop(const config::Config& config, const ClosedLoopOpt
 }
 
 config::Json MetricsJson(const ClosedLoopResult& result) {
-  config::Json engagements = config::Json::array();
-  for (const EngagementMetrics& m : result.engagements)
-    engagements.push_back({{"gear", m.gear == Gear::kPositive ? "positive" : "negative"},
-                           {"requested_at_s", m.requested_at_s},
-                           {"engaged", m.engaged},
-                           {"blocked", m.blocked},
-                           {"sync_arrivals", m.sync_arrivals},
-                           {"sync_start_s", NumberOrNull(m.sync_start_s)},
-                           {"sync_end_s", NumberOrNull(m.sync_end_s)},
-                           {"sync_time_s", NumberOrNull(m.sync_time_s())},
-                           {"slip_at_sync_start_rad_per_s", NumberOrNull(m.slip_at_sync_start_rad_per_s)},
-                           {"engaged_at_s", NumberOrNull(m.engaged_at_s)},
-                           {"engagement_time_s", NumberOrNull(m.engagement_time_s())},
-                           {"sleeve_speed_at_sync_m_per_s", NumberOrNull(m.sleeve_speed_at_sync_m_per_s)},
-                           {"sleeve_speed_at_end_stop_m_per_s", NumberOrNull(m.sleeve_speed_at_end_stop_m_per_s)},
-                           {"peak_sync_force_N", NumberOrNull(m.peak_sync_force_N)},
-                           {"saturated_time_s", m.saturated_time_s},
-                           {"active_line_switches", m.active_line_switches},
-                           {"slip_at_request_rad_per_s", NumberOrNull(m.slip_at_request_rad_per_s)},
-                           {"sleeve_travel_left_m", NumberOrNull(m.sleeve_travel_left_m)},
-                           {"slip_left_rad_per_s", NumberOrNull(m.slip_left_rad_per_s)}});
-  config::Json events = config::Json::array();
-  for (const PlantEvent& e : result.events)
-    events.push_back({{"kind", plant::EventKindName(e.kind)},
-                      {"t_s", e.t_s},
-                      {"side", e.side},
-                      {"sleeve_position_m", e.sleeve_position_m},
-                      {"sleeve_velocity_m_per_s", e.sleeve_velocity_m_per_s},
-                      {"slip_rad_per_s", e.slip_rad_per_s},
-                      {"value", e.value}});
-  return {{"status", RunStatusName(result.status)},
-          {"message", result.message},
-          {"all_engaged", result.AllEngaged()},
-          {"end_time_s", result.end_time_s},
-          {"samples", result.samples},
-          {"integration_steps", result.integration_steps},
-          {"wall_s", result.wall_s},
-          {"max_pressure_Pa", result.max_pressure_Pa},
-          {"max_end_stop_penetration_m", result.max_end_stop_penetration_m},
-          {"engagements", std::move(engagements)},
-          {"events", std::move(events)}};
+  config::Json out = metrics::MetricsJson({RunStatusName(result.status), result.message, result.end_time_s,
+                                           result.integration_steps, result.max_pressure_Pa},
+                                          result.engagements, result.events);
+  out["samples"] = result.samples;
+  out["wall_s"] = result.wall_s;
+  out["force_delay"] = {{"assumed_s", result.assumed_force_delay_s}, {"identified_s", result.identified_force_delay_s}};
+  return out;
 }
 
 }  // namespace dctsync::sim::closed_loop

@@ -21,6 +21,7 @@
 
 #include "sim/config/config.hpp"
 #include "sim/control/control_software.hpp"
+#include "sim/metrics/engagement_metrics.hpp"
 #include "sim/plant/open_loop.hpp"
 #include "sim/plant/plant.hpp"
 #include "sim/plant/trace_recorder.hpp"
@@ -46,37 +47,8 @@ enum class RunStatus : std::uint8_t {
 /// Returns the metrics.json name of `status` ("not_run", "ok", "diverged", "stalled", "wall_clock_limit").
 const char* RunStatusName(RunStatus status);
 
-/// Metrics of one requested gear, over the interval from its request to the next request
-/// (CONTRACTS.md metrics.json). NaN where the event did not happen in that interval.
-struct EngagementMetrics {
-  Gear gear = Gear::kPositive;
-  double requested_at_s = 0.0;
-  bool engaged = false;
-  bool blocked = false;  // the blocker ring held the sleeve at the synchronization position
-  double sync_start_s;   // first arrival at the synchronization position
-  double sync_end_s;     // synchronized (the blocker let the sleeve pass)
-  double slip_at_sync_start_rad_per_s;
-  double engaged_at_s;   // the sleeve passed l_dogg,end: the shaft is locked to the gear
-  double sleeve_speed_at_sync_m_per_s;
-  double sleeve_speed_at_end_stop_m_per_s;  // first end-stop impact after engaging
-  double peak_sync_force_N;
-  int sync_arrivals = 0;  // arrivals at the synchronization position (> 1: released and came back)
-  // Controller samples in the synchronization state (±2): time with the active line clipped at
-  // p_max, and changes of the active line (4.3.3: neither is wanted).
-  double saturated_time_s = 0.0;
-  int active_line_switches = 0;
-  // The plant at the request and when the interval ends (the next request, or the end of the
-  // run): how much of the engagement was left — travel to l_dogg,end and |slip| to the gear.
-  double slip_at_request_rad_per_s;
-  double sleeve_travel_left_m;
-  double slip_left_rad_per_s;
-
-  EngagementMetrics();
-  /// Returns sync_end_s − sync_start_s (NaN if either is missing).
-  double sync_time_s() const { return sync_end_s - sync_start_s; }
-  /// Returns engaged_at_s − requested_at_s (NaN if not engaged).
-  double engagement_time_s() const { return engaged_at_s - requested_at_s; }
-};
+/// Per-gear metrics of a run (sim/metrics): one per non-neutral gear request, until the next.
+using metrics::EngagementMetrics;
 
 /// Result of a closed-loop run.
 struct ClosedLoopResult {
@@ -89,6 +61,10 @@ struct ClosedLoopResult {
   std::vector<EngagementMetrics> engagements;  // one per non-neutral gear request, in time order
   double max_pressure_Pa = 0.0;
   double max_end_stop_penetration_m = 0.0;
+  // The manual controller's T_d (appendix B) and T_ad + T_cd + the pressure-to-force lag of the
+  // true plant (sim/model/force_lag.hpp): how far the controller's assumption is off.
+  double assumed_force_delay_s = 0.0;
+  double identified_force_delay_s = 0.0;
   std::vector<plant::PlantEvent> events;
   std::optional<plant::TraceRecorder> trace;
 
@@ -129,10 +105,7 @@ class ClosedLoop {
  private:
   Gear RequestAt(double t_s) const;
   void SetTraceColumns(plant::TraceRecorder& recorder) const;
-  std::vector<EngagementMetrics> Summarize(const std::vector<plant::PlantEvent>& events) const;
   void RecordWorkLeft(EngagementMetrics& m) const;
-  // Returns ω_i(0) that makes the slip `slip_rad_per_s` when the sleeve first reaches l_synch.
-  double InputSpeedForSlipAtSyncStart(double slip_rad_per_s);
 
   config::Config config_;
   plant::Plant plant_;
@@ -148,11 +121,17 @@ class ClosedLoop {
   std::uint64_t sample_ = 0;
 };
 
+/// Returns the slip at t = 0 that makes the slip to the first requested gear
+/// scenario.slip_at_sync_start_rad_per_s (else initial_slip_rad_per_s) when the sleeve first
+/// reaches l_synch under the thesis controller, whatever config.controller is (only the drag turns
+/// the input shaft before then).
+double InitialSlipForSlipAtSyncStart(const config::Config& config);
+
 /// Builds a ClosedLoop for `config` and runs it once.
 ClosedLoopResult RunClosedLoop(const config::Config& config, const ClosedLoopOptions& options = {});
 
-/// Returns the run as the metrics.json body of CONTRACTS.md (status, engagements, max_pressure_Pa,
-/// diagnostics, events); the caller adds dctsync_version, scenario and config.
+/// Returns the run as the metrics.json body of CONTRACTS.md (metrics::MetricsJson plus samples and
+/// wall_s); the caller adds dctsync_version, scenario and config.
 config::Json MetricsJson(const ClosedLoopResult& result);
 
 }  // namespace dctsync::sim::closed_loop

@@ -1,5 +1,7 @@
 #include "sim/control/manual_sync_controller.hpp"
 
+#include "sim/model/force_lag.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -18,9 +20,11 @@ ManualSyncSettings MakeManualSyncSettings(const ControllerParams& controller, co
   s.k_s_hi_N_per_s = p.k_s_hi_N_per_s;
   s.omega_end_rad_per_s = p.omega_end_rad_per_s;
   s.sample_time_s = controller.sample_time_s;
-  // 4.3.2: T_d = T_ad + T_cd + 10 ms.
-  s.delay_s = nominal.hydraulics.delay_s + controller.control_delay_samples * controller.sample_time_s +
-              p.force_dynamics_delay_s;
+  // 4.3.2: T_d = T_ad + T_cd + the force dynamics (the thesis' 10 ms, or the model's lag).
+  s.delay_s = p.force_dynamics_delay_s
+                  ? nominal.hydraulics.delay_s + controller.control_delay_samples * controller.sample_time_s +
+                        *p.force_dynamics_delay_s
+                  : IdentifiedForceDelay(nominal, controller);
   const SynchronizerParams& syn = nominal.synchronizer;
   const double sin_theta = std::sin(syn.cone_half_angle_deg * M_PI / 180.0);
   s.shaft_gain_rad_per_s2_per_N = syn.cone_mean_radius_m * syn.friction_surfaces * syn.cone_friction /

@@ -17,7 +17,7 @@ struct ManualSyncSettings {
   double k_s_hi_N_per_s = 2.0e4;
   double omega_end_rad_per_s = 5.0;
   double sample_time_s = 3.125e-3;
-  double delay_s = 19.625e-3;  // T_d = T_ad + T_cd + 10 ms
+  double delay_s = 11.325e-3;  // T_d = T_ad + T_cd + force dynamics
   // r_m n_r μ_cone / (J_input sin θ_cone): shaft deceleration per newton of synchronization
   // force (eq. 4.11; appendix B's Constant without the sign; n_r = 1 there).
   double shaft_gain_rad_per_s2_per_N = 0.0;

@@ -1,6 +1,7 @@
 #pragma once
 // Parameters of the control software (thesis chapter 4, appendices B–C).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,8 +69,11 @@ struct SyncControllerParams {
   double k_s_lo_N_per_s = 4.0e3;  // section 5
   double k_s_hi_N_per_s = 2.0e4;  // section 5
   double omega_end_rad_per_s = 5.0;  // section 5
-  // T_d = T_ad + T_cd + this: delay from requested force to synchronization force (4.3.2).
-  double force_dynamics_delay_s = 10.0e-3;
+  // T_d = T_ad + T_cd + this: delay from requested force to synchronization force (4.3.2). The
+  // thesis' 10 ms stands for its plant's pressure-to-force dynamics; unset (the default), it is
+  // the lag of the controller's own plant model, sim/model/force_lag.hpp (≈1.7 ms here: a_h plus
+  // μ_a,vf/k_fs), so that appendix B does not count force that has already arrived.
+  std::optional<double> force_dynamics_delay_s;
   StatePid pid{0.0, 0.0, 0.0, 0.0, 0.0};
 
   template <class Self, class V>

@@ -7,6 +7,27 @@ namespace dctsync::sim {
 
 using config::Rule;
 
+/// What a clean engagement may show at most (REFERENCE.md, engagement quality): beyond any of these
+/// the gear engaged but clashed, and metrics.json names the tolerance.
+struct CleanEngagementParams {
+  // Slip when the splines mesh: about 30 rpm, the speed difference below which transmission
+  // controllers commonly treat the shafts as synchronous; above it the lock is an audible clash.
+  double max_slip_at_lock_rad_per_s = 3.0;
+  // Sleeve speed away from the gear after a chamfer impact: any visible throw-back is ratcheting
+  // (Q1: none in normal conditions); 1 cm/s is ten times the speed at which contacts come to rest.
+  double max_throw_back_speed_m_per_s = 0.01;
+  // Peak chamfer force while indexing the dog teeth over the peak synchronization force: the
+  // "double bump" that synchronizer design practice keeps at or below 1/3 (REFERENCE.md).
+  double max_second_force_peak_ratio = 1.0 / 3.0;
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Number("max_slip_at_lock_rad_per_s", s.max_slip_at_lock_rad_per_s, Rule::NonNegative(), "rad/s");
+    v.Number("max_throw_back_speed_m_per_s", s.max_throw_back_speed_m_per_s, Rule::NonNegative(), "m/s");
+    v.Number("max_second_force_peak_ratio", s.max_second_force_peak_ratio, Rule::NonNegative(), "");
+  }
+};
+
 /// Integration and recording options.
 struct SimulationParams {
   // Upper bound on the plant integration step (RK4; valve lag exact; events located; end-stop
@@ -23,6 +44,7 @@ struct SimulationParams {
   // A sleeve rebounding from an end stop slower than this comes to rest against it (ends the
   // geometric series of ever smaller bounces; 1 mm/s rebounds for < 0.1 ms under 10 N).
   double contact_rest_speed_m_per_s = 1.0e-3;
+  CleanEngagementParams clean_engagement;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -31,6 +53,7 @@ struct SimulationParams {
     v.Number("max_abs_position_m", s.max_abs_position_m, Rule::Positive(), "m");
     v.Number("max_abs_speed_rad_per_s", s.max_abs_speed_rad_per_s, Rule::Positive(), "rad/s");
     v.Number("contact_rest_speed_m_per_s", s.contact_rest_speed_m_per_s, Rule::Positive(), "m/s");
+    v.Group("clean_engagement", s.clean_engagement);
   }
 };
 

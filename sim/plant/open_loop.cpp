@@ -1,53 +1,12 @@
 #include "sim/plant/open_loop.hpp"
 
+#include "sim/metrics/engagement_metrics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace dctsync::sim::plant {
-
-namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-}
-
-EngagementSummary::EngagementSummary()
-    : sync_start_s(kNaN),
-      sync_end_s(kNaN),
-      slip_at_sync_start_rad_per_s(kNaN),
-      sleeve_speed_at_sync_m_per_s(kNaN),
-      peak_sync_force_N(kNaN),
-      engaged_at_s(kNaN),
-      sleeve_speed_at_end_stop_m_per_s(kNaN) {}
-
-std::vector<EngagementSummary> SummarizeEngagements(const std::vector<PlantEvent>& events) {
-  std::vector<EngagementSummary> out;
-  for (const PlantEvent& e : events) {
-    const bool arrival = e.kind == PlantEventKind::kSyncArrival || e.kind == PlantEventKind::kSyncPassed;
-    if (arrival) {
-      EngagementSummary s;
-      s.side = e.side;
-      s.blocked = e.kind == PlantEventKind::kSyncArrival;
-      s.sync_start_s = e.t_s;
-      s.slip_at_sync_start_rad_per_s = e.slip_rad_per_s;
-      s.sleeve_speed_at_sync_m_per_s = std::abs(e.sleeve_velocity_m_per_s);
-      out.push_back(s);
-      continue;
-    }
-    if (out.empty() || out.back().side != e.side) continue;
-    EngagementSummary& s = out.back();
-    if (e.kind == PlantEventKind::kSynchronized && std::isnan(s.sync_end_s)) {
-      s.sync_end_s = e.t_s;
-      s.peak_sync_force_N = e.value;
-    } else if (e.kind == PlantEventKind::kGearLocked && std::isnan(s.engaged_at_s)) {
-      s.engaged_at_s = e.t_s;
-      if (!s.blocked) s.sync_end_s = s.sync_start_s;  // passed without blocking: nothing to synchronize
-    } else if (e.kind == PlantEventKind::kEndStopImpact && !std::isnan(s.engaged_at_s) &&
-               std::isnan(s.sleeve_speed_at_end_stop_m_per_s)) {
-      s.sleeve_speed_at_end_stop_m_per_s = std::abs(e.sleeve_velocity_m_per_s);
-    }
-  }
-  return out;
-}
 
 int FirstRequestedSide(const ScenarioParams& scenario) {
   for (const GearRequest& r : scenario.gear_requests)
@@ -82,9 +41,7 @@ OpenLoopResult RunOpenLoop(const config::Config& config, bool record_trace) {
   }
   if (result.summary.status == AdvanceStatus::kOk)
     result.summary = plant.Advance(state, duration, &result.events, recorder);
-  for (const PlantEvent& e : result.events)
-    if (e.kind == PlantEventKind::kEndStopImpact)
-      result.max_end_stop_penetration_m = std::max(result.max_end_stop_penetration_m, e.value);
+  result.max_end_stop_penetration_m = metrics::MaxEndStopPenetration(result.events);
   return result;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The open-loop simulator: the plant alone, driven by scenario.pressure_profile (requests held
-// between points, CONTRACTS.md), e.g. to replay rig pressures. Also the event-log summary into
-// engagements that metrics.json reports.
+// between points, CONTRACTS.md), e.g. to replay rig pressures. Its engagements are summarized by
+// sim/metrics like the closed loop's.
 
 #include <optional>
 #include <vector>
@@ -11,23 +11,6 @@
 #include "sim/plant/trace_recorder.hpp"
 
 namespace dctsync::sim::plant {
-
-/// One attempt to engage a gear, read off the event log (NaN where it did not happen).
-struct EngagementSummary {
-  int side = 0;  // +1 positive gear, −1 negative gear
-  bool blocked = false;  // the sleeve was held at the synchronization position
-  double sync_start_s;
-  double sync_end_s;
-  double slip_at_sync_start_rad_per_s;
-  double sleeve_speed_at_sync_m_per_s;
-  double peak_sync_force_N;
-  double engaged_at_s;
-  double sleeve_speed_at_end_stop_m_per_s;
-  EngagementSummary();
-};
-
-/// Returns one summary per arrival at a synchronization position in `events`, in time order.
-std::vector<EngagementSummary> SummarizeEngagements(const std::vector<PlantEvent>& events);
 
 /// Result of an open-loop run.
 struct OpenLoopResult {

@@ -51,6 +51,7 @@ const char* EventKindName(PlantEventKind kind) {
     case PlantEventKind::kDoggingEntry: return "dogging_entry";
     case PlantEventKind::kDoggingSeparation: return "dogging_separation";
     case PlantEventKind::kDoggingExit: return "dogging_exit";
+    case PlantEventKind::kDoggingMeshed: return "dogging_meshed";
     case PlantEventKind::kGearLocked: return "gear_locked";
     case PlantEventKind::kGearUnlocked: return "gear_unlocked";
     case PlantEventKind::kEndStopImpact: return "end_stop_impact";
@@ -130,6 +131,11 @@ PlantState Plant::InitialState(double input_speed_rad_per_s) const {
   Redraw(s, -1);
   Settle(s, nullptr);
   return s;
+}
+
+void Plant::Jolt(PlantState& s, double input_speed_rad_per_s) const {
+  s.impact_impulse_N_m_s += shafts_.inertia_kg_m2() * (input_speed_rad_per_s - s.x.input_speed_rad_per_s);
+  s.x.input_speed_rad_per_s = input_speed_rad_per_s;
 }
 
 void Plant::Redraw(PlantState& s, int side) const {
@@ -475,10 +481,9 @@ void Plant::Transition(PlantState& s, int guard, std::vector<PlantEvent>* events
       double after = dogging_.SpeedAfterTouch(outward, flank_slip);
       if (after < 0.0 && -after < simulation_.contact_rest_speed_m_per_s) after = 0.0;
       Log(events, PlantEventKind::kDoggingEntry, x, side, side * after);
-      const double speed_before = x.input_speed_rad_per_s;
       x.sleeve_velocity_m_per_s = side * after;
-      x.input_speed_rad_per_s = shafts_.Reference(side) + flank * dogging_.turn_rad_per_m() * after;
-      x.shaft_impulse_N_m_s += shafts_.inertia_kg_m2() * (x.input_speed_rad_per_s - speed_before);
+      Jolt(s, shafts_.Reference(side) + flank * dogging_.turn_rad_per_m() * after);
+      s.peak_chamfer_force_N = 0.0;
       m.sleeve = SleeveMode::kDogging;
       m.side = side;
       m.flank = flank;
@@ -487,7 +492,7 @@ void Plant::Transition(PlantState& s, int guard, std::vector<PlantEvent>* events
     case kDoggingSeparation:
     case kDoggingRetreat:
       Log(events, guard == kDoggingSeparation ? PlantEventKind::kDoggingSeparation : PlantEventKind::kDoggingExit, x,
-          m.side, e.chamfer_force_N);
+          m.side, s.peak_chamfer_force_N);
       if (guard == kDoggingSeparation) s.dogging_done[Index(m.side)] = true;
       m.sleeve = SleeveMode::kFree;
       m.side = 0;
@@ -495,9 +500,13 @@ void Plant::Transition(PlantState& s, int guard, std::vector<PlantEvent>* events
       return;
     case kGearLock: {
       const int side = m.sleeve == SleeveMode::kDogging ? m.side : SideOf(x.sleeve_position_m);
-      Log(events, PlantEventKind::kGearLocked, x, side, 0.0);
+      if (m.sleeve == SleeveMode::kDogging) Log(events, PlantEventKind::kDoggingMeshed, x, side, s.peak_chamfer_force_N);
+      // The splines mesh (5.2, fig. 5.4): the output side, whose inertia the vehicle dominates, takes
+      // the residual slip as one plastic impact, J_i·(i·ω_o − ω_i), booked as impact impulse.
+      const double impulse = shafts_.inertia_kg_m2() * (shafts_.Reference(side) - x.input_speed_rad_per_s);
+      Log(events, PlantEventKind::kGearLocked, x, side, impulse);
+      Jolt(s, shafts_.Reference(side));
       m.locked_gear = GearOf(side);
-      x.input_speed_rad_per_s = shafts_.Reference(side);  // splines meshed (5.2, fig. 5.4)
       m.sleeve = SleeveMode::kFree;
       m.side = 0;
       m.flank = 0;
@@ -599,6 +608,8 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
       Guards(s, x1, e1, g1);
     }
     if (!fired || tau == dt) x1.t_s = t_next;  // land exactly on the end or the valve switch
+    if (s.mode.sleeve == SleeveMode::kDogging)
+      s.peak_chamfer_force_N = std::max({s.peak_chamfer_force_N, k1.chamfer_force_N, e1.chamfer_force_N});
     if (s.mode.sleeve == SleeveMode::kBlocked) {
       // At the start (the fork's damper force jumps at arrival), inside and at the end of the step.
       const double inside = Anchored(s.mode) ? PeakSyncForce(s, x1.t_s - s.x.t_s) : 0.0;

@@ -137,6 +137,8 @@ class Plant {
   double Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo, double g_hi) const;
   void Transition(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
   void Redraw(PlantState& s, int side) const;
+  // Sets ω_i to `input_speed_rad_per_s` in one impact, booking J_i·Δω_i as impact impulse.
+  void Jolt(PlantState& s, double input_speed_rad_per_s) const;
   void Log(std::vector<PlantEvent>* events, PlantEventKind kind, const Kinematics& x, int side, double value) const;
   bool Healthy(const Kinematics& x) const;
   static void ApplyArrivedRequests(PlantState& s);

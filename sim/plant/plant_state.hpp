@@ -36,6 +36,7 @@ struct Kinematics {
   double sleeve_velocity_m_per_s = 0.0;
   double input_speed_rad_per_s = 0.0;
   // ∫ (sync + dogging + drag torque) dt while the input shaft is not locked to a gear, N m s.
+  // With PlantState::impact_impulse_N_m_s: J_i·Δω_i = Δshaft_impulse + Δimpact_impulse.
   double shaft_impulse_N_m_s = 0.0;
 };
 
@@ -78,9 +79,14 @@ struct PlantState {
   // The chamfer on that side was passed without contact or separated: no contact until redrawn.
   std::array<bool, 2> dogging_done{};
   std::uint64_t rng_state = 0;
-  // Running peaks: pressure over the run; sync force over the current blocking.
+  // Angular impulse the impacts (chamfer touches, the lock) have given the input shaft since t = 0,
+  // N m s: each is J_i times the jump in ω_i it causes.
+  double impact_impulse_N_m_s = 0.0;
+  // Running peaks: pressure over the run; sync force over the current blocking; chamfer force over
+  // the current dogging contact.
   double peak_pressure_Pa = 0.0;
   double peak_sync_force_N = 0.0;
+  double peak_chamfer_force_N = 0.0;
   std::uint64_t steps = 0;  // integration steps taken
 };
 
@@ -92,10 +98,13 @@ enum class PlantEventKind : std::uint8_t {
   kSyncPassed,        // it reached ±l_synch with a smaller slip: no blocking (thesis' plant, 5.2)
   kSynchronized,      // the slip reached zero: the blocker ring lets the sleeve pass
   kSyncReleased,      // the net force pulled the sleeve back from the synchronization position
-  kDoggingEntry,      // first chamfer contact (value: sleeve speed after the contact impulse)
-  kDoggingSeparation, // the input shaft ran ahead of the chamfer: contact lost
-  kDoggingExit,       // the sleeve withdrew out of the chamfer zone
-  kGearLocked,        // the sleeve passed l_dogg,end: input shaft locked to the gear
+  kDoggingEntry,      // first chamfer contact (value: outward sleeve speed after the contact impulse;
+                      // negative: thrown back)
+  kDoggingSeparation, // the input shaft ran ahead of the chamfer: contact lost (value: peak chamfer force)
+  kDoggingExit,       // the sleeve withdrew out of the chamfer zone (value: peak chamfer force)
+  kDoggingMeshed,     // the sleeve slid off the chamfer into the splines at l_dogg,end (value: peak chamfer force)
+  kGearLocked,        // the sleeve passed l_dogg,end: input shaft locked to the gear (value: the lock's
+                      // angular impulse on the input shaft, N m s; slip: the slip just before)
   kGearUnlocked,      // the sleeve withdrew below l_dogg,start: input shaft free
   kEndStopImpact,     // the sleeve hit an end stop (value: peak penetration, m)
   kEndStopRest,       // it came to rest against the end stop

@@ -14,8 +14,8 @@ const char* const kPlantColumns[] = {
     "p2_req_Pa",         "actuator_force_N",        "coupling_force_N",        "fork_friction_N",
     "sync_force_N",      "detent_force_N",          "dogging_force_N",         "end_stop_force_N",
     "input_speed_rad_per_s", "slip_rad_per_s",      "slip_positive_rad_per_s", "slip_negative_rad_per_s",
-    "sync_torque_Nm",    "dogging_torque_Nm",       "drag_torque_Nm",          "sleeve_mode",
-    "locked_gear"};
+    "sync_torque_Nm",    "dogging_torque_Nm",       "drag_torque_Nm",          "impact_impulse_N_m_s",
+    "sleeve_mode",       "locked_gear"};
 }  // namespace
 
 TraceRecorder::TraceRecorder(double interval_s, std::vector<std::string> extra_columns)
@@ -71,6 +71,7 @@ void TraceRecorder::Append(const Plant& plant, const PlantState& state, const Ki
                                  f.sync_torque_Nm,
                                  f.dogging_torque_Nm,
                                  f.drag_torque_Nm,
+                                 state.impact_impulse_N_m_s,
                                  static_cast<double>(state.mode.sleeve),
                                  static_cast<double>(static_cast<int>(state.mode.locked_gear))};
   static_assert(std::size(plant_values) == std::size(kPlantColumns));

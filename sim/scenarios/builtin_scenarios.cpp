@@ -11,13 +11,17 @@ struct ScenarioText {
   const char* patch;
 };
 
-// Chapter 5, in its order. Cold cases (5.2): positive gear requested at 0 s, 10 degC. Their
-// +/-30 rad/s is the slip the synchronization starts from (scenario.slip_at_sync_start_rad_per_s;
-// 5.1 quotes its slips there too): at 10 degC the drag (≈1.5 N m, ≈500 rad/s² on J_i) changes
-// the slip by ≈27 rad/s in the 52 ms the sleeve needs to reach l_synch, so +30 rad/s at the
-// request would arrive as ≈+4 rad/s, below the 20 rad/s that blocks, and there would be no
-// synchronization, where fig. 5.5 shows one in both cases; fixing the slip at the arrival also
-// keeps it there for a controller that moves the sleeve more slowly. fig. 5.4 ends before 0.6 s.
+// Chapter 5, in its order. Cold cases (5.2): positive gear requested at 0 s, 10 degC. 5.2 gives
+// them by the slip the synchronization starts from, ±30 rad/s (5.1 quotes its slips there too):
+// at 10 degC the drag (≈1.5 N m, ≈500 rad/s² on J_i) changes the slip by ≈27 rad/s in the 52 ms
+// the sleeve needs to reach l_synch, so ±30 rad/s at the request would arrive as ≈+4 rad/s, below
+// the 20 rad/s that blocks, and there would be no synchronization, where fig. 5.5 shows one. The
+// scenario is a physical initial condition: ω_i(0) was solved once, backwards through the drag
+// from the thesis controller's arrival (closed_loop::InitialSlipForSlipAtSyncStart, i.e.
+// scenario.slip_at_sync_start_rad_per_s = ±30), and is stored as the initial slip (+56.977 /
+// -6.637 rad/s), so a candidate controller that moves the sleeve more slowly meets more drag loss
+// on the way, as a real shift would (tests/sim/closed_loop/engagement_quality_test.cpp re-solves it).
+// fig. 5.4 ends before 0.6 s.
 // detent_wrong (5.4): the compensation uses a table that differs from the plant's in magnitude and
 // break points (fig. 5.7): a weaker pull near neutral (the sleeve sticks there until the integral
 // enters), a pull over-estimated by 20 N (-50 against -30 N) in the synchronization position, the
@@ -31,10 +35,10 @@ struct ScenarioText {
 const ScenarioText kScenarios[] = {
       {"normal", "Normal conditions (5.1): 60 °C, positive gear at 0.1 s, negative gear at 0.7 s",
        R"json({})json"},
-      {"cold_positive_slip", "Cold oil (5.2): 10 °C, positive gear at 0 s, slip +30 rad/s at the synchronization start (the drag helps)",
-       R"json({"scenario": {"oil_temperature_C": 10.0, "slip_at_sync_start_rad_per_s": 30.0, "duration_s": 0.6, "gear_requests": [{"time_s": 0.0, "gear": "positive"}]}})json"},
-      {"cold_negative_slip", "Cold oil (5.2): 10 °C, positive gear at 0 s, slip -30 rad/s at the synchronization start (the drag opposes)",
-       R"json({"scenario": {"oil_temperature_C": 10.0, "slip_at_sync_start_rad_per_s": -30.0, "duration_s": 0.6, "gear_requests": [{"time_s": 0.0, "gear": "positive"}]}})json"},
+      {"cold_positive_slip", "Cold oil (5.2): 10 °C, positive gear at 0 s, initial slip +56.977 rad/s: +30 rad/s at the synchronization start under the thesis controller (the drag helps)",
+       R"json({"scenario": {"oil_temperature_C": 10.0, "initial_slip_rad_per_s": 56.977, "duration_s": 0.6, "gear_requests": [{"time_s": 0.0, "gear": "positive"}]}})json"},
+      {"cold_negative_slip", "Cold oil (5.2): 10 °C, positive gear at 0 s, initial slip -6.637 rad/s: -30 rad/s at the synchronization start under the thesis controller (the drag opposes)",
+       R"json({"scenario": {"oil_temperature_C": 10.0, "initial_slip_rad_per_s": -6.637, "duration_s": 0.6, "gear_requests": [{"time_s": 0.0, "gear": "positive"}]}})json"},
       {"sample_time_half", "Sample time T_s/2 (5.3), PID gains recomputed by eq. 4.9 / table 4.5",
        R"json({"controller": {"sample_time_s": 0.0015625}})json"},
       {"sample_time_double", "Sample time 2 T_s (5.3), PID gains recomputed by eq. 4.9 / table 4.5",

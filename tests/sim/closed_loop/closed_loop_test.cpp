@@ -213,19 +213,6 @@ TEST(Scenarios, ExampleFilesEqualTheBuiltins) {
   }
 }
 
-// 5.2's ±30 rad/s is the slip the cold synchronizations start from (builtin_scenarios.cpp): the
-// initial speed is solved backwards through the 10 °C drag from the sleeve's arrival.
-TEST(Scenarios, ColdCasesReachTheSynchronizationPositionWithThirtyRadPerSecondOfSlip) {
-  for (const auto& [name, slip] : {std::pair{"cold_positive_slip", 30.0}, std::pair{"cold_negative_slip", -30.0}}) {
-    const ClosedLoopResult& r = TracedRun(name);
-    ASSERT_FALSE(r.engagements.empty()) << name;
-    const EngagementMetrics& e = r.engagements.front();
-    EXPECT_TRUE(e.blocked) << name;
-    EXPECT_NEAR(e.slip_at_sync_start_rad_per_s, slip, 1e-3) << name;
-    EXPECT_GT(std::abs(e.slip_at_request_rad_per_s - std::abs(slip)), 10.0) << name;  // the drag moved it
-  }
-}
-
 TEST(Scenarios, SampleTimeCasesRecomputeTheTransportGains) {
   const ClosedLoop normal(ScenarioConfig("normal"));
   const ClosedLoop half(ScenarioConfig("sample_time_half"));

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "sim/config/config_loader.hpp"
+#include "sim/metrics/engagement_metrics.hpp"
 #include "sim/plant/open_loop.hpp"
 #include "sim/plant/plant.hpp"
 #include "sim/plant/trace_recorder.hpp"
@@ -237,9 +238,13 @@ OpenLoopResult RunChecked(config::Config c) {
   return r;
 }
 
+std::vector<metrics::EngagementMetrics> Engagements(const std::vector<PlantEvent>& events) {
+  return metrics::Summarize(events, metrics::ArrivalWindows(events), CleanEngagementParams{});
+}
+
 TEST(PlantInvariants, PositiveGearEngages) {
   const OpenLoopResult r = RunChecked(EngagingPositive());
-  const auto engagements = SummarizeEngagements(r.events);
+  const auto engagements = Engagements(r.events);
   ASSERT_EQ(engagements.size(), 1u);
   EXPECT_TRUE(engagements[0].blocked);
   EXPECT_TRUE(std::isfinite(engagements[0].engaged_at_s));
@@ -279,13 +284,13 @@ TEST(PlantConservation, ShaftMomentum) {
 // Halving max_step_s changes the sync time, both impact speeds and the peak sync force by less than 0.2 %.
 TEST(PlantConvergence, HalvingTheStep) {
   for (const config::Config& base : {EngagingPositive(), EngagingNegativeCold()}) {
-    std::optional<EngagementSummary> previous;
+    std::optional<metrics::EngagementMetrics> previous;
     for (double factor : {1.0, 0.5}) {
       config::Config c = base;
       c.simulation.max_step_s *= factor;
-      const auto engagements = SummarizeEngagements(RunOpenLoop(c, false).events);
+      const auto engagements = Engagements(RunOpenLoop(c, false).events);
       ASSERT_EQ(engagements.size(), 1u);
-      const EngagementSummary& e = engagements[0];
+      const metrics::EngagementMetrics& e = engagements[0];
       if (previous) {
         const double sync_time = e.sync_end_s - e.sync_start_s, sync_time0 = previous->sync_end_s - previous->sync_start_s;
         EXPECT_NEAR(sync_time, sync_time0, 2e-3 * sync_time0);

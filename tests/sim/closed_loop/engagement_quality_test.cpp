@@ -1,0 +1,164 @@
+// Engagement quality in closed loop: the input shaft's momentum through the dogging zone and the
+// lock, initial conditions that do not move with the controller, clash detection, step convergence
+// of the new metrics, and every chapter-5 gear engaged.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/closed_loop/closed_loop.hpp"
+#include "sim/config/config_loader.hpp"
+#include "sim/scenarios/builtin_scenarios.hpp"
+
+namespace dctsync::sim::closed_loop {
+namespace {
+
+config::Config ScenarioConfig(const std::string& name, const std::vector<std::string>& sets = {}) {
+  config::ConfigRequest request;
+  request.scenario_name = name;
+  request.sets = sets;
+  return config::ResolveConfig(request, BuiltinScenarioPatch).config;
+}
+
+ClosedLoopResult Traced(const config::Config& config) {
+  ClosedLoopOptions options;
+  options.record_trace = true;
+  return RunClosedLoop(config, options);
+}
+
+// J_i·Δω_i = ∫(sync + drag + dogging) dt + Δimpact_impulse from t = 0 to every trace row before the
+// first lock, chamfer touches included (trapezoidal rule on a 2 µs trace; the impulses are jumps).
+void ExpectMomentumBalanceUntilTheLock(const std::string& scenario) {
+  SCOPED_TRACE(scenario);
+  const config::Config config = ScenarioConfig(scenario, {"simulation.trace_interval_s=2e-6"});
+  const ClosedLoopResult r = Traced(config);
+  ASSERT_EQ(r.status, RunStatus::kOk) << r.message;
+  ASSERT_TRUE(r.engagements.at(0).engaged);
+  const plant::TraceRecorder& t = *r.trace;
+  const double j = plant::TruePlantParams(config).shafts.input_inertia_kg_m2;
+  const double lock_s = r.engagements[0].engaged_at_s;
+  double integral = 0.0, worst = 0.0, dogging_seen = 0.0, scale = 0.0;
+  auto torque = [&t](std::size_t i) {
+    return t.Value(i, "sync_torque_Nm") + t.Value(i, "drag_torque_Nm") + t.Value(i, "dogging_torque_Nm");
+  };
+  for (std::size_t i = 1; i < t.rows() && t.Value(i, "t_s") < lock_s; ++i) {
+    integral += 0.5 * (torque(i - 1) + torque(i)) * (t.Value(i, "t_s") - t.Value(i - 1, "t_s"));
+    const double momentum = j * (t.Value(i, "input_speed_rad_per_s") - t.Value(0, "input_speed_rad_per_s"));
+    const double impulses = t.Value(i, "impact_impulse_N_m_s") - t.Value(0, "impact_impulse_N_m_s");
+    worst = std::max(worst, std::abs(momentum - integral - impulses));
+    scale = std::max(scale, std::abs(momentum));
+    dogging_seen = std::max(dogging_seen, std::abs(t.Value(i, "dogging_torque_Nm")));
+  }
+  EXPECT_GT(r.engagements[0].chamfer_contacts, 0);  // the window does include the dogging zone
+  EXPECT_GT(dogging_seen, 0.0);
+  EXPECT_LT(worst, 1e-3 * scale);
+}
+
+TEST(EngagementQuality, InputShaftMomentumBalancesThroughTheDoggingZone) {
+  ExpectMomentumBalanceUntilTheLock("normal");
+  ExpectMomentumBalanceUntilTheLock("cold_positive_slip");
+}
+
+TEST(EngagementQuality, TheLockImpulseTakesTheResidualSlip) {
+  const config::Config config = ScenarioConfig("normal");
+  const ClosedLoopResult r = RunClosedLoop(config);
+  const double j = config.plant.shafts.input_inertia_kg_m2;
+  for (const EngagementMetrics& e : r.engagements) {
+    ASSERT_TRUE(e.engaged);
+    EXPECT_NEAR(e.lock_impulse_N_m_s, -j * e.slip_at_lock_rad_per_s, 1e-12);
+  }
+}
+
+TEST(EngagementQuality, ScenarioInitialConditionDoesNotMoveWithTheController) {
+  const config::Config thesis = ScenarioConfig("cold_positive_slip");
+  const config::Config slow = ScenarioConfig(
+      "cold_positive_slip", {"controller.transport.derive_from_model=false", "controller.transport.before_sync.K_N_per_m=3000"});
+  const ClosedLoopResult a = Traced(thesis), b = Traced(slow);
+  EXPECT_EQ(a.trace->Value(0, "input_speed_rad_per_s"), b.trace->Value(0, "input_speed_rad_per_s"));
+  // The slower controller meets more drag loss before the sleeve arrives: the slip it synchronizes differs.
+  ASSERT_TRUE(std::isfinite(b.engagements.at(0).sync_start_s));
+  EXPECT_GT(b.engagements[0].sync_start_s, a.engagements.at(0).sync_start_s + 0.01);
+  EXPECT_GT(std::abs(b.engagements[0].slip_at_sync_start_rad_per_s - a.engagements[0].slip_at_sync_start_rad_per_s), 1.0);
+}
+
+TEST(EngagementQuality, SlipAtSyncStartOptionIsSolvedAgainstTheThesisController) {
+  // The option fixes ω_i(0) so that the *thesis* controller meets the slip at l_synch; a candidate
+  // starts from the same ω_i(0) whatever its gains.
+  for (double slip : {30.0, -30.0}) {
+    const std::string set = "scenario.slip_at_sync_start_rad_per_s=" + std::to_string(slip);
+    const config::Config thesis = ScenarioConfig("cold_positive_slip", {set});
+    const ClosedLoopResult r = RunClosedLoop(thesis);
+    EXPECT_NEAR(r.engagements.at(0).slip_at_sync_start_rad_per_s, slip, 1e-3);
+    const config::Config other = ScenarioConfig(
+        "cold_positive_slip", {set, "controller.transport.derive_from_model=false",
+                               "controller.transport.before_sync.K_N_per_m=3000"});
+    EXPECT_EQ(InitialSlipForSlipAtSyncStart(thesis), InitialSlipForSlipAtSyncStart(other));
+  }
+}
+
+TEST(EngagementQuality, TheStoredColdInitialSlipsGiveThirtyRadPerSecondUnderTheThesisController) {
+  for (const auto& [name, slip] : {std::pair{"cold_positive_slip", 30.0}, std::pair{"cold_negative_slip", -30.0}}) {
+    const ClosedLoopResult r = RunClosedLoop(ScenarioConfig(name));
+    ASSERT_FALSE(r.engagements.empty()) << name;
+    EXPECT_TRUE(r.engagements[0].blocked) << name;
+    // The scenario stores ω_i(0) to 0.01 rad/s; the drag changes the slip on the way by > 10 rad/s.
+    EXPECT_NEAR(r.engagements[0].slip_at_sync_start_rad_per_s, slip, 0.02) << name;
+    EXPECT_GT(std::abs(r.engagements[0].slip_at_request_rad_per_s - std::abs(slip)), 10.0) << name;
+  }
+}
+
+TEST(EngagementQuality, AnEarlyReleaseClashesAndSaysWhy) {
+  const ClosedLoopResult r = RunClosedLoop(ScenarioConfig("normal", {"controller.sync.omega_end_rad_per_s=28"}));
+  bool clash_seen = false;
+  for (const EngagementMetrics& e : r.engagements) {
+    if (!e.engaged || e.engaged_cleanly) continue;
+    clash_seen = true;
+    EXPECT_FALSE(e.unclean_reason.empty());
+    EXPECT_NE(e.unclean_reason.find("simulation.clean_engagement."), std::string::npos) << e.unclean_reason;
+  }
+  EXPECT_TRUE(clash_seen);
+}
+
+TEST(EngagementQuality, HalvingTheStepKeepsTheQualityMetrics) {
+  for (const char* scenario : {"normal", "cold_positive_slip"}) {
+    SCOPED_TRACE(scenario);
+    const ClosedLoopResult coarse = RunClosedLoop(ScenarioConfig(scenario));
+    const double half_step_s = config::Config{}.simulation.max_step_s / 2.0;
+    const ClosedLoopResult fine =
+        RunClosedLoop(ScenarioConfig(scenario, {"simulation.max_step_s=" + std::to_string(half_step_s)}));
+    ASSERT_EQ(coarse.engagements.size(), fine.engagements.size());
+    for (std::size_t i = 0; i < fine.engagements.size(); ++i) {
+      const EngagementMetrics &a = coarse.engagements[i], &b = fine.engagements[i];
+      ASSERT_EQ(a.engaged, b.engaged);
+      auto near = [](double x, double y) { return std::abs(x - y) <= 2e-3 * std::abs(y) + 1e-9; };
+      EXPECT_TRUE(near(a.slip_at_lock_rad_per_s, b.slip_at_lock_rad_per_s))
+          << a.slip_at_lock_rad_per_s << " vs " << b.slip_at_lock_rad_per_s;
+      EXPECT_TRUE(near(a.max_throw_back_speed_m_per_s, b.max_throw_back_speed_m_per_s))
+          << a.max_throw_back_speed_m_per_s << " vs " << b.max_throw_back_speed_m_per_s;
+      EXPECT_TRUE(near(a.peak_chamfer_force_N, b.peak_chamfer_force_N))
+          << a.peak_chamfer_force_N << " vs " << b.peak_chamfer_force_N;
+      EXPECT_LE(std::abs(a.chamfer_contacts - b.chamfer_contacts), 1);
+      EXPECT_LE(std::abs(a.end_stop_bounces - b.end_stop_bounces), 1);
+    }
+  }
+}
+
+class EveryBuiltinScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryBuiltinScenario, EngagesEveryRequestedGear) {
+  const ClosedLoopResult r = RunClosedLoop(ScenarioConfig(GetParam()));
+  ASSERT_EQ(r.status, RunStatus::kOk) << r.message;
+  for (const EngagementMetrics& e : r.engagements)
+    EXPECT_TRUE(e.engaged) << (e.gear == Gear::kPositive ? "positive" : "negative") << " gear requested at "
+                           << e.requested_at_s << " s";
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltinScenarios, EveryBuiltinScenario, ::testing::ValuesIn([] {
+                           std::vector<std::string> names;
+                           for (const auto& s : BuiltinScenarios()) names.push_back(s.name);
+                           return names;
+                         }()));
+
+}  // namespace
+}  // namespace dctsync::sim::closed_loop
