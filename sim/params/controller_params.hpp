@@ -59,12 +59,14 @@ struct SyncControllerParams {
   SyncMode mode = SyncMode::kManual;
   double f_0_N = 15.0;            // section 5
   double f_ss_N = 75.0;           // section 5
-  // Section 5 leaves f_max blank (erratum 7). 160 N makes the positive-gear synchronization of
-  // 5.1 take ≈265 ms for ≈265 rad/s with the cone of plant_params.hpp (thesis: 240 ms, 290 rad/s)
-  // and keeps line 1 far below p_max with the back pressure and compensations (A_1 p_max =
-  // 471 N); the negative side uses f_max·A_2/A_1 (appendix B has f_maxPos, f_maxNeg; A_2 < A_1,
-  // section 5.1), which makes its synchronization slower per rad/s, as 5.1 explains.
-  double f_max_N = 160.0;
+  // Section 5 leaves f_max blank (erratum 7). 150 N is the smallest value that admits 5.4's
+  // f_ss = 150 N (f_ss ≤ f_max); it gives the normal case a mean deceleration of ≈1240 rad/s² on
+  // the cone of plant_params.hpp (5.1: ≈1210 rad/s²) and keeps line 1 far below p_max with the
+  // back pressure and compensations (A_1 p_max = 471 N). It was chosen with S1/S2 in view (a
+  // guess, not a measurement: it is in the tuner's design vector). The negative side uses
+  // f_max·A_2/A_1 (appendix B has f_maxPos, f_maxNeg; A_2 < A_1, section 5.1), which makes its
+  // synchronization slower per rad/s, as 5.1 explains.
+  double f_max_N = 150.0;
   double f_end_N = 35.0;          // section 5
   double k_s_lo_N_per_s = 4.0e3;  // section 5
   double k_s_hi_N_per_s = 2.0e4;  // section 5

@@ -480,7 +480,7 @@ void Plant::Transition(PlantState& s, int guard, std::vector<PlantEvent>* events
       // rests on the chamfer instead (as at the end stops), losing J_i·k·|after| of shaft momentum.
       double after = dogging_.SpeedAfterTouch(outward, flank_slip);
       if (after < 0.0 && -after < simulation_.contact_rest_speed_m_per_s) after = 0.0;
-      Log(events, PlantEventKind::kDoggingEntry, x, side, side * after);
+      Log(events, PlantEventKind::kDoggingEntry, x, side, after);
       x.sleeve_velocity_m_per_s = side * after;
       Jolt(s, shafts_.Reference(side) + flank * dogging_.turn_rad_per_m() * after);
       s.peak_chamfer_force_N = 0.0;

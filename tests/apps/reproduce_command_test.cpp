@@ -4,10 +4,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include <set>
+#include <string>
+
 #include "tests/apps/run_dctsync.hpp"
 
 namespace dctsync::testing {
 namespace {
+
+// The rows that pass on the built-in defaults (the closing notes list the physics of the others).
+const std::set<std::string> kPassingRows = {"T1", "T2", "T3", "T4", "T5", "T6", "T7", "S1", "S2",
+                                             "S3", "S4", "S5", "S6", "C1", "C2", "D1", "V1"};
 
 TEST(ReproduceCommand, WritesEveryReferenceRowInOrder) {
   const std::string out = MakeTempFolder("dctsync_reproduce") + "/out";
@@ -21,10 +28,15 @@ TEST(ReproduceCommand, WritesEveryReferenceRowInOrder) {
     all_pass = all_pass && row["pass"].get<bool>();
   }
   EXPECT_EQ(ids, (std::vector<std::string>{"T1", "T2", "T3", "T4", "T5", "T6", "T7", "S1", "S2", "S3", "S4", "S5",
-                                           "S6", "C1", "C2", "D1", "D2", "V1", "P1", "G1"}));
+                                           "S6", "C1", "C2", "D1", "D2", "V1", "P1", "G1", "E1", "Q1"}));
   EXPECT_EQ(j["all_pass"].get<bool>(), all_pass);
   EXPECT_EQ(run.status, all_pass ? 0 : 1) << run.err;  // failing rows are a result the user must see
-  for (int i = 0; i < 5; ++i) EXPECT_TRUE(j["rows"][i]["pass"].get<bool>()) << ids[i];  // T1–T5 (issue 2)
+  // The suite guards reproduction: exactly these rows pass. A commit that earns a new pass, or
+  // accepts a new failure with its physics in the closing note, updates the set.
+  std::set<std::string> passing;
+  for (const auto& row : j["rows"])
+    if (row["pass"].get<bool>()) passing.insert(row["id"].get<std::string>());
+  EXPECT_EQ(passing, kPassingRows);
   EXPECT_NE(ReadText(out + "/reproduction.md").find("| T4 |"), std::string::npos);
 }
 

@@ -171,7 +171,11 @@ TEST(ManualSyncController, SettingsFromParameters) {
   PlantParams plant;
   ControllerParams params;
   const ManualSyncSettings s = MakeManualSyncSettings(params, plant);
-  EXPECT_NEAR(s.delay_s, 6.5e-3 + 3.125e-3 + 10e-3, 1e-15);
+  // T_d = T_ad + T_cd + the model's pressure-to-force lag a_h + μ_a,vf/k_fs when unset ...
+  EXPECT_NEAR(s.delay_s, 6.5e-3 + 3.125e-3 + 1.5e-3 + 200.0 / 1.0e6, 1e-15);
+  // ... or the thesis' 10 ms when the user gives it.
+  params.sync.force_dynamics_delay_s = 10e-3;
+  EXPECT_NEAR(MakeManualSyncSettings(params, plant).delay_s, 6.5e-3 + 3.125e-3 + 10e-3, 1e-15);
   // f_maxNeg = f_max·A_2/A_1; eq. 4.11's gain r_m n_r μ_cone/(J_i sin θ_cone).
   EXPECT_NEAR(s.f_max_negative_N,
               params.sync.f_max_N * plant.hydraulics.area_2_m2 / plant.hydraulics.area_1_m2, 1e-9);

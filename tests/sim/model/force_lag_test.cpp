@@ -10,7 +10,8 @@ namespace dctsync::sim {
 namespace {
 
 // ∫(1 − F_fs(t)/F_∞) dt for a unit force request: the valve lag, then the fork (mass, viscous
-// friction) on the spring–damper coupling against the blocked sleeve, by RK4 at 0.1 µs.
+// friction) on the spring–damper coupling against the blocked sleeve, by RK4 at 1 µs over 0.4 s
+// (the softest case below settles with a 12 ms time constant).
 double IntegratedStepLag(const PlantParams& p) {
   const double a_h = p.hydraulics.valve_time_constant_s, m = p.fork.mass_kg, mu = p.fork.viscous_friction_N_s_per_m;
   const double k = p.coupling.stiffness_N_per_m, c = p.coupling.damping_N_s_per_m;
@@ -19,9 +20,9 @@ double IntegratedStepLag(const PlantParams& p) {
     return {(1.0 - s[0]) / a_h, s[2], (s[0] - mu * s[2] - (k * s[1] + c * s[2])) / m};
   };
   State s{};
-  const double h = 1e-7;
+  const double h = 1e-6;
   double lag = 0.0;
-  for (int i = 0; i < 1000000; ++i) {  // 0.1 s: dozens of time constants
+  for (int i = 0; i < 400000; ++i) {
     const double before = 1.0 - (k * s[1] + c * s[2]);
     State k1 = rate(s), y{};
     for (int j = 0; j < 3; ++j) y[j] = s[j] + 0.5 * h * k1[j];
