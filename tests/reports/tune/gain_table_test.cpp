@@ -52,7 +52,7 @@ TEST(GainTableCsv, OneRowPerOperatingPointWithItsValues) {
   EXPECT_DOUBLE_EQ(Cell(csv, 0, "engaging.K_N_per_m.tuned"), 166.7);
   EXPECT_DOUBLE_EQ(Cell(csv, 0, "disengaging.Ki_per_s.baseline"), 52.0);
   EXPECT_DOUBLE_EQ(Cell(csv, 0, "after_sync.Kd_s.tuned"), 0.00481);
-  EXPECT_DOUBLE_EQ(Cell(csv, 0, "sync.f_max_N.baseline"), 160.0);
+  EXPECT_DOUBLE_EQ(Cell(csv, 0, "sync.f_max_N.baseline"), 150.0);
   EXPECT_DOUBLE_EQ(Cell(csv, 0, "sync.f_max_N.tuned"), 200.0);
   EXPECT_DOUBLE_EQ(Cell(csv, 1, "sync.k_s_hi_N_per_s.tuned"), 2.5e4);
   EXPECT_DOUBLE_EQ(Cell(csv, 1, "sync.f_0_N.tuned"), 15.0);
@@ -75,7 +75,7 @@ TEST(GainTableMarkdown, ShowsTheNumbersWithUnits) {
   EXPECT_TRUE(Contains(md, "| engaging (±4) | 166.7 | 166.7 |"));
   EXPECT_TRUE(Contains(md, "| disengaging (10) |"));
   EXPECT_TRUE(Contains(md, "| parameter | unit | baseline | tuned | change [%] |"));
-  EXPECT_TRUE(Contains(md, "| f_max (f_max_N) | N | 160 | 200 | +25.0 |"));
+  EXPECT_TRUE(Contains(md, "| f_max (f_max_N) | N | 150 | 200 | +33.3 |"));
   EXPECT_TRUE(Contains(md, "| k_s,hi (k_s_hi_N_per_s) | N/s | 20000 | 25000 | +25.0 |"));
   EXPECT_TRUE(Contains(md, "| Ω_end (omega_end_rad_per_s) | rad/s | 5 | 5 | +0.0 |"));
   EXPECT_TRUE(Contains(md, "objective 2 (baseline) → 1.5 (tuned), change -25.0 %"));
@@ -103,7 +103,7 @@ TEST(GainTableJson, HoldsBaselineAndTunedPerStateAndParameter) {
   EXPECT_TRUE(p.at("transport").at("engaging").at("margins").at("baseline").at("gain_margin_dB").is_null());
   EXPECT_EQ(p.at("sync").size(), 7u);
   EXPECT_EQ(p.at("sync").at("f_max_N"),
-            Json({{"symbol", "f_max"}, {"unit", "N"}, {"baseline", 160.0}, {"tuned", 200.0}}));
+            Json({{"symbol", "f_max"}, {"unit", "N"}, {"baseline", 150.0}, {"tuned", 200.0}}));
   EXPECT_EQ(p.at("sync").at("omega_end_rad_per_s").at("unit"), "rad/s");
 }
 

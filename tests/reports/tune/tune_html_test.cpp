@@ -47,7 +47,7 @@ TEST(TuneHtml, ShowsTheGainTableAndTheAggregates) {
   EXPECT_NE(html.find("<th>K [N/m] tuned</th>"), std::string::npos);
   EXPECT_NE(html.find("<td>before_sync (±1)</td><td class=\"num\">1000</td><td class=\"num\">1500</td>"),
             std::string::npos);
-  EXPECT_NE(html.find("<td>f_max (f_max_N)</td><td>N</td><td class=\"num\">160</td><td class=\"num\">200</td>"),
+  EXPECT_NE(html.find("<td>f_max (f_max_N)</td><td>N</td><td class=\"num\">150</td><td class=\"num\">200</td>"),
             std::string::npos);
   EXPECT_NE(html.find("<td>worst_sleeve_speed_at_end_stop_m_per_s</td><td class=\"num\">0.45</td>"
                       "<td class=\"num\">0.3</td>"),

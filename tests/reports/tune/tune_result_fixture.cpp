@@ -84,7 +84,7 @@ optimize::TunePointResult FixturePoint(double T_s, double oil_C) {
 
   p.variables = {{"controller.sync.f_max_N", 100.0, 300.0, 0.0},
                  {"controller.transport.before_sync.K_N_per_m", 100.0, 5000.0, 500.0}};
-  p.baseline_x = {160.0, 1000.0};
+  p.baseline_x = {150.0, 1000.0};
   p.tuned_x = {200.0, 1500.0};
   sim::TruthFactors factors;
   factors.cone_friction = 1.2;
