@@ -49,5 +49,6 @@ void RegisterSimulateCommand(CLI::App& app, CommandBody& selected);
 void RegisterReportCommand(CLI::App& app, CommandBody& selected);
 void RegisterReproduceCommand(CLI::App& app, CommandBody& selected);
 void RegisterTuneCommand(CLI::App& app, CommandBody& selected);
+void RegisterSweepCommand(CLI::App& app, CommandBody& selected);
 
 }  // namespace dctsync::apps

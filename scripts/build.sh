@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# Configures and builds dctsync: scripts/build.sh [release|asan] (default release).
+# Configures and builds dctsync: scripts/build.sh [release|asan|mpi] (default release; mpi: the
+# OpenMPI executable only, for `mpirun -np K dctsync sweep`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 flavour=${1:-release}
 case "$flavour" in
   release) flags=(-DCMAKE_BUILD_TYPE=Release) ;;
   asan)    flags=(-DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1" -DDCTSYNC_SANITIZE=ON -DDCTSYNC_BUILD_BENCH=OFF) ;;
-  *) echo "build.sh: unknown flavour '$flavour' (release|asan)" >&2; exit 2 ;;
+  mpi)     flags=(-DCMAKE_BUILD_TYPE=Release -DDCTSYNC_WITH_MPI=ON -DDCTSYNC_BUILD_TESTS=OFF -DDCTSYNC_BUILD_BENCH=OFF) ;;
+  *) echo "build.sh: unknown flavour '$flavour' (release|asan|mpi)" >&2; exit 2 ;;
 esac
 cmake -S . -B "build/$flavour" "${flags[@]}" >/dev/null
 cmake --build "build/$flavour" -j "$(nproc)"

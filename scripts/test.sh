@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Installs what is needed, builds (Release) and runs the whole test suite; then the unit tests
 # once more under AddressSanitizer + UndefinedBehaviorSanitizer (without the minutes-long default
-# `dctsync tune` acceptance run, TuneAcceptance).
+# `dctsync tune` acceptance run, TuneAcceptance). The OpenMPI executable is built too, so that the
+# sweep test compares `mpirun -np 3 dctsync sweep` with the single-process bytes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
+DCTSYNC_WITH_MPI=1 scripts/setup.sh
 scripts/build.sh release
+scripts/build.sh mpi
+export DCTSYNC_MPI_EXE="$PWD/build/mpi/apps/dctsync"
 (cd build/release && ctest --output-on-failure -j "$(nproc)")
 if [[ "${DCTSYNC_SKIP_SANITIZERS:-0}" != 1 ]]; then
   scripts/build.sh asan

@@ -28,7 +28,8 @@ struct ResultKind {
 
 // Companions of the result files (the same content in other formats) and our own outputs.
 constexpr const char* kCompanions[] = {"design.md", "design.html", "reproduction.md", "gain_table.csv",
-                                       "gain_table.md", "tune.html", "index.html"};
+                                       "gain_table.md", "tune.html", "index.html", "sweep.html",
+                                       "sweep_run.json"};
 
 Json ParseJson(const std::string& text, const std::string& path) {
   try {
@@ -75,7 +76,12 @@ const std::vector<ResultKind>& Kinds() {
       {"summary.json", "Sweep summary (summary.json)", AddJsonFile},
       {"results.csv", "Sweep results (results.csv)",
        [](HtmlPage& page, const std::string& text, const std::string& path) {
-         AddSweepSection(page, ParseCsv(text, path), path, 3);
+         // summary.json beside it says the mode (tornado charts, heat maps).
+         const auto summary_path = std::filesystem::path(path).parent_path() / "summary.json";
+         std::optional<Json> summary;
+         if (std::filesystem::is_regular_file(summary_path))
+           summary = ParseJson(ReadFile(summary_path), summary_path.string());
+         AddSweepSection(page, ParseCsv(text, path), path, 3, summary ? &*summary : nullptr);
        }},
   };
   return kinds;

@@ -10,10 +10,13 @@
 namespace dctsync::reports::html {
 namespace {
 
-constexpr double kLeft = 72.0, kRight = 24.0, kBottom = 46.0;
+constexpr double kRight = 24.0, kBottom = 46.0;
 constexpr double kTitleHeight = 28.0, kLegendRowHeight = 18.0;
 constexpr double kCharWidth = 6.6;  // average width of a 12 px sans-serif character
 constexpr const char* kFont = "system-ui, -apple-system, 'Segoe UI', Roboto, Helvetica, Arial, sans-serif";
+
+// The left margin: room for the y tick labels.
+double Left(const Plot& plot) { return plot.left_margin_px > 0 ? plot.left_margin_px : 72.0; }
 
 /// One legend item and where it goes.
 struct LegendItem {
@@ -38,6 +41,7 @@ std::vector<std::string> Colors(const Plot& plot) {
 std::vector<LegendItem> PlaceLegend(const Plot& plot, int* rows) {
   std::vector<LegendItem> items;
   std::vector<std::string> seen;
+  const double kLeft = Left(plot);
   double x = kLeft, y = kTitleHeight + 4.0;
   *rows = 0;
   for (std::size_t i = 0; i < plot.series.size(); ++i) {
@@ -116,6 +120,8 @@ std::string MarkerSvg(MarkerShape shape, double x, double y, const std::string& 
       return "<path d=\"M" + FormatPixel(x) + "," + FormatPixel(y - 5) + "L" + FormatPixel(x + 5) + "," +
              FormatPixel(y) + "L" + FormatPixel(x) + "," + FormatPixel(y + 5) + "L" + FormatPixel(x - 5) + "," +
              FormatPixel(y) + "Z\" " + fill + "/>";
+    case MarkerShape::kDot:
+      return "<circle cx=" + Attr(x) + " cy=" + Attr(y) + " r=\"2.5\" " + fill + "/>";
     case MarkerShape::kNone: break;
   }
   return "";
@@ -129,7 +135,15 @@ std::string SeriesSvg(const Series& s, const std::string& color, const PlotLayou
       out += "<path d=\"" + d + "\" fill=\"none\" stroke=\"" + color + "\" stroke-width=\"1.8\"" +
              (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + " stroke-linejoin=\"round\"/>\n";
   }
-  if (s.marker != MarkerShape::kNone)
+  if (s.marker == MarkerShape::kDot) {  // zero-length round-capped strokes: one element for any number of points
+    std::string d;
+    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+      const double px = layout.x.ToPixel(s.x[i]), py = layout.y.ToPixel(s.y[i]);
+      if (std::isfinite(px) && std::isfinite(py)) d.append("M").append(FormatPixel(px)).append(",").append(FormatPixel(py)).append("h0");
+    }
+    if (!d.empty())
+      out += "<path d=\"" + d + "\" stroke=\"" + color + "\" stroke-width=\"5\" stroke-linecap=\"round\" stroke-opacity=\"0.7\"/>\n";
+  } else if (s.marker != MarkerShape::kNone)
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
       const double px = layout.x.ToPixel(s.x[i]), py = layout.y.ToPixel(s.y[i]);
       if (std::isfinite(px) && std::isfinite(py)) out += MarkerSvg(s.marker, px, py, color) + "\n";
@@ -169,6 +183,7 @@ PlotLayout ComputeLayout(const Plot& plot) {
   int rows = 0;
   PlaceLegend(plot, &rows);
   const double top = kTitleHeight + rows * kLegendRowHeight + 10.0;
+  const double kLeft = Left(plot);
   const double width = plot.width_px - kLeft - kRight, height = plot.height_px - top - kBottom;
   std::vector<double> xs, ys;
   for (const auto& s : plot.series)  // with a given x range, only the points inside it set the y range
@@ -177,6 +192,10 @@ PlotLayout ComputeLayout(const Plot& plot) {
       xs.push_back(s.x[i]);
       ys.push_back(s.y[i]);
     }
+  for (const auto& r : plot.rects) {
+    xs.insert(xs.end(), {r.x0, r.x1});
+    ys.insert(ys.end(), {r.y0, r.y1});
+  }
   AxisRange x = ChooseRange(plot.x_range, plot.x_scale, std::move(xs), plot.vertical_lines);
   AxisRange y = ChooseRange(plot.y_range, plot.y_scale, std::move(ys), plot.horizontal_lines);
   if (plot.equal_aspect && plot.x_scale == AxisScale::kLinear && plot.y_scale == AxisScale::kLinear)
@@ -256,6 +275,13 @@ std::string RenderSvg(const Plot& plot) {
     if (!std::isfinite(px)) continue;
     svg << "<line x1=" << Attr(px) << " y1=" << Attr(L.top) << " x2=" << Attr(px) << " y2=" << Attr(bottom)
         << reference << Text(px + 4, L.top + 13, v.label, "fill=\"#555\" font-size=\"11\"");
+  }
+  for (const auto& r : plot.rects) {
+    const double x0 = L.x.ToPixel(r.x0), x1 = L.x.ToPixel(r.x1), y0 = L.y.ToPixel(r.y0), y1 = L.y.ToPixel(r.y1);
+    if (!std::isfinite(x0) || !std::isfinite(x1) || !std::isfinite(y0) || !std::isfinite(y1)) continue;
+    svg << "<rect x=" << Attr(std::min(x0, x1)) << " y=" << Attr(std::min(y0, y1)) << " width=" << Attr(std::abs(x1 - x0))
+        << " height=" << Attr(std::abs(y1 - y0)) << " fill=\"" << r.color << "\">"
+        << (r.tooltip.empty() ? "" : "<title>" + Escape(r.tooltip) + "</title>") << "</rect>\n";
   }
   for (std::size_t i = 0; i < plot.series.size(); ++i) svg << SeriesSvg(plot.series[i], colors[i], L);
   svg << "</svg>\n";

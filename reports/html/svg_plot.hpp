@@ -12,7 +12,7 @@
 namespace dctsync::reports::html {
 
 /// The symbol drawn at every point of a series.
-enum class MarkerShape { kNone, kCircle, kCross, kSquare, kDiamond };
+enum class MarkerShape { kNone, kCircle, kCross, kSquare, kDiamond, kDot };  ///< kDot: one compact path per series
 
 /// One curve; a point with a non-finite coordinate (or <= 0 on a log axis) is a gap.
 struct Series {
@@ -31,6 +31,14 @@ struct ReferenceLine {
   std::string label;
 };
 
+/// A filled rectangle between two corners in data coordinates (bars, heat-map cells), drawn under
+/// the series; `tooltip` becomes its <title>.
+struct Rect {
+  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+  std::string color;
+  std::string tooltip;
+};
+
 /// Everything one plot shows; ranges left empty are chosen from the data and reference lines
 /// (the y range from the points inside x_range when that is given).
 struct Plot {
@@ -41,10 +49,12 @@ struct Plot {
   AxisScale y_scale = AxisScale::kLinear;
   std::optional<AxisRange> x_range, y_range;
   std::vector<Series> series;
+  std::vector<Rect> rects;
   std::vector<ReferenceLine> horizontal_lines, vertical_lines;
   std::vector<std::pair<double, std::string>> y_tick_labels;  ///< replaces the numeric y ticks (categories)
   bool equal_aspect = false;  ///< one data unit is as long on both axes (e.g. the z-plane)
   int width_px = 760;
+  int left_margin_px = 0;  ///< room for the y tick labels; 0: 72 px
   int height_px = 380;
 };
 

@@ -1,14 +1,18 @@
 #pragma once
-// The results.csv of `dctsync sweep`: the case table and one plot per metric.
+// The results.csv of `dctsync sweep`: failures, tornado charts (one_at_a_time), heat maps and
+// margin maps (two-axis grids), histograms, scatter against every axis, and the case table.
 
 #include "reports/html/csv_table.hpp"
 #include "reports/html/html_page.hpp"
+#include "sim/config/fields.hpp"
 
 namespace dctsync::reports::html {
 
-/// Adds the case table (status coloured) and a plot of each numeric metric column against the
-/// first swept column (one series per combination of the other swept columns); throws
-/// config::InputError naming `file` unless the columns are case, <swept paths>, status, <metrics>.
-void AddSweepSection(HtmlPage& page, const CsvTable& results, const std::string& file, int level);
+/// Adds the study of `results` to `page` (`summary`: summary.json, or null when there is none —
+/// then the mode is unknown and only histograms, scatter plots and the table are shown); throws
+/// config::InputError naming `file` unless the columns are case, [scenario,] <swept paths>,
+/// status, <metrics>[, message].
+void AddSweepSection(HtmlPage& page, const CsvTable& results, const std::string& file, int level,
+                     const config::Json* summary = nullptr);
 
 }  // namespace dctsync::reports::html

@@ -2,13 +2,15 @@
 
 #include "design/margins.hpp"
 #include "design/pid.hpp"
+#include "design/root_locus.hpp"
 #include "design/stability.hpp"
 #include "design/zoh.hpp"
 #include "sim/model/transport_model.hpp"
 
 namespace dctsync::sim {
 
-std::vector<StateLoopMargins> TransportLoopMargins(const PlantParams& plant, const ControllerParams& controller) {
+std::vector<StateLoopMargins> TransportLoopMargins(const PlantParams& plant, const ControllerParams& controller,
+                                                   const TransportMarginOptions& options) {
   const double ts = controller.sample_time_s;
   design::DiscreteTransferFunction loop_plant = design::Discretize(TransportModel(plant), ts);
   loop_plant.delay_samples += controller.control_delay_samples;
@@ -18,7 +20,11 @@ std::vector<StateLoopMargins> TransportLoopMargins(const PlantParams& plant, con
                                                             {"disengaging", &controller.transport.disengaging}};
   std::vector<StateLoopMargins> out;
   for (const auto& [name, pid] : states) {
-    StateLoopMargins m{name, pid->K_N_per_m, pid->Ki_per_s, pid->Kd_s, false, std::nullopt, std::nullopt};
+    StateLoopMargins m{name, pid->K_N_per_m, pid->Ki_per_s, pid->Kd_s, false, std::nullopt, std::nullopt,
+                       std::nullopt, std::nullopt};
+    if (options.gain_limits)
+      m.k_max = design::LargestStableGain(design::Series(design::DiscretePid({1.0, pid->Ki_per_s, pid->Kd_s}, ts),
+                                                         loop_plant)).k_max;
     if (pid->K_N_per_m > 0.0) {
       const auto open_loop =
           design::Series(design::DiscretePid({pid->K_N_per_m, pid->Ki_per_s, pid->Kd_s}, ts), loop_plant);
@@ -26,6 +32,7 @@ std::vector<StateLoopMargins> TransportLoopMargins(const PlantParams& plant, con
       const auto margins = design::ComputeMargins(open_loop);
       m.gain_margin_dB = margins.gain_margin_dB;
       m.phase_margin_deg = margins.phase_margin_deg;
+      m.delay_margin_s = margins.delay_margin_s;
     }
     out.push_back(m);
   }

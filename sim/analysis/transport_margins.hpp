@@ -18,10 +18,18 @@ struct StateLoopMargins {
   bool stable = false;
   std::optional<double> gain_margin_dB;
   std::optional<double> phase_margin_deg;
+  std::optional<double> delay_margin_s;
+  std::optional<double> k_max;  // largest stable K (zeros fixed); only with TransportMarginOptions::gain_limits
+};
+
+/// What TransportLoopMargins computes beyond gain, phase and delay margins.
+struct TransportMarginOptions {
+  bool gain_limits = false;  // also k_max per state (the exact root search of design::LargestStableGain)
 };
 
 /// Returns the loop margins of each transport state with its integral part enabled (the
 /// controller's gains as resolved in `controller`, on the nominal `plant`).
-std::vector<StateLoopMargins> TransportLoopMargins(const PlantParams& plant, const ControllerParams& controller);
+std::vector<StateLoopMargins> TransportLoopMargins(const PlantParams& plant, const ControllerParams& controller,
+                                                   const TransportMarginOptions& options = {});
 
 }  // namespace dctsync::sim

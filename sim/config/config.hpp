@@ -9,6 +9,7 @@
 #include "sim/params/plant_params.hpp"
 #include "sim/params/scenario_params.hpp"
 #include "sim/params/simulation_params.hpp"
+#include "sim/params/sweep_params.hpp"
 #include "sim/params/tune_params.hpp"
 
 namespace dctsync::config {
@@ -22,6 +23,7 @@ struct Config {
   std::uint64_t seed = 20090101;  // the one seed every random draw derives from
   sim::DesignParams design;
   sim::TuneParams tune;
+  sim::SweepParams sweep;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -32,6 +34,7 @@ struct Config {
     v.Integer("seed", s.seed);
     v.Group("design", s.design);
     v.Group("tune", s.tune);
+    v.Group("sweep", s.sweep);
   }
 };
 

@@ -1,0 +1,95 @@
+#include "reports/sweep/sweep_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "sim/config/input_error.hpp"
+
+namespace dctsync::reports {
+namespace {
+
+using config::Json;
+
+// Linear interpolation between order statistics (Hyndman–Fan type 7) of sorted `v`.
+double Percentile(const std::vector<double>& v, double p) {
+  const double at = p * static_cast<double>(v.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(at));
+  const std::size_t above = std::min(below + 1, v.size() - 1);
+  return v[below] + (at - static_cast<double>(below)) * (v[above] - v[below]);
+}
+
+std::size_t Require(const html::CsvTable& t, const char* name) {
+  const auto c = t.Column(name);
+  if (!c) throw config::InputError(std::string("results.csv: no column '") + name + "'");
+  return *c;
+}
+
+}  // namespace
+
+std::vector<std::size_t> MetricColumns(const html::CsvTable& results) {
+  const std::size_t status = Require(results, "status");
+  const std::size_t end = results.Column("message").value_or(results.header.size());
+  std::vector<std::size_t> out;
+  for (std::size_t c = status + 1; c < end; ++c) out.push_back(c);
+  return out;
+}
+
+std::vector<std::size_t> AxisColumns(const html::CsvTable& results) {
+  const std::size_t status = Require(results, "status");
+  const std::size_t first = results.Column("scenario").value_or(0) + 1;
+  std::vector<std::size_t> out;
+  for (std::size_t c = first; c < status; ++c) out.push_back(c);
+  return out;
+}
+
+Json SweepSummaryJson(const html::CsvTable& results, const Json& config, const SweepTiming& timing) {
+  const std::size_t case_column = Require(results, "case"), status = Require(results, "status");
+  std::map<std::string, bool> case_ok;  // case -> every row ok
+  std::vector<std::string> order;
+  Json status_counts = Json::object();
+  std::size_t failed_rows = 0;
+  for (const auto& row : results.rows) {
+    const std::string& id = row[case_column];
+    if (!case_ok.count(id)) order.push_back(id), case_ok[id] = true;
+    const bool ok = row[status] == "ok";
+    case_ok[id] = case_ok[id] && ok;
+    failed_rows += !ok;
+    status_counts[row[status]] = status_counts.value(row[status], 0) + 1;
+  }
+  const auto completed = static_cast<std::size_t>(std::count_if(case_ok.begin(), case_ok.end(), [](const auto& c) { return c.second; }));
+  Json metrics = Json::object();
+  for (const std::size_t c : MetricColumns(results)) {
+    if (!results.IsNumeric(c)) continue;
+    std::vector<double> v;
+    for (const double x : results.Numbers(c))
+      if (std::isfinite(x)) v.push_back(x);
+    if (v.empty()) {
+      metrics[results.header[c]] = {{"count", 0}};
+      continue;
+    }
+    std::sort(v.begin(), v.end());
+    double sum = 0.0;
+    for (const double x : v) sum += x;
+    metrics[results.header[c]] = {{"count", v.size()},          {"min", v.front()},
+                                  {"p05", Percentile(v, 0.05)}, {"mean", sum / static_cast<double>(v.size())},
+                                  {"p50", Percentile(v, 0.5)},  {"p95", Percentile(v, 0.95)},
+                                  {"max", v.back()}};
+  }
+  const double rate = timing.wall_s > 0.0 ? static_cast<double>(timing.cases_run) / timing.wall_s : 0.0;
+  return {{"dctsync_version", DCTSYNC_VERSION},
+          {"cases", order.size()},
+          {"completed", completed},
+          {"failed", order.size() - completed},
+          {"rows", results.rows.size()},
+          {"failed_rows", failed_rows},
+          {"status_counts", status_counts},
+          {"seed", config.at("seed")},
+          {"wall_s", timing.wall_s},
+          {"cases_run", timing.cases_run},
+          {"cases_per_s", rate},
+          {"metrics", metrics},
+          {"config", config}};
+}
+
+}  // namespace dctsync::reports
