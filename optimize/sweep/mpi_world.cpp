@@ -13,9 +13,9 @@ namespace dctsync::optimize::sweep {
 namespace {
 
 MpiWorld world;
-bool initialised = false;
 
 #ifdef DCTSYNC_WITH_MPI
+bool initialised = false;
 constexpr int kCaseTag = 7;
 void Check(int code, const char* what) {
   if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");

@@ -206,6 +206,9 @@ CaseOutput RunSweepCase(const SweepSetup& setup, std::size_t case_index) {
     } catch (const InputError& e) {
       status = "invalid_config";
       message = e.what();
+    } catch (const std::exception& e) {  // e.g. a transport model the linear analysis refuses
+      status = "analysis_error";
+      message = e.what();
     }
     cells["status"] = status;
     cells["message"] = CsvText(message);

@@ -39,7 +39,7 @@ std::vector<std::string> SweepColumns(const config::Config& base, const std::vec
 
 /// Runs case `case_index` of every scenario; never throws for a bad combination of values or a
 /// numerical outcome (those are rows with their status: invalid_config, diverged, stalled,
-/// wall_clock_limit, not_engaged, unstable_loop).
+/// wall_clock_limit, not_engaged, unstable_loop, analysis_error).
 CaseOutput RunSweepCase(const SweepSetup& setup, std::size_t case_index);
 
 /// Returns `value` for a CSV cell: 17 significant digits (round-trips), empty when not finite.

@@ -13,7 +13,7 @@ namespace dctsync::reports::html {
 namespace {
 
 constexpr std::size_t kMaxRows = 300;
-constexpr std::size_t kMaxFailures = 50;
+constexpr std::size_t kMaxFailures = 20;
 
 // What the sections share: the table, its column roles and the rows of each scenario.
 struct Study {
@@ -63,10 +63,13 @@ void AddOverview(HtmlPage& page, const Study& s) {
       failures.push_back({s.t.rows[r][0], s.ScenarioOf(r), Cell(status, "fail"), message ? s.t.rows[r][*message] : ""});
   }
   std::string text = std::to_string(s.t.rows.size()) + " rows:";
-  for (const auto& [status, n] : counts) text += " " + std::to_string(n) + " " + status + ",";
+  for (const auto& [status, n] : counts) text.append(" ").append(std::to_string(n)).append(" ").append(status).append(",");
   text.back() = '.';
   page.Paragraph(text);
   if (!failures.empty()) page.Table({"case", "scenario", "status", "message"}, failures);
+  const std::size_t failed = s.t.rows.size() - static_cast<std::size_t>(counts["ok"]);
+  if (failed > failures.size())
+    page.Paragraph("First " + std::to_string(failures.size()) + " of " + std::to_string(failed) + " failed rows shown.");
 }
 
 // one_at_a_time: case 0 is nominal, case 1 + 2j axis j at its low end, 2 + 2j at its high end.
@@ -107,22 +110,34 @@ void AddHeatMaps(HtmlPage& page, const Study& s, int level) {
           z[std::lower_bound(x.begin(), x.end(), ax[r]) - x.begin()][std::lower_bound(y.begin(), y.end(), ay[r]) - y.begin()] = v[r];
       return z;
     };
-    auto figure = [&](const std::string& title, std::size_t column, const std::vector<Level>& levels) {
+    auto figure = [&](const std::string& title, const std::vector<std::vector<double>>& z, const std::vector<Level>& levels,
+                      const std::string& note) {
       std::string caption;
-      const Plot plot = HeatMap(title + s.Suffix(scenario), s.t.header[s.axes[0]], s.t.header[s.axes[1]], x, y,
-                                field(column), levels, &caption);
-      page.Figure(RenderSvg(plot), caption);
+      const Plot plot = HeatMap(title + s.Suffix(scenario), s.t.header[s.axes[0]], s.t.header[s.axes[1]], x, y, z, levels,
+                                &caption);
+      page.Figure(RenderSvg(plot), caption + note);
     };
     for (const std::size_t m : s.metrics) {
       const std::string& name = s.t.header[m];
       const std::string suffix = ".gain_margin_dB";
       if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
       const std::string state = name.substr(0, name.size() - suffix.size());
-      std::vector<Level> levels = {{field(m), 6.0, "GM = 6 dB", false}};
-      if (const auto pm = s.t.Column(state + ".phase_margin_deg")) levels.push_back({field(*pm), 45.0, "PM = 45°", true});
-      figure("Margin map " + state + ": gain margin [dB]", m, levels);
+      // Margins of an unstable loop measure nothing: those cells are left out (grey).
+      auto stable_only = [&](std::vector<std::vector<double>> z) {
+        if (const auto stable = s.t.Column(state + ".stable")) {
+          const auto flags = field(*stable);
+          for (std::size_t i = 0; i < z.size(); ++i)
+            for (std::size_t j = 0; j < z[i].size(); ++j)
+              if (flags[i][j] != 1.0) z[i][j] = NAN;
+        }
+        return z;
+      };
+      const auto gm = stable_only(field(m));
+      std::vector<Level> levels = {{gm, 6.0, "GM = 6 dB", false}};
+      if (const auto pm = s.t.Column(state + ".phase_margin_deg")) levels.push_back({stable_only(field(*pm)), 45.0, "PM = 45°", true});
+      figure("Margin map " + state + ": gain margin [dB]", gm, levels, " Grey cells: unstable loop.");
     }
-    for (const std::size_t m : s.metrics) figure(s.t.header[m], m, {});
+    for (const std::size_t m : s.metrics) figure(s.t.header[m], field(m), {}, "");
   }
 }
 
