@@ -76,15 +76,19 @@ TEST(ReportCommand, IndexOverHandMadeResultFiles) {
   EXPECT_GE(Count(html, "<td class=\"fail\">no</td>"), 2);  // F7 and all_pass
   EXPECT_GE(Count(html, "<td class=\"pass\">yes</td>"), 1);
   EXPECT_NE(html.find("sync time &lt;b&gt;"), std::string::npos);
-  // Sweep: a plot per metric column against the first swept column, a series per other sweep value.
+  // Sweep: a histogram per metric column and its scatter against every swept column, failed rows apart.
   EXPECT_NE(html.find("<title>positive.sync_time_s</title>"), std::string::npos);
   EXPECT_NE(html.find("<title>positive.sleeve_speed_at_sync_m_per_s</title>"), std::string::npos);
-  EXPECT_NE(html.find(">scenario.oil_temperature_C = 80</text>"), std::string::npos);
+  EXPECT_NE(html.find("<title>positive.sync_time_s against scenario.oil_temperature_C</title>"), std::string::npos);
+  EXPECT_NE(html.find("<title>positive.sleeve_speed_at_sync_m_per_s against plant.hydraulics.delay_s</title>"),
+            std::string::npos);
+  EXPECT_NE(html.find(">failed</text>"), std::string::npos);  // the legend of the failed rows' points
   EXPECT_NE(html.find("<td class=\"fail\">failed</td>"), std::string::npos);
   EXPECT_NE(html.find("f_max (f_max_N)"), std::string::npos);  // the gain table
   EXPECT_NE(html.find("not reported: notes.txt"), std::string::npos);
   // The plots of the other files, and those the tune command put into its own tune.html.
-  EXPECT_EQ(Count(html, "<svg xmlns"), 10 + Count(TuneOutput("tune.html"), "<svg xmlns"));
+  // 8 of the trace, 2 histograms and 4 scatter plots of the sweep.
+  EXPECT_EQ(Count(html, "<svg xmlns"), 14 + Count(TuneOutput("tune.html"), "<svg xmlns"));
   fs::remove_all(dir);
 }
 

@@ -35,10 +35,10 @@ std::vector<std::string> Split(const std::string& line) {
   return cells;
 }
 
-SweepSetup Setup(std::vector<std::string> sets) { return PrepareSweep({std::nullopt, std::nullopt, std::move(sets)}); }
+SweepSetup MakeSetup(std::vector<std::string> sets) { return PrepareSweep({std::nullopt, std::nullopt, std::move(sets)}); }
 
 TEST(SweepCase, ARowIsTheRunOfTheConfigurationWithTheAxisValuesSet) {
-  const auto setup = Setup({R"(sweep={"analysis": "both", "scenarios": ["normal", "cold_positive_slip"],
+  const auto setup = MakeSetup({R"(sweep={"analysis": "both", "scenarios": ["normal", "cold_positive_slip"],
       "axes": [{"path": "plant.hydraulics.delay_s", "values": [0.005, 0.008]}]})"});
   const auto& cols = setup.columns;
   ASSERT_EQ(std::vector<std::string>(cols.begin(), cols.begin() + 4),
@@ -76,7 +76,7 @@ TEST(SweepCase, ARowIsTheRunOfTheConfigurationWithTheAxisValuesSet) {
 }
 
 TEST(SweepCase, AGearRequestedTwiceGetsItsOwnColumns) {
-  const auto setup = Setup({R"(scenario.gear_requests=[{"time_s": 0.1, "gear": "positive"}, {"time_s": 0.7, "gear": "negative"},
+  const auto setup = MakeSetup({R"(scenario.gear_requests=[{"time_s": 0.1, "gear": "positive"}, {"time_s": 0.7, "gear": "negative"},
                                {"time_s": 1.2, "gear": "positive"}])",
                             "scenario.duration_s=1.8",
                             R"(sweep={"axes": [{"path": "plant.hydraulics.delay_s", "values": [0.006]}]})"});
@@ -85,7 +85,7 @@ TEST(SweepCase, AGearRequestedTwiceGetsItsOwnColumns) {
 }
 
 TEST(SweepCase, AnInvalidCombinationIsAFailedRowWithItsReason) {
-  const auto setup = Setup({R"(sweep={"analysis": "margins", "axes": [{"path": "plant.fork.mass_kg", "values": [-0.3, 0.3]}]})"});
+  const auto setup = MakeSetup({R"(sweep={"analysis": "margins", "axes": [{"path": "plant.fork.mass_kg", "values": [-0.3, 0.3]}]})"});
   const CaseOutput bad = RunSweepCase(setup, 0), good = RunSweepCase(setup, 1);
   EXPECT_EQ(bad.failed_rows, 1);
   EXPECT_NE(bad.rows.find(",invalid_config,"), std::string::npos);
@@ -96,7 +96,7 @@ TEST(SweepCase, AnInvalidCombinationIsAFailedRowWithItsReason) {
 
 TEST(SweepCase, AnUnstableLoopIsAFailedRow) {
   // Five times the actuator delay of the truth: the transport loops (gains for the nominal delay) lose stability.
-  const auto setup = Setup({R"(sweep={"analysis": "margins", "axes": [{"path": "scenario.truth.factors.actuator_delay", "values": [1, 5]}]})"});
+  const auto setup = MakeSetup({R"(sweep={"analysis": "margins", "axes": [{"path": "scenario.truth.factors.actuator_delay", "values": [1, 5]}]})"});
   EXPECT_EQ(RunSweepCase(setup, 0).failed_rows, 0);
   const CaseOutput slow = RunSweepCase(setup, 1);
   EXPECT_EQ(slow.failed_rows, 1);
@@ -104,7 +104,7 @@ TEST(SweepCase, AnUnstableLoopIsAFailedRow) {
 }
 
 TEST(ResultsFile, ResumeCutsATornEndBackToWholeCasesAndRefusesAnotherRun) {
-  const auto setup = Setup({R"(sweep={"analysis": "margins", "scenarios": ["normal", "sample_time_half"],
+  const auto setup = MakeSetup({R"(sweep={"analysis": "margins", "scenarios": ["normal", "sample_time_half"],
       "axes": [{"path": "plant.hydraulics.delay_s", "min": 0.004, "max": 0.009, "count": 6}]})"});
   const auto folder = std::filesystem::temp_directory_path() / ("sweep_resume_" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
@@ -131,7 +131,7 @@ TEST(ResultsFile, ResumeCutsATornEndBackToWholeCasesAndRefusesAnotherRun) {
     EXPECT_EQ(Text(folder / kResultsFile), whole) << cut;
   }
   // A changed configuration or another shard is refused.
-  const auto other = Setup({R"(sweep={"analysis": "margins", "scenarios": ["normal", "sample_time_half"],
+  const auto other = MakeSetup({R"(sweep={"analysis": "margins", "scenarios": ["normal", "sample_time_half"],
       "axes": [{"path": "plant.hydraulics.delay_s", "min": 0.004, "max": 0.010, "count": 6}]})"});
   EXPECT_THROW(ResultsAppender(folder, RunIdentity::Of(other, {}), other.base, true, write), config::InputError);
   EXPECT_THROW(ResultsAppender(folder, RunIdentity::Of(setup, {1, 2}), setup.base, true, write), config::InputError);
