@@ -32,7 +32,9 @@ MpiWorld StartMpi(int* argc, char*** argv) {
   int provided = 0;
   Check(MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
   initialised = true;
-  MPI_Comm_rank(MPI_COMM_WORLD, &world.rank);
+  // PMPI_ names for these two: Debian's sequential MUMPS (linked through Ipopt) defines stub
+  // MPI_Comm_rank and MPI_Finalize that would shadow Open MPI's (every rank would be rank 0).
+  PMPI_Comm_rank(MPI_COMM_WORLD, &world.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &world.size);
 #else
   (void)argc;
@@ -43,7 +45,7 @@ MpiWorld StartMpi(int* argc, char*** argv) {
 
 void StopMpi() {
 #ifdef DCTSYNC_WITH_MPI
-  if (initialised) MPI_Finalize();
+  if (initialised) PMPI_Finalize();
   initialised = false;
 #endif
 }
