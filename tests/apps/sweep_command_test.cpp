@@ -94,7 +94,7 @@ void KillAfter(const Study& s, const std::string& out, std::size_t rows, bool re
   if (child == 0) {
     if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) ::_exit(126);
     std::string exe = DCTSYNC_EXE;
-    std::vector<std::string> args = {exe, "sweep", "--config", s.config, "--out", s.dir + "/" + out, "--jobs", "2"};
+    std::vector<std::string> args = {exe, "sweep", "--config", s.config, "--out", s.dir + "/" + out, "--jobs", "1"};
     if (resume) args.push_back("--resume");
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
