@@ -1,5 +1,7 @@
 // `dctsync design`: linear analysis of the transport loop (or a user plant).
 
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -9,6 +11,21 @@
 #include "reports/io/atomic_file.hpp"
 
 namespace dctsync::apps {
+namespace {
+
+// The tuned point of a tune.json already in the output folder, to mark in the region plots;
+// nothing when there is none, and a note (not a failure) when it cannot be read.
+std::optional<reports::TunedPoint> TunedPointBeside(const std::filesystem::path& folder) {
+  const auto path = folder / "tune.json";
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  std::ifstream in(path);
+  const auto tune = config::Json::parse(in, nullptr, false);
+  const auto point = tune.is_discarded() ? std::nullopt : reports::TunedPointOf(tune);
+  if (!point) std::cerr << "dctsync design: " << path.string() << " holds no tuned before-sync PID; not marked\n";
+  return point;
+}
+
+}  // namespace
 
 void RegisterDesignCommand(CLI::App& app, CommandBody& selected) {
   auto options = std::make_shared<CommonOptions>();
@@ -23,7 +40,7 @@ void RegisterDesignCommand(CLI::App& app, CommandBody& selected) {
       const auto json = reports::DesignJson(study, resolved.config);
       reports::WriteOutputs(folder, {{"design.json", json.dump(2) + "\n"},
                                      {"design.md", reports::DesignMarkdown(study)},
-                                     {"design.html", reports::DesignHtml(json)}});
+                                     {"design.html", reports::DesignHtml(json, TunedPointBeside(folder))}});
       std::cerr << "dctsync design: wrote " << (folder / "design.json").string() << ", design.md and design.html\n";
       return kSuccess;
     };

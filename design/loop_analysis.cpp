@@ -1,5 +1,6 @@
 #include "design/loop_analysis.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -8,6 +9,20 @@
 namespace dctsync::design {
 
 namespace {
+
+// The log grid of the reported responses joined by the loop's own frequencies (every crossover
+// and the peaks of |S|, |T| and the disk margin), so the curves pass through them exactly.
+std::vector<double> FollowingGrid(const FrequencyFunction& f, const Margins& m, int points) {
+  std::vector<double> grid = DefaultGrid(f, points);
+  const double lo = grid.front(), hi = grid.back();
+  auto add = [&](double w) { if (w > lo && w < hi) grid.push_back(w); };
+  for (const auto& c : m.gain_crossovers) add(c.frequency_rad_per_s);
+  for (const auto& c : m.phase_crossovers) add(c.frequency_rad_per_s);
+  for (double w : {m.ms_frequency_rad_per_s, m.mt_frequency_rad_per_s, m.disk.frequency_rad_per_s}) add(w);
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+  return grid;
+}
 
 // Fills the parts common to both domains from the loop at K and the shape at K = 1.
 template <typename Model>
@@ -20,9 +35,10 @@ LoopAnalysis Analyze(const PidController& controller, const Model& c, const Mode
   a.gain_limit = LargestStableGain(shape);
   a.closed_loop_stable = IsClosedLoopStable(loop);
   a.margins = ComputeMargins(loop, o.margins);
+  if (!a.closed_loop_stable) a.margins.disk = DiskMarginFromAlpha(0.0, 0.0);  // no robustness to lose
   a.step = ClosedLoopStep(loop, o.step);
   const FrequencyFunction f = ToFrequencyFunction(loop);
-  const std::vector<double> grid = DefaultGrid(f, o.frequency_points);
+  const std::vector<double> grid = FollowingGrid(f, a.margins, o.frequency_points);
   a.open_loop_response = ComputeFrequencyResponse(f, grid);
   a.sensitivities = ComputeSensitivities(f, grid);
   return a;

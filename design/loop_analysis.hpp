@@ -15,7 +15,7 @@ namespace dctsync::design {
 
 /// Settings of AnalyzeLoop.
 struct LoopAnalysisOptions {
-  int frequency_points = 200;  ///< points of the reported S/T and open-loop responses
+  int frequency_points = 200;  ///< log points of the reported responses (crossovers and peaks are added)
   MarginOptions margins;       ///< margin search (dense bracketing grid)
   StepOptions step;            ///< closed-loop step simulation
 };
@@ -27,7 +27,7 @@ struct LoopAnalysis {
   std::variant<TransferFunction, DiscreteTransferFunction> open_loop;  ///< L = C·P (·z^{−cd})
   GainLimit gain_limit;             ///< k_max of K·C0·P with C0 = controller at K = 1
   bool closed_loop_stable = false;  ///< at the controller's own K
-  Margins margins;
+  Margins margins;                  ///< disk margin alpha = 0 when the closed loop is unstable
   StepResult step;
   FrequencyResponse open_loop_response;
   SensitivityResponses sensitivities;  ///< S and T on the same grid

@@ -16,7 +16,23 @@ struct MarginOptions {
   double max_phase_step_rad = 0.2;     ///< extra points so the delay phase moves at most this per step
   std::optional<double> low_rad_per_s;   ///< default: NaturalRange().first / 10
   std::optional<double> high_rad_per_s;  ///< default: NaturalRange().second (π/T for discrete)
+  bool peaks = true;                     ///< also Ms, Mt and the disk margin (false: crossovers only)
+  bool crossover_roots = true;           ///< join the polynomial-root crossovers (false: the grid's only, faster)
 };
+
+/// Symmetric disk margin (Seiler, Packard & Gahinet 2020, skew σ = 0): the loop stays stable
+/// for every multiplicative perturbation f = (1 + δ/2)/(1 − δ/2) with |δ| < alpha, where
+/// alpha = 1/max_ω |S − 1/2| = 1/max_ω |(1 − L)/(2(1 + L))|; meaningful for a stable loop.
+struct DiskMargin {
+  double alpha = 0.0;
+  double frequency_rad_per_s = 0.0;   ///< where |S − 1/2| peaks
+  double gain_lower = 1.0;            ///< (1 − α/2)/(1 + α/2), clipped at 0
+  std::optional<double> gain_upper;   ///< (1 + α/2)/(1 − α/2); nullopt (unbounded) for α >= 2
+  double phase_deg = 0.0;             ///< ±2·atan(α/2)
+};
+
+/// Returns the disk margin of a loop from alpha and its frequency (0 alpha: no margin).
+DiskMargin DiskMarginFromAlpha(double alpha, double frequency_rad_per_s);
 
 /// One crossing: phase crossover (value = gain margin, absolute) or gain crossover
 /// (value = phase margin in degrees).
@@ -39,13 +55,16 @@ struct Margins {
   double ms_frequency_rad_per_s = 0.0;
   double mt = 0.0;                                  ///< max |T| over the range
   double mt_frequency_rad_per_s = 0.0;
+  DiskMargin disk;                                  ///< symmetric disk margin (stable loops)
   std::vector<Crossing> phase_crossovers;           ///< all, ascending frequency
   std::vector<Crossing> gain_crossovers;            ///< all, ascending frequency
 };
 
 /// Returns the bracketing grid (rad/s) used for a loop: log spacing plus delay-phase refinement.
 std::vector<double> MarginGrid(const FrequencyFunction& loop, const MarginOptions& options = {});
-/// Computes the margins of the loop by bracketing on MarginGrid and Brent refinement.
+/// Computes the margins of the loop: crossovers by bracketing on MarginGrid and Brent refinement,
+/// joined by the exact roots of |num|² − |den|² (gain) and, without a continuous delay,
+/// Im(num·conj den) (phase) on the jω axis / unit circle, so none is missed between grid points.
 Margins ComputeMargins(const FrequencyFunction& loop, const MarginOptions& options = {});
 /// Computes the margins of a continuous loop (input delay included); throws like ValidateStructure.
 Margins ComputeMargins(const TransferFunction& loop, const MarginOptions& options = {});

@@ -27,19 +27,24 @@ std::optional<double> Scaled(const Json& value, double factor) {
 std::vector<double> Coefficients(const Json& value) { return value.get<std::vector<double>>(); }
 
 std::vector<std::string> PlantItems(const Json& d) {
-  const Json& c = d.at("plant").at("continuous");
   std::vector<std::string> items = {
       std::string(d.value("model", "") == "user_plant"
                       ? "Plant: the user's transfer function from design.plant."
                       : "Plant: the transport model G_t(s) of thesis eq. 3.5 (requested force in N to fork position "
-                        "in m), built from the plant section."),
-      "continuous: num = " + FormatVector(Coefficients(c.at("num"))) + ", den = " +
-          FormatVector(Coefficients(c.at("den"))) + " (descending powers of s), input delay " +
-          FormatValue(c.at("input_delay_s").get<double>() * 1e3) + " ms"};
+                        "in m), built from the plant section.")};
+  const bool continuous = d.at("plant").contains("continuous");
+  if (continuous) {
+    const Json& c = d.at("plant").at("continuous");
+    items.push_back("continuous: num = " + FormatVector(Coefficients(c.at("num"))) + ", den = " +
+                    FormatVector(Coefficients(c.at("den"))) + " (descending powers of s), input delay " +
+                    FormatValue(c.at("input_delay_s").get<double>() * 1e3) + " ms");
+  }
   if (d.at("plant").contains("discrete")) {
     const Json& z = d.at("plant").at("discrete");
-    items.push_back("ZOH at T_s = " + FormatValue(z.at("sample_time_s").get<double>() * 1e3) +
-                    " ms (fractional delay exact): num = " + FormatVector(Coefficients(z.at("num"))) + ", den = " +
+    items.push_back(std::string(continuous ? "ZOH at T_s = " : "given in z at T_s = ") +
+                    FormatValue(z.at("sample_time_s").get<double>() * 1e3) +
+                    (continuous ? " ms (fractional delay exact): num = " : " ms: num = ") +
+                    FormatVector(Coefficients(z.at("num"))) + ", den = " +
                     FormatVector(Coefficients(z.at("den"))) + ", extra delay z^-" +
                     std::to_string(z.at("delay_samples").get<int>()));
   }
@@ -55,6 +60,33 @@ std::vector<std::string> PlantItems(const Json& d) {
   return items;
 }
 
+std::string Range(const Json& range) {
+  return range.is_null() ? std::string("empty")
+                         : FormatValue(range.at(0).get<double>()) + "–" + FormatValue(range.at(1).get<double>());
+}
+
+void AddRobustnessTable(html::HtmlPage& page, const Json& d, int level) {
+  page.Heading("Disk margins and stabilizing regions", level);
+  std::vector<std::vector<html::Cell>> rows;
+  for (const auto& [name, l] : d.at("loops").items()) {
+    const Json& disk = l.at("disk_margin");
+    const Json& r = l.at("stability_region");
+    const Json& m = r.at("meeting_margins");
+    const auto upper = OptionalNumber(disk.at("gain_upper"));
+    rows.push_back({name, {FormatValue(OptionalNumber(disk.at("alpha"))), "num"},
+                    "[" + FormatValue(OptionalNumber(disk.at("gain_lower"))) + ", " + (upper ? FormatValue(*upper) : "∞") + "]",
+                    {"±" + FormatValue(OptionalNumber(disk.at("phase_deg"))), "num"}, Range(r.at("K_range")),
+                    {FormatValue(OptionalNumber(r.at("Ki_max_per_s"))), "num"}, Range(m.at("K_range")),
+                    {FormatValue(OptionalNumber(m.at("Ki_max_per_s"))), "num"},
+                    std::string(r.at("loop_inside").get<bool>() ? "yes" : "no") + " / " +
+                        (r.at("loop_meets_margins").get<bool>() ? "yes" : "no")});
+  }
+  page.Table({"loop", "disk α", "disk gain interval", "disk phase [deg]", "stabilizing K (at K_d)", "max K_i [1/s]",
+              "K meeting margins", "max K_i meeting margins [1/s]", "loop inside / meets"},
+             rows);
+  page.Paragraph(kDiskRegionNote);
+}
+
 void AddTables(html::HtmlPage& page, const Json& d, int level) {
   page.Heading("Plant", level);
   page.List(PlantItems(d));
@@ -65,7 +97,7 @@ void AddTables(html::HtmlPage& page, const Json& d, int level) {
   for (const auto& [id, r] : d.at("tuning").items())
     rules.push_back({r.value("name", id), {FormatValue(OptionalNumber(r.at("K"))), "num"},
                      {FormatValue(OptionalNumber(r.at("Ti_s"))), "num"}, {FormatValue(OptionalNumber(r.at("Td_s"))), "num"},
-                     r.value("reference", "")});
+                     r.value("applicable", true) ? r.value("reference", "") : "not applicable: " + r.value("reason", "")});
   page.Table({"rule", "K", "T_i [s]", "T_d [s]", "reference"}, rules);
 
   page.Heading("Loops", level);
@@ -90,6 +122,7 @@ void AddTables(html::HtmlPage& page, const Json& d, int level) {
               "overshoot [%]", "rise [ms]", "settling [ms]"},
              loops);
   page.Paragraph(kKmaxNote);
+  AddRobustnessTable(page, d, level);
   page.Heading("Verdict", level);
   page.List(verdicts);
 
@@ -257,18 +290,99 @@ void AddPlots(html::HtmlPage& page, const Json& d, int level) {
   }
 }
 
-}  // namespace
-
-void AddDesignSections(html::HtmlPage& page, const Json& design, int level) {
-  AddTables(page, design, level);
-  AddPlots(page, design, level);
+void AddPieces(html::Plot& plot, const Json& pieces, const std::string& legend, const std::string& color, bool dashed) {
+  bool first = true;
+  for (const auto& piece : pieces) {
+    html::Series s = html::Line(first ? legend : "", NumberArray(piece.at("K")), NumberArray(piece.at("Ki_per_s")), color);
+    s.dashed = dashed;
+    plot.series.push_back(std::move(s));
+    first = false;
+  }
 }
 
-std::string DesignHtml(const Json& design) {
+// The (K, K_i) plane at the loop's K_d: the stabilizing set's boundary, the part meeting the
+// margins, the loop, k_max along its K_i, the Ziegler–Nichols rule and the tuned point.
+html::Plot RegionPlot(const std::string& name, const Json& loop, const Json& tuning, const std::optional<TunedPoint>& tuned) {
+  const Json& r = loop.at("stability_region");
+  const Json& m = r.at("meeting_margins");
+  html::Plot plot;
+  plot.title = "Stabilizing (K, K_i) of " + name + " at K_d = " + FormatValue(r.at("Kd_s").get<double>()) + " s";
+  plot.x_label = "K";
+  plot.y_label = "K_i [1/s]";
+  plot.width_px = 640;
+  plot.height_px = 440;
+  AddPieces(plot, r.at("boundary"), "stability boundary (D-decomposition)", html::PaletteColor(0), false);
+  AddPieces(plot, m.at("boundary"),
+            "meets |GM| ≥ " + FormatValue(m.at("min_gain_margin_dB").get<double>()) + " dB, PM ≥ " +
+                FormatValue(m.at("min_phase_margin_deg").get<double>()) + "°",
+            html::PaletteColor(2), true);
+  const double K = loop.at("K").get<double>(), Ki = loop.at("Ki_per_s").get<double>();
+  double top_K = std::max(K, OptionalNumber(loop.at("k_max")).value_or(0.0));
+  double top_Ki = Ki;
+  auto mark = [&](std::string label, double k, double ki, html::MarkerShape shape, int color) {
+    plot.series.push_back(html::Markers(std::move(label), {k}, {ki}, shape, html::PaletteColor(color)));
+    top_K = std::max(top_K, k);
+    top_Ki = std::max(top_Ki, ki);
+  };
+  mark(name + " (K = " + FormatValue(K) + ", K_i = " + FormatValue(Ki) + ")", K, Ki, html::MarkerShape::kSquare, 3);
+  if (const auto k_max = OptionalNumber(loop.at("k_max")))
+    mark("k_max = " + FormatValue(*k_max) + " (K_i fixed)", *k_max, Ki, html::MarkerShape::kDiamond, 1);
+  if (tuning.contains("ziegler_nichols_step") && tuning.at("ziegler_nichols_step").value("applicable", true)) {
+    const Json& zn = tuning.at("ziegler_nichols_step");
+    mark("Ziegler–Nichols seed (K̃, 1/T_i; T_d = " + FormatValue(zn.at("Td_s").get<double>()) + " s)",
+         zn.at("K").get<double>(), 1.0 / zn.at("Ti_s").get<double>(), html::MarkerShape::kCross, 4);
+  }
+  if (tuned)
+    mark("tuned (tune.json" + (tuned->Kd_s ? ", K_d = " + FormatValue(*tuned->Kd_s) + " s" : std::string()) + ")",
+         tuned->K, tuned->Ki_per_s, html::MarkerShape::kCircle, 5);
+  if (const auto range = r.at("K_range"); !range.is_null()) top_K = std::max(top_K, range.at(1).get<double>());
+  top_Ki = std::max(top_Ki, OptionalNumber(r.at("Ki_max_per_s")).value_or(0.0));
+  plot.x_range = html::AxisRange{0.0, 1.08 * top_K};
+  plot.y_range = html::AxisRange{0.0, 1.08 * (top_Ki > 0.0 ? top_Ki : 1.0)};
+  return plot;
+}
+
+void AddRegionPlots(html::HtmlPage& page, const Json& d, int level, const std::optional<TunedPoint>& tuned) {
+  page.Heading("Stabilizing regions (D-decomposition)", level);
+  for (const auto& [name, l] : d.at("loops").items()) {
+    const Json& r = l.at("stability_region");
+    page.Figure(html::RenderSvg(RegionPlot(name, l, d.at("tuning"), tuned)),
+                "Every (K, K_i) inside the solid boundary keeps the " + d.at("domain").get<std::string>() +
+                    " loop of " + name + " stable at K_d = " + FormatValue(r.at("Kd_s").get<double>()) +
+                    " s; inside the dashed one it also meets the margin limits. The boundaries are solved exactly "
+                    "(real roots at z = 1 / s = 0 and z = −1, complex roots along the unit circle / imaginary axis), not "
+                    "found on a grid of gains.");
+  }
+}
+
+}  // namespace
+
+std::optional<TunedPoint> TunedPointOf(const Json& tune) {
+  const std::string prefix = "controller.transport.before_sync.";
+  if (!tune.is_object() || !tune.contains("tuned") || !tune.at("tuned").is_object()) return std::nullopt;
+  const Json& p = tune.at("tuned").value("parameters", Json::object());
+  if (!p.is_object()) return std::nullopt;
+  const auto K = p.contains(prefix + "K_N_per_m") ? OptionalNumber(p.at(prefix + "K_N_per_m")) : std::nullopt;
+  const auto Ki = p.contains(prefix + "Ki_per_s") ? OptionalNumber(p.at(prefix + "Ki_per_s")) : std::nullopt;
+  if (!K || !Ki) return std::nullopt;
+  return TunedPoint{*K, *Ki, p.contains(prefix + "Kd_s") ? OptionalNumber(p.at(prefix + "Kd_s")) : std::nullopt};
+}
+
+void AddDesignSections(html::HtmlPage& page, const Json& design, int level, const std::optional<TunedPoint>& tuned) {
+  AddTables(page, design, level);
+  AddPlots(page, design, level);
+  AddRegionPlots(page, design, level, tuned);
+}
+
+void AddDesignSections(html::HtmlPage& page, const Json& design, int level) {
+  AddDesignSections(page, design, level, std::nullopt);
+}
+
+std::string DesignHtml(const Json& design, const std::optional<TunedPoint>& tuned) {
   html::HtmlPage page("dctsync design — stability-margin report");
   page.Subtitle("dctsync " + design.value("dctsync_version", std::string("?")) +
                 " · linear analysis of the transport loop (thesis sections 3 and 4.3.1)");
-  AddDesignSections(page, design, 2);
+  AddDesignSections(page, design, 2, tuned);
   return page.Render();
 }
 

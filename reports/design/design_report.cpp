@@ -98,7 +98,46 @@ Json RootLocusJson(const Model& loop, const design::LoopAnalysis& a, const char*
           {"poles_at_k_max", a.gain_limit.k_max ? poles_at(*a.gain_limit.k_max) : Json(nullptr)}};
 }
 
-Json LoopJson(const sim::LoopStudy& loop) {
+Json DiskJson(const design::DiskMargin& d) {
+  return {{"alpha", d.alpha},
+          {"gain_lower", d.gain_lower},
+          {"gain_upper", OrNull(d.gain_upper)},
+          {"phase_deg", d.phase_deg},
+          {"frequency_rad_per_s", d.frequency_rad_per_s},
+          {"gain_lower_dB", d.gain_lower > 0.0 ? Json(20.0 * std::log10(d.gain_lower)) : Json(nullptr)},
+          {"gain_upper_dB", d.gain_upper ? Json(20.0 * std::log10(*d.gain_upper)) : Json(nullptr)}};
+}
+
+Json PiecesJson(const std::vector<design::RegionPiece>& pieces) {
+  Json out = Json::array();
+  for (const auto& p : pieces) out.push_back({{"kind", p.kind}, {"K", p.K}, {"Ki_per_s", p.Ki_per_s}});
+  return out;
+}
+
+Json RangeJson(const std::optional<std::pair<double, double>>& r) {
+  return r ? Json{r->first, r->second} : Json(nullptr);
+}
+
+Json RegionJson(const design::StabilityRegion& r, const config::Config& config) {
+  Json intervals = Json::array();
+  for (const auto& [lo, hi] : r.K_intervals) intervals.push_back({lo, hi});
+  return {{"plane", "K, Ki_per_s at fixed Kd_s (K > 0, K_i >= 0)"},
+          {"Kd_s", r.Kd_s},
+          {"boundary", PiecesJson(r.boundary)},
+          {"K_range", RangeJson(r.K_range)},
+          {"Ki_max_per_s", OrNull(r.Ki_max_per_s)},
+          {"meeting_margins",
+           {{"min_gain_margin_dB", config.design.min_gain_margin_dB},
+            {"min_phase_margin_deg", config.design.min_phase_margin_deg},
+            {"boundary", PiecesJson(r.margin_boundary)},
+            {"K_range", RangeJson(r.margin_K_range)},
+            {"Ki_max_per_s", OrNull(r.margin_Ki_max_per_s)}}},
+          {"K_intervals_at_loop_Ki", intervals},
+          {"loop_inside", r.loop_inside},
+          {"loop_meets_margins", r.loop_meets_margins}};
+}
+
+Json LoopJson(const sim::LoopStudy& loop, const config::Config& config) {
   const auto& a = loop.analysis;
   const auto& info = a.step.info;
   Json out = {{"type", design::Kind(a.controller)},
@@ -109,6 +148,8 @@ Json LoopJson(const sim::LoopStudy& loop) {
               {"k_max_status", LimitStatus(a.gain_limit.status)},
               {"closed_loop_stable", a.closed_loop_stable},
               {"margins", MarginsJson(a.margins)},
+              {"disk_margin", DiskJson(a.margins.disk)},
+              {"stability_region", RegionJson(loop.region, config)},
               {"step",
                {{"status", StepStatusName(info.status)},
                 {"overshoot_pct", OrNull(info.overshoot_pct)},
@@ -139,6 +180,13 @@ const char* const kKmaxNote =
     "stability-boundary crossings (unit circle / imaginary axis), not by scanning. — marks a margin that does not "
     "exist.";
 
+const char* const kDiskRegionNote =
+    "Disk margin (symmetric disk, skew 0): the loop stays stable for every simultaneous gain and phase "
+    "perturbation f = (1 + δ/2)/(1 − δ/2), |δ| < α, with α = 1/max_ω |S − 1/2| = 2/max_ω |S − T|; it implies the gain interval and the "
+    "phase ±2·atan(α/2). The stabilizing region is the exact set of (K, K_i) at the loop's K_d, from the "
+    "D-decomposition boundaries (real roots at z = 1 / s = 0 and z = −1, complex roots solved along the unit circle / "
+    "imaginary axis); the margin part keeps |GM| and PM at the design.min_* limits.";
+
 const char* const kSensitivityBandNote =
     "A loop with integral action has |S| ~ ω² instead of ~ω well below crossover, so it must win the low band on "
     "|S|; the thesis' statement that PD has the lower S at low frequency can only hold from the crossover region up.";
@@ -159,10 +207,11 @@ Json DesignJson(const sim::DesignStudy& s, const config::Config& config) {
   out["sample_time_s"] = s.sample_time_s > 0.0 ? Json(s.sample_time_s) : Json(nullptr);
   out["domain"] = s.domain == sim::DesignDomain::kDiscrete ? "discrete" : "continuous";
   out["model"] = s.transport_model ? "transport_model_eq_3_5" : "user_plant";
-  Json plant = {{"continuous",
-                 {{"num", Coefficients(s.continuous.num)},
-                  {"den", Coefficients(s.continuous.den)},
-                  {"input_delay_s", s.continuous.input_delay_s}}}};
+  Json plant = Json::object();
+  if (s.continuous)
+    plant["continuous"] = {{"num", Coefficients(s.continuous->num)},
+                           {"den", Coefficients(s.continuous->den)},
+                           {"input_delay_s", s.continuous->input_delay_s}};
   if (s.discrete)
     plant["discrete"] = {{"num", Coefficients(s.discrete->num)},
                          {"den", Coefficients(s.discrete->den)},
@@ -179,11 +228,13 @@ Json DesignJson(const sim::DesignStudy& s, const config::Config& config) {
   out["ultimate_cycle"] = s.ultimate ? Json{{"Ku", s.ultimate->Ku}, {"Tu_s", s.ultimate->Tu_s}} : Json(nullptr);
   Json tuning = Json::object();
   for (const auto& row : s.tuning)
-    tuning[row.id] = {{"K", row.setting.K}, {"Ti_s", row.setting.Ti_s}, {"Td_s", row.setting.Td_s},
-                      {"name", row.name}, {"reference", row.reference}};
+    tuning[row.id] = row.applicable ? Json{{"K", row.setting.K}, {"Ti_s", row.setting.Ti_s}, {"Td_s", row.setting.Td_s},
+                                           {"name", row.name}, {"reference", row.reference}, {"applicable", true}}
+                                     : Json{{"K", nullptr}, {"Ti_s", nullptr}, {"Td_s", nullptr}, {"name", row.name},
+                                           {"reference", row.reference}, {"applicable", false}, {"reason", row.reason}};
   out["tuning"] = tuning;
   Json loops = Json::object();
-  for (const auto& loop : s.loops) loops[loop.name] = LoopJson(loop);
+  for (const auto& loop : s.loops) loops[loop.name] = LoopJson(loop, config);
   out["loops"] = loops;
   if (s.loops.size() >= 2) {  // the second loop against the first, as in design.md
     const auto& first = s.loops[1];
@@ -208,11 +259,13 @@ std::string DesignMarkdown(const sim::DesignStudy& s) {
                              "built from the `plant` section.\n\n"
                            : "Plant: the user's transfer function from `design.plant`.\n\n");
   md << "## Plant\n\n";
-  md << "- continuous: num = " << FormatVector(s.continuous.num.Descending()) << ", den = "
-     << FormatVector(s.continuous.den.Descending()) << " (descending powers of s), input delay "
-     << FormatSignificant(s.continuous.input_delay_s * 1e3, 4) << " ms\n";
+  if (s.continuous)
+    md << "- continuous: num = " << FormatVector(s.continuous->num.Descending()) << ", den = "
+       << FormatVector(s.continuous->den.Descending()) << " (descending powers of s), input delay "
+       << FormatSignificant(s.continuous->input_delay_s * 1e3, 4) << " ms\n";
   if (s.discrete)
-    md << "- ZOH at T_s = " << FormatSignificant(s.sample_time_s * 1e3, 4) << " ms (fractional delay exact): num = "
+    md << (s.continuous ? "- ZOH at T_s = " : "- given in z at T_s = ") << FormatSignificant(s.sample_time_s * 1e3, 4)
+       << (s.continuous ? " ms (fractional delay exact): num = " : " ms: num = ")
        << FormatVector(s.discrete->num.Descending()) << ", den = " << FormatVector(s.discrete->den.Descending())
        << ", extra delay z^-" << s.discrete->delay_samples << "\n";
   md << "- analysis domain: " << (s.domain == sim::DesignDomain::kDiscrete ? "discrete" : "continuous")
@@ -226,9 +279,13 @@ std::string DesignMarkdown(const sim::DesignStudy& s) {
        << ", Tu = " << FormatSignificant(s.ultimate->Tu_s * 1e3, 4) << " ms\n";
   md << "\n## Tuning rules (standard form K(1 + 1/(T_i s) + T_d s); the controller uses K_i = 1/T_i, K_d = T_d)\n\n";
   MarkdownTable rules({"rule", "K", "T_i [s]", "T_d [s]", "reference"});
-  for (const auto& row : s.tuning)
-    rules.Row({row.name, FormatSignificant(row.setting.K, 4), FormatSignificant(row.setting.Ti_s, 4),
-               FormatSignificant(row.setting.Td_s, 4), row.reference});
+  for (const auto& row : s.tuning) {
+    if (row.applicable)
+      rules.Row({row.name, FormatSignificant(row.setting.K, 4), FormatSignificant(row.setting.Ti_s, 4),
+                 FormatSignificant(row.setting.Td_s, 4), row.reference});
+    else
+      rules.Row({row.name, "—", "—", "—", "not applicable: " + row.reason});
+  }
   md << rules.Render() << "\n## Loops\n\n";
   MarkdownTable loops({"loop", "K", "K_i [1/s]", "K_d [s]", "k_max", "GM [dB]", "PM [deg]", "delay margin [ms]", "Ms",
                        "Mt", "overshoot [%]", "rise [ms]", "settling [ms]"});
@@ -243,6 +300,21 @@ std::string DesignMarkdown(const sim::DesignStudy& s) {
   }
   md << loops.Render() << "\n";
   md << kKmaxNote << "\n\n";
+  md << "## Disk margins and stabilizing regions\n\n";
+  MarkdownTable robust({"loop", "disk α", "disk gain interval", "disk phase [deg]", "stabilizing K (at K_d)",
+                        "max K_i [1/s]", "K meeting margins", "max K_i meeting margins [1/s]", "loop inside / meets"});
+  auto range = [](const std::optional<std::pair<double, double>>& r) {
+    return r ? FormatSignificant(r->first, 4) + "–" + FormatSignificant(r->second, 4) : std::string("empty");
+  };
+  for (const auto& loop : s.loops) {
+    const auto& d = loop.analysis.margins.disk;
+    const auto& r = loop.region;
+    robust.Row({loop.name, FormatSignificant(d.alpha, 4),
+                "[" + FormatSignificant(d.gain_lower, 4) + ", " + (d.gain_upper ? FormatSignificant(*d.gain_upper, 4) : "∞") + "]",
+                "±" + FormatSignificant(d.phase_deg, 4), range(r.K_range), Num(r.Ki_max_per_s), range(r.margin_K_range),
+                Num(r.margin_Ki_max_per_s), std::string(r.loop_inside ? "yes" : "no") + " / " + (r.loop_meets_margins ? "yes" : "no")});
+  }
+  md << robust.Render() << "\n" << kDiskRegionNote << "\n\n";
   md << "## Verdict\n\n";
   for (const auto& loop : s.loops) {
     const auto& a = loop.analysis;

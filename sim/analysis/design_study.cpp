@@ -17,32 +17,81 @@ design::PidController ToPid(const DesignControllerParams& c) {
   return {c.K, integral ? c.Ki_per_s : 0.0, derivative ? c.Kd_s : 0.0};
 }
 
+// Rethrows a design/ validation message as the input error of the design.* field it concerns.
+template <typename F>
+auto AsInputError(const std::string& field, F&& f) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw config::InputError(field + ": " + e.what());
+  }
+}
+
 design::TransferFunction UserPlant(const UserPlantParams& p) {
   design::TransferFunction g{design::Polynomial(p.num), design::Polynomial(p.den), p.input_delay_s};
-  try {
-    design::ValidatePlant(g);
-  } catch (const std::invalid_argument& e) {
-    throw config::InputError("design.plant: " + std::string(e.what()));
-  }
+  AsInputError("design.plant", [&] { design::ValidatePlant(g); });
   return g;
 }
 
-// Ziegler–Nichols, AMIGO and SIMC from the integrating model; the ultimate-cycle rule from the
-// exact stability limit of P control on the analysed loop.
-std::vector<TuningRow> TuningRows(const DesignStudy& s) {
-  std::vector<TuningRow> rows;
-  if (s.integrating) {
-    const auto& m = s.integrating->model;
-    rows.push_back({"ziegler_nichols_step", "Ziegler–Nichols step response (thesis table 4.5)",
-                    "Ziegler & Nichols 1942, Trans. ASME 64:759–768; Åström & Hägglund 2006", design::ZieglerNicholsStep(m)});
-    rows.push_back({"amigo", "AMIGO, integrating process", "Åström & Hägglund 2006, Advanced PID Control, ch. 7",
-                    design::AmigoIntegrating(m)});
-    rows.push_back({"simc", "SIMC, integrating process (τc = L)", "Skogestad 2003, J. Process Control 13:291–309",
-                    design::SimcIntegrating(m)});
+design::DiscreteTransferFunction UserPlantInZ(const UserPlantParams& p, double sample_time_s) {
+  design::DiscreteTransferFunction g{design::Polynomial(p.num), design::Polynomial(p.den), sample_time_s,
+                                     p.delay_samples};
+  AsInputError("design.plant", [&] { design::ValidatePlant(g); });
+  return g;
+}
+
+// Why the integrating-process rules cannot be used on this plant, or "" when they can.
+std::string IntegratingRuleObstacle(const DesignStudy& s) {
+  if (!s.continuous) return "the plant is given in z; the rule needs the continuous model b/s·e^{-sL}";
+  const int poles = s.continuous->den.RootMultiplicityAtZero();
+  if (poles != 1)
+    return "the plant has " + std::to_string(poles) + " free integrator(s) (type " + std::to_string(poles) +
+           "); the rule is for an integrating process b/s·e^{-sL} (type 1)";
+  if (!s.integrating) return "num(0) = 0: the integrator is cancelled by a zero at s = 0";
+  if (!(s.integrating->model.L_s > 0.0))
+    return "the loop has no dead time (L = 0 s): K = 1.2/(bL) is unbounded; the rule needs L > 0";
+  return "";
+}
+
+std::string UltimateCycleObstacle(const design::GainLimit& g) {
+  switch (g.status) {
+    case design::GainLimitStatus::kUnlimited: return "P control is stable for every gain K > 0: there is no ultimate cycle";
+    case design::GainLimitStatus::kUnstableForSmallGain:
+      return "P control is unstable for small gains: there is no ultimate cycle";
+    case design::GainLimitStatus::kLimited: break;
   }
-  if (s.ultimate)
-    rows.push_back({"ziegler_nichols_ultimate", "Ziegler–Nichols ultimate cycle (exact Ku, Tu of the loop)",
-                    "Ziegler & Nichols 1942, Trans. ASME 64:759–768", design::ZieglerNicholsUltimate(*s.ultimate)});
+  return "P control loses stability through a real root (ω = 0 or the Nyquist frequency's z = -1 with no "
+         "oscillation at ω > 0) or at infinite frequency: no finite ultimate period";
+}
+
+// Ziegler–Nichols, AMIGO and SIMC from the integrating model; the ultimate-cycle rule from the
+// exact stability limit of P control on the analysed loop. Rules that do not apply say why.
+std::vector<TuningRow> TuningRows(const DesignStudy& s, const design::GainLimit& p_limit) {
+  std::vector<TuningRow> rows = {
+      {"ziegler_nichols_step", "Ziegler–Nichols step response (thesis table 4.5)",
+       "Ziegler & Nichols 1942, Trans. ASME 64:759–768; Åström & Hägglund 2006", {}},
+      {"amigo", "AMIGO, integrating process", "Åström & Hägglund 2006, Advanced PID Control, ch. 7", {}},
+      {"simc", "SIMC, integrating process (τc = L)", "Skogestad 2003, J. Process Control 13:291–309", {}}};
+  const std::string obstacle = IntegratingRuleObstacle(s);
+  for (auto& row : rows) {
+    row.applicable = obstacle.empty();
+    row.reason = obstacle;
+  }
+  if (obstacle.empty()) {
+    const auto& m = s.integrating->model;
+    rows[0].setting = design::ZieglerNicholsStep(m);
+    rows[1].setting = design::AmigoIntegrating(m);
+    rows[2].setting = design::SimcIntegrating(m);
+  }
+  TuningRow ultimate{"ziegler_nichols_ultimate", "Ziegler–Nichols ultimate cycle (exact Ku, Tu of the loop)",
+                     "Ziegler & Nichols 1942, Trans. ASME 64:759–768", {}};
+  if (s.ultimate) {
+    ultimate.setting = design::ZieglerNicholsUltimate(*s.ultimate);
+  } else {
+    ultimate.applicable = false;
+    ultimate.reason = UltimateCycleObstacle(p_limit);
+  }
+  rows.push_back(std::move(ultimate));
   return rows;
 }
 
@@ -80,39 +129,47 @@ DesignStudy RunDesignStudy(const config::Config& config) {
   DesignStudy s;
   s.transport_model = !d.plant.has_value();
   s.domain = d.domain;
-  double extra_delay_s = 0.0;  // delay of the loop beyond the plant's own (eq. 4.9: T_cd)
   if (s.transport_model) {
     s.continuous = TransportModel(config.plant);
     s.sample_time_s = d.sample_time_s.value_or(config.controller.sample_time_s);
     s.control_delay_samples =
         static_cast<int>(d.control_delay_samples.value_or(config.controller.control_delay_samples));
   } else {
-    s.continuous = UserPlant(*d.plant);
     s.sample_time_s = d.sample_time_s.value_or(0.0);
     s.control_delay_samples = static_cast<int>(d.control_delay_samples.value_or(0.0));
+    if (d.plant->variable == PlantVariable::kZ) s.discrete = UserPlantInZ(*d.plant, s.sample_time_s);
+    else s.continuous = UserPlant(*d.plant);
   }
-  if (s.sample_time_s > 0.0) {
-    s.discrete = design::Discretize(s.continuous, s.sample_time_s);
-    extra_delay_s = s.control_delay_samples * s.sample_time_s;
-  }
-  if (HasOneFreeIntegrator(s.continuous)) s.integrating = design::FitIntegratingModel(s.continuous, extra_delay_s);
+  // The delay of the loop beyond the plant's own (eq. 4.9: T_cd).
+  const double extra_delay_s = s.sample_time_s > 0.0 ? s.control_delay_samples * s.sample_time_s : 0.0;
+  if (s.continuous && s.sample_time_s > 0.0) s.discrete = design::Discretize(*s.continuous, s.sample_time_s);
+  if (s.continuous && HasOneFreeIntegrator(*s.continuous))
+    s.integrating = design::FitIntegratingModel(*s.continuous, extra_delay_s);
 
+  // The path the controller drives: the plant with every delay of the loop.
+  design::DiscreteTransferFunction discrete_path;
+  design::TransferFunction continuous_path;
+  design::GainLimit p_limit;
   if (s.domain == DesignDomain::kDiscrete) {
-    design::DiscreteTransferFunction loop = *s.discrete;
-    loop.delay_samples += s.control_delay_samples;
-    s.ultimate = design::FindUltimateCycle(loop);
+    discrete_path = *s.discrete;
+    discrete_path.delay_samples += s.control_delay_samples;
+    p_limit = design::LargestStableGain(discrete_path);
+    s.ultimate = design::FindUltimateCycle(discrete_path);
   } else {
-    design::TransferFunction loop = s.continuous;
-    loop.input_delay_s += extra_delay_s;
-    s.ultimate = design::FindUltimateCycle(loop);
+    continuous_path = *s.continuous;
+    continuous_path.input_delay_s += extra_delay_s;
+    p_limit = design::LargestStableGain(continuous_path);
+    s.ultimate = design::FindUltimateCycle(continuous_path);
   }
-  s.tuning = TuningRows(s);
+  s.tuning = TuningRows(s, p_limit);
 
   std::vector<std::pair<std::string, design::PidController>> controllers;
   if (d.controllers.empty()) {
-    if (!s.integrating) throw config::InputError("design.controllers: empty, and the plant is not integrating");
+    if (!s.tuning[0].applicable)
+      throw config::InputError("design.controllers: empty, and the Ziegler–Nichols seed of the default PID/PD loops "
+                               "does not apply: " + s.tuning[0].reason + "; list the controllers to analyse");
     // Section 4.3.1: PID and PD at K = 0.3·K̃, K_i = 1/T_i for the PID, the same K_d for both.
-    design::PidController pid = design::ToController(design::ZieglerNicholsStep(s.integrating->model));
+    design::PidController pid = design::ToController(s.tuning[0].setting);
     pid.K *= d.gain_factor;
     controllers.emplace_back("PID", pid);
     controllers.emplace_back("PD", design::PidController{pid.K, 0.0, pid.Kd_s});
@@ -121,13 +178,23 @@ DesignStudy RunDesignStudy(const config::Config& config) {
   }
   design::LoopAnalysisOptions options;
   options.frequency_points = d.frequency_points;
-  for (const auto& [name, pid] : controllers) {
+  design::StabilityRegionOptions region;
+  region.curve_points = d.region_points;
+  region.min_gain_margin_dB = d.min_gain_margin_dB;
+  region.min_phase_margin_deg = d.min_phase_margin_deg;
+  for (std::size_t i = 0; i < controllers.size(); ++i) {
+    const auto& [name, pid] = controllers[i];
     if (s.domain == DesignDomain::kDiscrete) {
-      s.loops.push_back({name, design::AnalyzeLoop(*s.discrete, pid, s.control_delay_samples, options)});
+      s.loops.push_back({name, design::AnalyzeLoop(discrete_path, pid, 0, options),
+                         design::ComputeStabilityRegion(discrete_path, pid, region)});
     } else {
-      design::TransferFunction plant = s.continuous;
-      plant.input_delay_s += extra_delay_s;
-      s.loops.push_back({name, design::AnalyzeLoop(plant, pid, options)});
+      const int n = continuous_path.den.Degree(), m = continuous_path.num.Trimmed().Degree();
+      if (pid.Kd_s > 0.0 && m == n)
+        throw config::InputError("design.controllers[" + std::to_string(i) + "].Kd_s = " + std::to_string(pid.Kd_s) +
+                                 " s; a continuous controller with derivative action on a biproper plant (degree(num) "
+                                 "= degree(den)) makes an improper loop; use a strictly proper plant or the discrete domain");
+      s.loops.push_back({name, design::AnalyzeLoop(continuous_path, pid, options),
+                         design::ComputeStabilityRegion(continuous_path, pid, region)});
     }
   }
   return s;

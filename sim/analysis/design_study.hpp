@@ -7,23 +7,28 @@
 #include <vector>
 
 #include "design/loop_analysis.hpp"
+#include "design/stability_region.hpp"
 #include "design/tuning_rules.hpp"
 #include "sim/config/config.hpp"
 
 namespace dctsync::sim {
 
-/// One tuning rule's result with its literature reference.
+/// One tuning rule's result with its literature reference; a rule that does not apply to the
+/// plant keeps a zero setting and says why.
 struct TuningRow {
   std::string id;         // JSON key, e.g. "ziegler_nichols_step"
   std::string name;       // e.g. "Ziegler–Nichols step response"
   std::string reference;  // literature
   design::PidSetting setting;
+  bool applicable = true;
+  std::string reason;     // why not, when !applicable
 };
 
-/// One analysed loop.
+/// One analysed loop with its stabilizing (K, K_i) region at its K_d.
 struct LoopStudy {
   std::string name;
   design::LoopAnalysis analysis;
+  design::StabilityRegion region;
 };
 
 /// Everything `dctsync design` reports.
@@ -32,8 +37,8 @@ struct DesignStudy {
   DesignDomain domain = DesignDomain::kDiscrete;
   double sample_time_s = 0.0;   // 0 for a continuous user analysis without a sample time
   int control_delay_samples = 0;
-  design::TransferFunction continuous;                      // the plant, its input delay included
-  std::optional<design::DiscreteTransferFunction> discrete; // ZOH of `continuous`, no control delay
+  std::optional<design::TransferFunction> continuous;       // the plant in s, input delay included (absent for a plant in z)
+  std::optional<design::DiscreteTransferFunction> discrete; // ZOH of `continuous` (or the plant in z), no control delay
   std::optional<design::IntegratingFit> integrating;        // when the plant has one free integrator
   std::optional<design::UltimateCycle> ultimate;            // of P control on the analysed loop
   std::vector<TuningRow> tuning;
@@ -53,8 +58,9 @@ struct SensitivityBand {
 /// [ω_c/2, 2ω_c], high [2ω_c, top of the grid] — each loop on its own frequency grid.
 std::vector<SensitivityBand> CompareSensitivities(const LoopStudy& first, const LoopStudy& second);
 
-/// Runs the analysis that `config.design` asks for; throws config::InputError for a plant or
-/// controller the analysis cannot take (naming the design.* field).
+/// Runs the analysis that `config.design` asks for on any proper plant (any type, delay, order,
+/// open-loop unstable, in s or z); throws config::InputError only for a plant or controller the
+/// analysis cannot take (naming the design.* field), never for a numerical outcome.
 DesignStudy RunDesignStudy(const config::Config& config);
 
 }  // namespace dctsync::sim

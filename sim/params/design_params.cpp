@@ -22,6 +22,10 @@ void UserPlantParams::Check(const config::Checker& c) const {
   c.RequireThat(num_degree <= den.size() - 1, "num",
                 "has degree " + std::to_string(num_degree) + " > denominator degree " +
                     std::to_string(den.size() - 1) + "; the plant must be proper");
+  c.Require(variable == PlantVariable::kS || input_delay_s == 0.0, "input_delay_s", input_delay_s, "s",
+            "must be 0 for a plant in z; give its delay as delay_samples");
+  c.Require(variable == PlantVariable::kZ || delay_samples == 0, "delay_samples", delay_samples, "samples",
+            "must be 0 for a plant in s; give its delay as input_delay_s");
 }
 
 void DesignControllerParams::Check(const config::Checker& c) const {
@@ -42,6 +46,11 @@ void DesignParams::Check(const config::Checker& c) const {
                 "is empty; with a user plant in design.plant, list the controllers to analyse");
   c.RequireThat(!plant || domain == DesignDomain::kContinuous || sample_time_s.has_value(), "sample_time_s",
                 "is null; a discrete analysis of a user plant needs design.sample_time_s");
+  const bool z_plant = plant && plant->variable == PlantVariable::kZ;
+  c.RequireThat(!z_plant || domain == DesignDomain::kDiscrete, "domain",
+                "is 'continuous', but design.plant.variable is 'z'; a plant in z is analysed in the discrete domain");
+  c.RequireThat(!z_plant || sample_time_s.has_value(), "sample_time_s",
+                "is null; a plant in z needs its sample time in design.sample_time_s");
   std::set<std::string> names;
   for (std::size_t i = 0; i < controllers.size(); ++i)
     c.RequireThat(names.insert(controllers[i].name).second, ("controllers[" + std::to_string(i) + "].name").c_str(),

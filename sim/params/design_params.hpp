@@ -11,17 +11,25 @@ namespace dctsync::sim {
 
 using config::Rule;
 
-/// A user's plant as a continuous transfer function, coefficients in descending powers.
+/// The variable a user plant's polynomials are written in.
+enum class PlantVariable { kS, kZ };
+
+/// A user's plant, coefficients in descending powers: a continuous transfer function in s with an
+/// input delay, or (variable "z") a discrete one at design.sample_time_s with a delay in samples.
 struct UserPlantParams {
   std::vector<double> num = {1.0};
   std::vector<double> den = {1.0, 1.0};
   double input_delay_s = 0.0;
+  PlantVariable variable = PlantVariable::kS;
+  int delay_samples = 0;  // z^-delay_samples; only for variable "z"
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
     v.Numbers("num", s.num);
     v.Numbers("den", s.den);
     v.Number("input_delay_s", s.input_delay_s, Rule::NonNegative(), "s");
+    v.Choice("variable", s.variable, config::Choices<PlantVariable>{{"s", PlantVariable::kS}, {"z", PlantVariable::kZ}});
+    v.Integer("delay_samples", s.delay_samples, Rule::Between(0, 1000), "samples");
   }
   void Check(const config::Checker& c) const;
 };
@@ -72,6 +80,10 @@ struct DesignParams {
   std::vector<DesignControllerParams> controllers;
   double gain_factor = 0.3;
   int frequency_points = 2000;
+  // The part of each loop's stabilizing (K, K_i) region drawn as meeting the margins.
+  double min_gain_margin_dB = 6.0;
+  double min_phase_margin_deg = 45.0;
+  int region_points = 150;  // initial samples per D-decomposition boundary curve
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -84,6 +96,9 @@ struct DesignParams {
     v.List("controllers", s.controllers);
     v.Number("gain_factor", s.gain_factor, Rule::Positive());
     v.Integer("frequency_points", s.frequency_points, Rule::Between(10, 100000));
+    v.Number("min_gain_margin_dB", s.min_gain_margin_dB, Rule::Between(0.0, 60.0), "dB");
+    v.Number("min_phase_margin_deg", s.min_phase_margin_deg, Rule::Between(0.0, 89.0), "deg");
+    v.Integer("region_points", s.region_points, Rule::Between(8, 20000));
   }
   void Check(const config::Checker& c) const;
 };

@@ -1,5 +1,6 @@
 #include "design/loop_analysis.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -23,7 +24,33 @@ TEST(LoopAnalysis, PControlGainLimitEqualsGainMargin) {
   ASSERT_TRUE(d.gain_limit.k_max && d.margins.gain_margin);
   EXPECT_NEAR(*d.gain_limit.k_max, 1.412, 0.005 * 1.412);
   EXPECT_NEAR(*d.gain_limit.k_max, *d.margins.gain_margin, 1e-8);
-  EXPECT_EQ(d.sensitivities.sensitivity.frequency_rad_per_s.size(), 200u);
+  // 200 log points plus the loop's own frequencies (crossovers, peaks).
+  EXPECT_GE(d.sensitivities.sensitivity.frequency_rad_per_s.size(), 200u);
+  EXPECT_LE(d.sensitivities.sensitivity.frequency_rad_per_s.size(), 206u);
+}
+
+// The margins come from crossovers found by root finding, so the number of reported points
+// changes nothing in them; the reported grid passes through every crossover.
+TEST(LoopAnalysis, MarginsDoNotDependOnFrequencyPoints) {
+  const TransferFunction plant = testing::FifthOrderPlant();
+  const double T = 3.125e-3;
+  const PidController pid{1.1e4, 52.0, 4.81e-3};
+  LoopAnalysisOptions coarse, fine;
+  coarse.frequency_points = 10;
+  fine.frequency_points = 20000;
+  for (const bool discrete : {true, false}) {
+    const LoopAnalysis a = discrete ? AnalyzeLoop(Discretize(plant, T), pid, 1, coarse) : AnalyzeLoop(plant, pid, coarse);
+    const LoopAnalysis b = discrete ? AnalyzeLoop(Discretize(plant, T), pid, 1, fine) : AnalyzeLoop(plant, pid, fine);
+    ASSERT_TRUE(a.margins.gain_margin && a.margins.phase_margin_deg);
+    EXPECT_EQ(*a.margins.gain_margin, *b.margins.gain_margin);
+    EXPECT_EQ(*a.margins.phase_margin_deg, *b.margins.phase_margin_deg);
+    EXPECT_EQ(*a.margins.delay_margin_s, *b.margins.delay_margin_s);
+    EXPECT_EQ(a.margins.ms, b.margins.ms);
+    EXPECT_EQ(a.margins.disk.alpha, b.margins.disk.alpha);
+    const auto& grid = a.open_loop_response.frequency_rad_per_s;
+    EXPECT_TRUE(std::find(grid.begin(), grid.end(), *a.margins.gain_crossover_rad_per_s) != grid.end());
+    EXPECT_TRUE(std::find(grid.begin(), grid.end(), *a.margins.phase_crossover_rad_per_s) != grid.end());
+  }
 }
 
 TEST(LoopAnalysis, DiscretePidVersusPdOnFifthOrderPlant) {

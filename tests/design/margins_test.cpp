@@ -68,6 +68,24 @@ TEST(Margins, SensitivityPeaksMatchDenseSearch) {
   EXPECT_GT(m.ms, 1.0 / (1.0 - 1.0 / *m.gain_margin) - 1e-9);  // |S(jω_p)| = 1/(1 − 1/GM)
 }
 
+// k/(s(s² + 2ζs + 1)) with k = 1e-4, ζ = 1e-7: the gain crosses 1 at ω ≈ k (below the bracketing
+// grid's range) and twice within ±k/2 of the resonance (inside one grid step), and the phase
+// crosses −180° at ω = 1 exactly, where |L| = k/(2ζ) = 500. Found as polynomial roots.
+TEST(Margins, CrossoversBetweenAndBeyondGridPointsAreFound) {
+  const double k = 1e-4, zeta = 1e-7;
+  const TransferFunction l{{k}, {1.0, 2 * zeta, 1.0, 0.0}, 0.0};
+  const Margins m = ComputeMargins(l);
+  ASSERT_EQ(m.gain_crossovers.size(), 3u);
+  for (const auto& c : m.gain_crossovers)
+    EXPECT_NEAR(std::abs(EvaluateAtFrequency(l, c.frequency_rad_per_s)), 1.0, 1e-9) << c.frequency_rad_per_s;
+  EXPECT_NEAR(m.gain_crossovers[0].frequency_rad_per_s, k, 1e-3 * k);
+  EXPECT_NEAR(m.gain_crossovers[1].frequency_rad_per_s, 1.0 - k / 2, 1e-6);
+  EXPECT_NEAR(m.gain_crossovers[2].frequency_rad_per_s, 1.0 + k / 2, 1e-6);
+  ASSERT_TRUE(m.gain_margin);
+  EXPECT_NEAR(*m.phase_crossover_rad_per_s, 1.0, 1e-9);
+  EXPECT_NEAR(*m.gain_margin, 2 * zeta / k, 1e-6 * 2 * zeta / k);
+}
+
 TEST(Margins, MissingMarginsAreNullopt) {
   // 1/(s + 1): |L| < 1 for ω > 0 and phase never reaches −180°.
   const Margins m = ComputeMargins(TransferFunction{{0.5}, {1.0, 1.0}, 0.0});

@@ -2,6 +2,12 @@
 
 #include "reports/design/design_html.hpp"
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "reports/design/design_report.hpp"
@@ -38,13 +44,15 @@ config::Json* DesignHtmlTest::json_ = nullptr;
 std::string* DesignHtmlTest::html_ = nullptr;
 
 TEST_F(DesignHtmlTest, OneSvgPerPlot) {
-  // |L|, arg L, |S|, |T|, steps, and a root locus per loop.
+  // |L|, arg L, |S|, |T|, steps, and a root locus and a stabilizing region per loop.
   ASSERT_EQ(study_->loops.size(), 2u);
-  EXPECT_EQ(Count(*html_, "<svg xmlns"), 5 + 2);
+  EXPECT_EQ(Count(*html_, "<svg xmlns"), 5 + 2 + 2);
   for (const char* title : {"Open loop |L(jω)|", "Open loop arg L(jω)", "Sensitivity |S(jω)|",
                             "Complementary sensitivity |T(jω)|", "Closed-loop unit-step response",
                             "Root locus of PID (z-plane)", "Root locus of PD (z-plane)"})
     EXPECT_NE(html_->find(std::string("<title>") + title + "</title>"), std::string::npos) << title;
+  for (const char* loop : {"PID", "PD"})
+    EXPECT_NE(html_->find(std::string("<title>Stabilizing (K, K_i) of ") + loop + " at K_d = "), std::string::npos);
 }
 
 TEST_F(DesignHtmlTest, CarriesKmaxAndTheVerdictOfEachLoop) {
@@ -81,6 +89,50 @@ TEST_F(DesignHtmlTest, MalformedDesignJsonThrows) {
   config::Json broken = *json_;
   broken["loops"]["PID"].erase("margins");
   EXPECT_THROW(DesignHtml(broken), config::Json::exception);
+}
+
+TEST_F(DesignHtmlTest, RegionPlotMarksTheLoopKmaxZieglerNicholsAndTunedPoint) {
+  const config::Json tune = {{"tuned", {{"parameters", {{"controller.transport.before_sync.K_N_per_m", 9000.0},
+                                                        {"controller.transport.before_sync.Ki_per_s", 20.0}}}}}};
+  const auto tuned = TunedPointOf(tune);
+  ASSERT_TRUE(tuned);
+  EXPECT_EQ(tuned->K, 9000.0);
+  EXPECT_FALSE(tuned->Kd_s);
+  const std::string page = DesignHtml(*json_, tuned);
+  for (const char* legend : {"stability boundary (D-decomposition)", "meets |GM| ≥ 6 dB, PM ≥ 45°",
+                             "Ziegler–Nichols seed", "tuned (tune.json)", "(K_i fixed)"})
+    EXPECT_NE(page.find(legend), std::string::npos) << legend;
+  EXPECT_EQ(html_->find("tuned (tune.json)"), std::string::npos);  // only when a tune.json is given
+  EXPECT_FALSE(TunedPointOf(config::Json{{"tuned", {{"parameters", config::Json::object()}}}}));
+  EXPECT_NE(html_->find("Disk margins and stabilizing regions"), std::string::npos);
+}
+
+// Renders design.html in headless Chromium (Debian `chromium`, installed by scripts/setup.sh):
+// the page loads without console errors and its DOM holds the region plots and disk margins.
+TEST_F(DesignHtmlTest, RendersInHeadlessChromiumWithoutConsoleErrors) {
+  const char* chromium = "/usr/bin/chromium";
+  if (!std::filesystem::exists(chromium)) GTEST_SKIP() << "no " << chromium << " (scripts/setup.sh installs it)";
+  const auto folder = std::filesystem::temp_directory_path() / ("dctsync_design_html_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  const auto page = folder / "design.html";
+  std::ofstream(page) << *html_;
+  const std::string command = std::string(chromium) +
+                              " --headless --no-sandbox --disable-gpu --enable-logging=stderr --v=0"
+                              " --user-data-dir=" + (folder / "profile").string() +
+                              " --screenshot=" + (folder / "design.png").string() + " --window-size=1000,3000"
+                              " --dump-dom file://" + page.string() + " > " + (folder / "dom.html").string() + " 2> " +
+                              (folder / "log.txt").string();
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::ifstream dom_in(folder / "dom.html"), log_in(folder / "log.txt");
+  const std::string dom((std::istreambuf_iterator<char>(dom_in)), {}), log((std::istreambuf_iterator<char>(log_in)), {});
+  EXPECT_EQ(log.find(":CONSOLE("), std::string::npos) << log;
+  EXPECT_EQ(log.find("Uncaught"), std::string::npos) << log;
+  EXPECT_NE(dom.find("Stabilizing regions (D-decomposition)"), std::string::npos);
+  EXPECT_NE(dom.find("Stabilizing (K, K_i) of PID"), std::string::npos);
+  EXPECT_NE(dom.find("Disk margins and stabilizing regions"), std::string::npos);
+  EXPECT_EQ(Count(dom, "<svg"), Count(*html_, "<svg"));
+  EXPECT_TRUE(std::filesystem::exists(folder / "design.png"));
+  std::filesystem::remove_all(folder);
 }
 
 }  // namespace

@@ -93,10 +93,12 @@ TEST(DesignStudyUserPlant, OctaveMarginReferences) {
   EXPECT_NEAR(*md.phase_margin_deg, 18.60, 0.005 * 18.60);
   // P control: k_max equals the gain margin.
   EXPECT_NEAR(*Loop(discrete, "P").analysis.gain_limit.k_max, *md.gain_margin, 1e-6);
-  // No free integrator: only the ultimate-cycle rule applies.
+  // No free integrator: only the ultimate-cycle rule applies; the others say why not.
   EXPECT_FALSE(discrete.integrating.has_value());
-  ASSERT_EQ(discrete.tuning.size(), 1u);
-  EXPECT_EQ(discrete.tuning[0].id, "ziegler_nichols_ultimate");
+  for (const auto& row : discrete.tuning) {
+    EXPECT_EQ(row.applicable, row.id == "ziegler_nichols_ultimate") << row.id;
+    EXPECT_EQ(row.reason.empty(), row.applicable) << row.id;
+  }
   EXPECT_NEAR(discrete.ultimate->Ku, 1.412, 0.005 * 1.412);
 }
 
