@@ -49,7 +49,7 @@ std::string IntegratingRuleObstacle(const DesignStudy& s) {
            "); the rule is for an integrating process b/s·e^{-sL} (type 1)";
   if (!s.integrating) return "num(0) = 0: the integrator is cancelled by a zero at s = 0";
   if (!(s.integrating->model.L_s > 0.0))
-    return "the loop has no dead time (L = 0 s): K = 1.2/(bL) is unbounded; the rule needs L > 0";
+    return "the loop has no dead time (L = 0 s): the rule's gain, proportional to 1/(bL), is unbounded; it needs L > 0";
   return "";
 }
 
