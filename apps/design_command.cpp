@@ -35,6 +35,8 @@ void RegisterDesignCommand(CLI::App& app, CommandBody& selected) {
   command->callback([options, &selected] {
     selected = [options] {
       const auto resolved = LoadConfig(*options);
+      if (ShowProgress(*options))
+        std::cerr << "dctsync design: analysing the loops (margins, k_max, steps, stabilizing regions) ...\n";
       const auto study = sim::RunDesignStudy(resolved.config);
       const auto folder = OutputFolder(*options, "design");
       const auto json = reports::DesignJson(study, resolved.config);

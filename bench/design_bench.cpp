@@ -9,6 +9,7 @@
 #include "design/margins.hpp"
 #include "design/pid.hpp"
 #include "design/root_locus.hpp"
+#include "design/stability_region.hpp"
 #include "design/step_response.hpp"
 #include "design/zoh.hpp"
 
@@ -96,5 +97,11 @@ void BM_AnalyzeLoopDiscretePid(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(AnalyzeLoop(DiscretePlant(), kPid, 1));
 }
 BENCHMARK(BM_AnalyzeLoopDiscretePid)->Unit(benchmark::kMillisecond);
+
+void BM_StabilityRegionDiscretePid(benchmark::State& state) {
+  const DiscreteTransferFunction path = Series(DiscretePlant(), PureDelay(1, kT));
+  for (auto _ : state) benchmark::DoNotOptimize(ComputeStabilityRegion(path, kPid));
+}
+BENCHMARK(BM_StabilityRegionDiscretePid)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -125,7 +125,7 @@ TEST_F(DesignHtmlTest, RendersInHeadlessChromiumWithoutConsoleErrors) {
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   std::ifstream dom_in(folder / "dom.html"), log_in(folder / "log.txt");
   const std::string dom((std::istreambuf_iterator<char>(dom_in)), {}), log((std::istreambuf_iterator<char>(log_in)), {});
-  EXPECT_EQ(log.find(":CONSOLE("), std::string::npos) << log;
+  EXPECT_EQ(log.find(":CONSOLE"), std::string::npos) << log;  // e.g. "INFO:CONSOLE:1] \"Uncaught Error ...\""
   EXPECT_EQ(log.find("Uncaught"), std::string::npos) << log;
   EXPECT_NE(dom.find("Stabilizing regions (D-decomposition)"), std::string::npos);
   EXPECT_NE(dom.find("Stabilizing (K, K_i) of PID"), std::string::npos);
