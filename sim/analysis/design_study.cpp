@@ -48,6 +48,8 @@ std::string IntegratingRuleObstacle(const DesignStudy& s) {
     return "the plant has " + std::to_string(poles) + " free integrator(s) (type " + std::to_string(poles) +
            "); the rule is for an integrating process b/s·e^{-sL} (type 1)";
   if (!s.integrating) return "num(0) = 0: the integrator is cancelled by a zero at s = 0";
+  if (!(s.integrating->model.b > 0.0))
+    return "the integrator gain b = lim s·G(s) is negative (a reverse-acting plant); the rule is for b > 0";
   if (!(s.integrating->model.L_s > 0.0))
     return "the loop has no dead time (L = 0 s): the rule's gain, proportional to 1/(bL), is unbounded; it needs L > 0";
   return "";

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <random>
@@ -206,10 +207,14 @@ std::string RandomDesignInput(std::mt19937& rng) {
       .dump();
 }
 
+// 200 plants by default (about a minute: continuous loops with delay decide stability by the
+// argument principle at every region point); DCTSYNC_DESIGN_PROPERTY_TRIALS sets more.
 TEST(DesignCommandProperty, NoDesignInputIsAnInternalError) {
   std::mt19937 rng(14);
+  const char* env = std::getenv("DCTSYNC_DESIGN_PROPERTY_TRIALS");
+  const int trials = env ? std::atoi(env) : 200;
   int analysed = 0, rejected = 0;
-  for (int trial = 0; trial < 2000; ++trial) {
+  for (int trial = 0; trial < trials; ++trial) {
     const std::string input = RandomDesignInput(rng);
     try {
       config::ResolvedConfig r;
@@ -226,7 +231,7 @@ TEST(DesignCommandProperty, NoDesignInputIsAnInternalError) {
       ADD_FAILURE() << "trial " << trial << ": " << e.what() << "\n" << input;
     }
   }
-  EXPECT_GT(analysed, 1500);
+  EXPECT_GT(analysed, trials * 3 / 4);
   std::cout << "analysed " << analysed << ", rejected as input errors " << rejected << "\n";
 }
 
