@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libnlopt-cxx-dev coinor-libipopt-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
-  chromium  # headless browser check of design.html (tests/reports/design_html_browser_test.cpp)
+  chromium  # headless browser check of design.html (tests/reports/design_html_test.cpp)
 )
 if [[ "${DCTSYNC_WITH_MPI:-0}" == 1 ]]; then packages+=(libopenmpi-dev openmpi-bin); fi
 

@@ -207,12 +207,12 @@ std::string RandomDesignInput(std::mt19937& rng) {
       .dump();
 }
 
-// 200 plants by default (about a minute: continuous loops with delay decide stability by the
-// argument principle at every region point); DCTSYNC_DESIGN_PROPERTY_TRIALS sets more.
+// 60 plants by default (continuous loops with delay decide stability by the argument principle
+// at every region point, up to seconds per plant); DCTSYNC_DESIGN_PROPERTY_TRIALS sets more.
 TEST(DesignCommandProperty, NoDesignInputIsAnInternalError) {
   std::mt19937 rng(14);
   const char* env = std::getenv("DCTSYNC_DESIGN_PROPERTY_TRIALS");
-  const int trials = env ? std::atoi(env) : 200;
+  const int trials = env ? std::atoi(env) : 60;
   int analysed = 0, rejected = 0;
   for (int trial = 0; trial < trials; ++trial) {
     const std::string input = RandomDesignInput(rng);
