@@ -11,6 +11,7 @@
 #include "optimize/tuning/tune_run.hpp"
 #include "reports/io/atomic_file.hpp"
 #include "reports/tune/gain_table.hpp"
+#include "reports/tune/gain_table_header.hpp"
 #include "reports/tune/tune_html.hpp"
 #include "reports/tune/tune_json.hpp"
 #include "sim/config/format.hpp"
@@ -36,18 +37,25 @@ struct TuneFlags {
   }
 };
 
-// Shows evaluations, best objective, elapsed time and an estimate of the rest on one stderr line,
-// at most twice a second.
-optimize::ProgressCallback StderrProgress(int budget, double time_limit_s) {
+// Shows the operating point, evaluations, best objective, the best point's worst case (and its
+// first unclean engagement), elapsed time and an estimate of the rest on one stderr line, at most
+// twice a second.
+optimize::TuneProgressCallback StderrProgress(int budget, double time_limit_s) {
   auto last_shown_s = std::make_shared<double>(-1.0);
-  return [=](const optimize::Progress& p) {
-    if (p.elapsed_s - *last_shown_s < 0.5) return true;
+  return [=](const optimize::TuneProgress& t) {
+    const optimize::Progress& p = t.solver;
+    if (p.elapsed_s - *last_shown_s < 0.5 && p.elapsed_s >= *last_shown_s) return true;
     *last_shown_s = p.elapsed_s;
     const double rate = p.evaluations / std::max(p.elapsed_s, 1e-9);
     const double left_s = std::min(time_limit_s - p.elapsed_s, (budget - p.evaluations) / std::max(rate, 1e-9));
-    std::fprintf(stderr, "\rdctsync tune: %d/%d evaluations, best %s, %.0f s elapsed, ~%.0f s left   ",
-                 p.evaluations, budget, std::isfinite(p.best_objective) ? config::FormatNumber(p.best_objective).c_str() : "-",
-                 p.elapsed_s, std::max(0.0, left_s));
+    const std::string best = std::isfinite(p.best_objective) ? config::FormatNumber(p.best_objective) : "-";
+    const std::string worst = t.worst_case.empty()
+                                  ? "-"
+                                  : t.worst_case + " " + config::FormatNumber(t.worst_case_objective) +
+                                        (t.unclean.empty() ? ", all clean" : ", unclean: " + t.unclean);
+    std::fprintf(stderr, "\rdctsync tune: point %d/%d, %d/%d evaluations, best %s, worst case %s, %.0f s, ~%.0f s left\033[K",
+                 t.point + 1, t.points, p.evaluations, budget, best.c_str(), worst.c_str(), p.elapsed_s,
+                 std::max(0.0, left_s));
     return true;
   };
 }
@@ -81,16 +89,19 @@ void RegisterTuneCommand(CLI::App& app, CommandBody& selected) {
       };
       const auto progress = ShowProgress(*options)
                                 ? StderrProgress(base.tune.max_evaluations, base.tune.max_time_s)
-                                : optimize::ProgressCallback{};
+                                : optimize::TuneProgressCallback{};
       const auto result = optimize::RunTune(base, resolve, progress);
       if (progress) std::cerr << "\n";
       const auto json = reports::TuneJson(result, base);
       const auto gain_table = reports::GainTableJson(result, base);
       const auto folder = OutputFolder(*options, "tune");
+      const std::string version = json.at("dctsync_version").get<std::string>();
       reports::WriteOutputs(folder, {{"tune.json", json.dump(2) + "\n"},
                                      {"gain_table.csv", reports::GainTableCsv(result)},
                                      {"gain_table.md", reports::GainTableMarkdown(result)},
                                      {"gain_table.json", gain_table.dump(2) + "\n"},
+                                     {"gain_table.h", reports::GainTableHeader(result, version)},
+                                     {"tuned_config.json", reports::TunedConfigJson(result.points.front()).dump(2) + "\n"},
                                      {"tune.html", reports::TuneHtml(json, gain_table)}});
       for (const auto& p : result.points)
         std::cerr << "dctsync tune: " << p.summary.algorithm << " " << optimize::ToString(p.summary.status)
@@ -100,8 +111,20 @@ void RegisterTuneCommand(CLI::App& app, CommandBody& selected) {
       std::cerr << "dctsync tune: " << result.evaluations << " evaluations in "
                 << config::FormatNumber(result.wall_s) << " s ("
                 << config::FormatNumber(result.evaluations / std::max(result.wall_s, 1e-9)) << " per s); wrote "
-                << (folder / "gain_table.md").string() << ", tune.json, tune.html\n";
-      return result.AllUsable() ? kSuccess : kResultFailure;
+                << (folder / "gain_table.md").string() << ", gain_table.h, tuned_config.json, tune.json, tune.html\n";
+      bool regressed = false;
+      for (const auto& p : result.points) {
+        const auto& v = p.validation;
+        std::cerr << "dctsync tune: validation on " << v.cases.size() << " held-out cases: mean objective "
+                  << config::FormatNumber(v.baseline_mean_objective) << " (baseline) -> "
+                  << config::FormatNumber(v.tuned_mean_objective) << ", " << v.tuned_aggregate.cases_engaged_cleanly
+                  << " engaged cleanly (baseline " << v.baseline_aggregate.cases_engaged_cleanly << ")\n";
+        for (const auto& name : v.regressions)
+          std::cerr << "dctsync tune: FAILED validation case " << name
+                    << ": the tuned controller does worse than the baseline there (see tune.json validation)\n";
+        regressed = regressed || !v.regressions.empty();
+      }
+      return result.AllUsable() && !regressed ? kSuccess : kResultFailure;
     };
   });
 }

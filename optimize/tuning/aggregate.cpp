@@ -34,7 +34,14 @@ AggregateMetrics Aggregate(const std::vector<CaseScore>& scores, const std::vect
   for (const auto& s : scores) {
     a.runs_not_ok += s.run_ok ? 0 : 1;
     a.all_engaged = a.all_engaged && s.all_engaged;
+    a.all_engaged_cleanly = a.all_engaged_cleanly && s.all_engaged_cleanly;
+    ++a.cases;
+    a.cases_engaged += s.all_engaged ? 1 : 0;
+    a.cases_engaged_cleanly += s.all_engaged_cleanly ? 1 : 0;
     for (const auto& e : s.engagements) {
+      a.worst_slip_at_lock_rad_per_s = std::max(a.worst_slip_at_lock_rad_per_s, e.slip_at_lock_rad_per_s);
+      a.worst_throw_back_speed_m_per_s = std::max(a.worst_throw_back_speed_m_per_s, e.throw_back_speed_m_per_s);
+      a.worst_second_force_peak_ratio = std::max(a.worst_second_force_peak_ratio, e.second_force_peak_ratio);
       ++engagements;
       engagement_sum += e.engagement_time_s;
       a.censored_worst_engagement_time_s = std::max(a.censored_worst_engagement_time_s, e.engagement_time_s);

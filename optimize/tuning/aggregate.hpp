@@ -31,6 +31,14 @@ struct AggregateMetrics {
   double min_gain_margin_dB = 0.0;    // over the transport states; +inf when no state has a phase crossover
   double min_phase_margin_deg = 0.0;  // over the transport states; +inf when no state has a gain crossover
   bool all_loops_stable = true;
+  // Engagement quality over every engaged gear (issue 10's metrics).
+  bool all_engaged_cleanly = true;
+  int cases = 0;
+  int cases_engaged = 0;          // cases with every requested gear engaged
+  int cases_engaged_cleanly = 0;  // ... and cleanly
+  double worst_slip_at_lock_rad_per_s = 0.0;
+  double worst_throw_back_speed_m_per_s = 0.0;
+  double worst_second_force_peak_ratio = 0.0;
 };
 
 /// Returns the aggregate metrics of `scores` and the transport loops' `margins`.

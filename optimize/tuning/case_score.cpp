@@ -39,6 +39,11 @@ std::vector<CensoredEngagement> CensorEngagements(const sim::closed_loop::Closed
     c.saturated_time_s = e.saturated_time_s;
     c.active_line_switches = e.active_line_switches;
     c.work_left = WorkLeft(e, dogging_end_m);
+    c.engaged_cleanly = e.engaged && e.engaged_cleanly;
+    c.slip_at_lock_rad_per_s = std::fabs(OrZero(e.slip_at_lock_rad_per_s));
+    c.throw_back_speed_m_per_s = std::fabs(OrZero(e.max_throw_back_speed_m_per_s));
+    c.second_force_peak_ratio = OrZero(e.second_force_peak_ratio);
+    c.unclean_reason = e.engaged ? e.unclean_reason : "not engaged";
     out.push_back(c);
   }
   return out;
@@ -51,9 +56,15 @@ CaseScore ScoreCase(const sim::closed_loop::ClosedLoopResult& result, const conf
   score.run_ok = result.status == sim::closed_loop::RunStatus::kOk;
   score.engagements = CensorEngagements(result, config.scenario.duration_s, config.plant.sleeve.dogging_end_m);
   score.all_engaged = score.run_ok;
+  score.all_engaged_cleanly = score.run_ok;
+  if (!score.run_ok) score.unclean_reason = "run " + std::string(sim::closed_loop::RunStatusName(result.status));
   double sum = 0.0;
   for (const auto& e : score.engagements) {
     score.all_engaged = score.all_engaged && e.engaged;
+    if (score.all_engaged_cleanly && !e.engaged_cleanly)
+      score.unclean_reason = std::string(e.gear == sim::Gear::kPositive ? "positive" : "negative") + ": " +
+                             (e.unclean_reason.empty() ? "not clean" : e.unclean_reason);
+    score.all_engaged_cleanly = score.all_engaged_cleanly && e.engaged_cleanly;
     sum += w.engagement_time * e.engagement_time_s / R::kEngagementTime_s +
            w.sync_time * e.sync_time_s / R::kSyncTime_s +
            w.sleeve_speed_at_sync * e.sleeve_speed_at_sync_m_per_s / R::kSleeveSpeedAtSync_m_per_s +

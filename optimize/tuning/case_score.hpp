@@ -16,6 +16,10 @@ struct ScoreReferences {
   static constexpr double kSleeveSpeedAtSync_m_per_s = 0.1;  // the fig. 5.1 bound
   static constexpr double kEndStopSpeed_m_per_s = 0.4;  // fig. 5.1
   static constexpr double kSaturatedTime_s = 0.1;
+  // Scales of the clean-engagement constraints (one unit of violation each).
+  static constexpr double kSlipAtLock_rad_per_s = 5.0;  // the thesis' Omega_end
+  static constexpr double kThrowBack_m_per_s = 0.1;     // the fig. 5.1 bound on the sleeve speed
+  static constexpr double kForcePeakRatio = 1.0 / 3.0;  // the double-bump rule (REFERENCE.md)
 };
 
 /// One engagement's metrics with what did not happen replaced by its censored value: an
@@ -36,12 +40,20 @@ struct CensoredEngagement {
   // l_dogg,end); 0 when engaged, 1 when unknown. It falls to 0 as the engagement completes, so the
   // not-engaged penalty has no jump at the moment a gear engages just in time.
   double work_left = 0.0;
+  // Engagement quality (issue 10's metrics; 0 where the event did not happen).
+  bool engaged_cleanly = false;
+  double slip_at_lock_rad_per_s = 0.0;    // |slip| when the shaft locked
+  double throw_back_speed_m_per_s = 0.0;  // fastest throw-back from the dog-teeth chamfers
+  double second_force_peak_ratio = 0.0;   // double bump: indexing force peak / sync force peak
+  std::string unclean_reason;             // empty when clean
 };
 
 /// The score of one case.
 struct CaseScore {
   bool run_ok = false;        // the run reached its end (status "ok")
   bool all_engaged = false;   // ... and every requested gear engaged
+  bool all_engaged_cleanly = false;  // ... and cleanly (else unclean_reason: the first reason, "<gear>: <reason>")
+  std::string unclean_reason;
   double objective = 0.0;     // mean over the engagements of the weighted terms, plus penalties
   std::vector<CensoredEngagement> engagements;
 };

@@ -91,9 +91,41 @@ std::vector<double> MarginFeasibleStart(const TuningProblem& problem, const std:
   return s.feasible && margins_ok(problem.MarginConstraints(s.x)) ? s.x : x0;
 }
 
-Summary Solve(const TuningProblem& problem, const std::vector<double>& start, const Options& options) {
+// The worst case of an evaluation (highest objective) and its first unclean engagement.
+void DescribeWorst(const TuningEvaluation& e, TuneProgress& out) {
+  out.worst_case.clear();
+  out.unclean.clear();
+  for (const auto& c : e.cases) {
+    if (out.worst_case.empty() || c.score.objective > out.worst_case_objective) {
+      out.worst_case = c.name;
+      out.worst_case_objective = c.score.objective;
+    }
+    if (out.unclean.empty() && !c.score.all_engaged_cleanly) out.unclean = c.name + " " + c.score.unclean_reason;
+  }
+}
+
+// Solves `problem` from `start`; `progress` (optional) sees after every evaluation the best feasible
+// point's worst case.
+Summary Solve(const TuningProblem& problem, const std::vector<double>& start, Options options,
+                          const TuneProgressCallback& progress, TuneProgress state) {
   Problem p = problem.ToProblem();
   p.start = start;
+  if (progress) {
+    // Evaluations run in sequence (OptimizerOptions: threads = 1), so the state needs no lock.
+    double best = std::numeric_limits<double>::infinity();
+    p.evaluate = [&](const std::vector<double>& x) {
+      const TuningEvaluation e = problem.Evaluate(x);
+      if (e.valid && MaxViolation(e.constraints) <= options.constraint_tolerance && e.objective < best) {
+        best = e.objective;
+        DescribeWorst(e, state);
+      }
+      return Evaluation{e.objective, e.constraints};
+    };
+    options.progress = [&](const Progress& solver) {
+      state.solver = solver;
+      return progress(state);
+    };
+  }
   return Minimize(p, options);
 }
 
@@ -126,7 +158,7 @@ std::vector<ParetoPoint> ParetoFront(const config::Config& base, const std::vect
   auto solve = [&](std::optional<double> cap, const std::vector<double>& from) {
     front_goal.end_stop_speed_cap_m_per_s = cap;
     const TuningProblem problem(base, cases, variables, front_goal, threads);
-    const Summary s = Solve(problem, from, options);
+    const Summary s = Solve(problem, from, options, {}, {});
     ParetoPoint p;
     p.end_stop_speed_cap_m_per_s = cap.value_or(std::numeric_limits<double>::infinity());
     p.status = std::string(ToString(s.status));
@@ -147,17 +179,18 @@ std::vector<ParetoPoint> ParetoFront(const config::Config& base, const std::vect
 }
 
 TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolver& resolve,
-                                   const std::vector<std::string>& point, const ProgressCallback& progress,
-                                   int& evaluations) {
+                                   const std::vector<std::string>& point, const TuneProgressCallback& progress,
+                                   TuneProgress state, int& evaluations) {
   TunePointResult r;
   r.operating_point = point;
   r.baseline_config = resolve(std::nullopt, point);
   r.variables = VariablesOf(r.baseline_config);
   FreezeTunedGains(r.baseline_config, r.variables);
+  r.uncertainty_set = UncertaintySetOf(r.baseline_config);
   std::vector<TuningCase> cases = BuildTuningCases(r.baseline_config, resolve, point);
   for (auto& c : cases) {
     FreezeTunedGains(c.config, r.variables);
-    r.monte_carlo_factors.push_back(c.monte_carlo ? std::optional(c.config.scenario.truth.factors) : std::nullopt);
+    r.case_draws.push_back(c.monte_carlo ? std::optional(c.draw) : std::nullopt);
   }
   const int threads = ResolveThreadCount(base.tune.threads);
   TuningGoal goal = GoalOf(base.tune);
@@ -172,8 +205,7 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
 
   Options options = OptimizerOptions(base);
   r.start_x = MarginFeasibleStart(problem, r.baseline_x, options);
-  options.progress = progress;
-  r.summary = Solve(problem, r.start_x, options);
+  r.summary = Solve(problem, r.start_x, options, progress, state);
   evaluations += r.summary.evaluations;
   r.tuned_x = r.summary.x.empty() ? r.baseline_x : r.summary.x;
   r.tuned = problem.Evaluate(r.tuned_x);
@@ -185,6 +217,9 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
   evaluations += base.tune.line_scan_points;
   if (base.tune.pareto_points > 0)
     r.pareto = ParetoFront(r.baseline_config, cases, r.variables, goal, r.tuned_x, options, threads, evaluations);
+  r.validation = RunValidation(BuildValidationCases(r.baseline_config, resolve, point), problem.vector(),
+                               r.tuned.valid ? r.tuned_x : r.baseline_x, goal.weights, r.baseline.margins,
+                               r.tuned.valid ? r.tuned.margins : r.baseline.margins, threads);
   return r;
 }
 
@@ -243,7 +278,7 @@ void CheckTuneInput(const config::Config& base) {
   DesignVector(VariablesOf(base), base, "tune.variables");
 }
 
-TuneResult RunTune(const config::Config& base, const CaseResolver& resolve, const ProgressCallback& progress) {
+TuneResult RunTune(const config::Config& base, const CaseResolver& resolve, const TuneProgressCallback& progress) {
   CheckTuneInput(base);
   const auto started = std::chrono::steady_clock::now();
   TuneResult result;
@@ -254,9 +289,14 @@ TuneResult RunTune(const config::Config& base, const CaseResolver& resolve, cons
     const config::Config at = resolve(std::nullopt, point);
     CheckTuneInput(at);
     BuildTuningCases(at, resolve, point);
+    BuildValidationCases(at, resolve, point);
   }
-  for (const auto& point : points)
-    result.points.push_back(TuneOperatingPoint(base, resolve, point, progress, result.evaluations));
+  TuneProgress state;
+  state.points = static_cast<int>(points.size());
+  for (const auto& point : points) {
+    result.points.push_back(TuneOperatingPoint(base, resolve, point, progress, state, result.evaluations));
+    ++state.point;
+  }
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }

@@ -10,6 +10,7 @@
 #include "optimize/solver/options.hpp"
 #include "optimize/solver/summary.hpp"
 #include "optimize/tuning/tuning_problem.hpp"
+#include "optimize/tuning/validation.hpp"
 
 namespace dctsync::optimize {
 
@@ -48,8 +49,9 @@ struct TunePointResult {
   config::Config baseline_config;             // the base at this point, derived gains frozen
   config::Config tuned_config;                // the same with the tuned design vector applied
   std::vector<DesignVariable> variables;
-  // Per case of the tuning set, in order: the truth factors of a Monte Carlo draw, nullopt for a scenario.
-  std::vector<std::optional<sim::TruthFactors>> monte_carlo_factors;
+  std::vector<UncertainParameter> uncertainty_set;
+  // Per case of the tuning set, in order: the values of a Monte Carlo draw, nullopt for a scenario.
+  std::vector<std::optional<UncertaintyDraw>> case_draws;
   std::vector<std::string> constraint_names;
   std::vector<double> baseline_x, tuned_x;
   // Where the search began: baseline_x, or — when the baseline gains break a margin constraint —
@@ -61,6 +63,7 @@ struct TunePointResult {
   std::vector<SyncTimeBound> sync_time_bounds;  // tuned run's engagements
   std::vector<LineScanPoint> line_scan;
   std::vector<ParetoPoint> pareto;
+  ValidationResult validation;  // held out: built-in scenarios and tune.validation_draws draws
 };
 
 /// The whole `dctsync tune` result.
@@ -71,6 +74,20 @@ struct TuneResult {
   /// Returns true when every point's solver stopped usably with a feasible, all-engaging result.
   bool AllUsable() const;
 };
+
+/// What `dctsync tune` is doing, for a progress line.
+struct TuneProgress {
+  Progress solver;             // the solver's own progress (evaluations, best objective, elapsed)
+  int point = 0, points = 1;   // operating point index and count
+  // At the best feasible point so far: the case with the highest objective, and its objective.
+  std::string worst_case;
+  double worst_case_objective = 0.0;
+  // Its first unclean engagement ("<case> <gear>: <reason>"), empty when every gear is clean.
+  std::string unclean;
+};
+
+/// Receives a TuneProgress after every solver evaluation; return false to stop the solve.
+using TuneProgressCallback = std::function<bool(const TuneProgress&)>;
 
 /// Returns the operating points of `schedule`: every (sample time, oil temperature) combination as
 /// "PATH=VALUE" overrides; one empty point when the schedule is empty.
@@ -83,9 +100,9 @@ Options OptimizerOptions(const config::Config& config);
 /// against `base`); throws config::InputError naming the field.
 void CheckTuneInput(const config::Config& base);
 
-/// Runs `dctsync tune` on `base` (its tune section), resolving scenarios through `resolve`;
-/// `progress` (optional) sees every evaluation. Throws config::InputError on bad input before
+/// Runs `dctsync tune` on `base` (its tune section), resolving scenarios through `resolve`, then
+/// the held-out validation of every point; `progress` (optional) sees every solver evaluation. Throws config::InputError on bad input before
 /// any simulation; solver trouble is a status in the result.
-TuneResult RunTune(const config::Config& base, const CaseResolver& resolve, const ProgressCallback& progress = {});
+TuneResult RunTune(const config::Config& base, const CaseResolver& resolve, const TuneProgressCallback& progress = {});
 
 }  // namespace dctsync::optimize

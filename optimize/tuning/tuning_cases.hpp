@@ -1,13 +1,14 @@
 #pragma once
-// The tuning set: the named scenarios and the Monte Carlo draws of the uncertain plant parameters
-// (table 5.1) every candidate controller is simulated on.
+// The case sets a candidate controller is simulated on: the tuning set (named scenarios and
+// seeded draws of the uncertainty set) and the held-out validation set (every built-in scenario
+// and draws from an independent stream).
 
-#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "optimize/tuning/uncertainty_set.hpp"
 #include "sim/config/config.hpp"
 
 namespace dctsync::optimize {
@@ -17,23 +18,30 @@ namespace dctsync::optimize {
 using CaseResolver =
     std::function<config::Config(const std::optional<std::string>& scenario, const std::vector<std::string>& extra_sets)>;
 
-/// One simulated case of the tuning set.
+/// One simulated case.
 struct TuningCase {
-  std::string name;         // the scenario name, or "monte_carlo_<k>"
+  std::string name;         // the scenario name, or "monte_carlo_<k>" / "validation_<k>"
   config::Config config;    // resolved; the design vector is applied onto it
   bool monte_carlo = false;
+  UncertaintyDraw draw;     // the drawn values when monte_carlo (order of the uncertainty set)
 };
 
-/// Returns the truth factors of Monte Carlo draw `draw`: each table 5.1 factor uniform in
-/// [low, high] from DeriveSeed(seed, draw), except the cone friction's, whose upper end is cut
-/// where μ_cone·f/sin θ_cone would reach 0.95 (a cone at or beyond 1 self-locks, thesis 2.2.2).
-sim::TruthFactors DrawTruthFactors(std::uint64_t seed, int draw, double low, double high,
-                                   const sim::PlantParams& nominal);
+/// Returns the uncertainty set of `config` (its nominal plant, tune.monte_carlo_factor_low/high).
+std::vector<UncertainParameter> UncertaintySetOf(const config::Config& config);
 
-/// Returns the tuning set of `tune`: each of tune.scenarios, then tune.monte_carlo_draws draws on
-/// the base scenario (its truth factors multiplied by DrawTruthFactors, seeded from config.seed).
-/// Throws config::InputError (from `resolve`) for an unknown scenario name.
+/// Returns `count` draws of `stream` on `nominal` (its scenario), named "<prefix><k>", k from 1.
+std::vector<TuningCase> DrawnCases(const config::Config& nominal, DrawStream stream, int count,
+                                   const std::string& prefix);
+
+/// Returns the tuning set of `tune`: each of tune.scenarios, then tune.monte_carlo_draws draws of
+/// the tuning stream on the base scenario. Throws config::InputError (from `resolve`) for an
+/// unknown scenario name.
 std::vector<TuningCase> BuildTuningCases(const config::Config& base, const CaseResolver& resolve,
                                          const std::vector<std::string>& extra_sets);
+
+/// Returns the validation set: every built-in scenario with its own settings, then
+/// tune.validation_draws draws of the validation stream on the base scenario.
+std::vector<TuningCase> BuildValidationCases(const config::Config& base, const CaseResolver& resolve,
+                                             const std::vector<std::string>& extra_sets);
 
 }  // namespace dctsync::optimize

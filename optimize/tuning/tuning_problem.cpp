@@ -5,7 +5,6 @@
 
 #include "optimize/parallel/parallel_map.hpp"
 #include "optimize/tuning/default_design_vector.hpp"
-#include "sim/config/format.hpp"
 #include "sim/config/input_error.hpp"
 
 namespace dctsync::optimize {
@@ -35,6 +34,7 @@ TuningGoal GoalOf(const sim::TuneParams& tune) {
   g.cvar_level = tune.cvar_level;
   g.min_gain_margin_dB = tune.min_gain_margin_dB;
   g.min_phase_margin_deg = tune.min_phase_margin_deg;
+  g.clean_engagement = tune.clean_engagement;
   return g;
 }
 
@@ -55,6 +55,9 @@ std::vector<std::string> TuningProblem::ConstraintNames() const {
     names.push_back(std::string(state) + ".phase_margin");
   }
   names.push_back("sync_force_reachable");
+  if (goal_.clean_engagement)
+    for (const char* m : {"all_engaged", "slip_at_lock", "throw_back", "second_force_peak"})
+      names.push_back(std::string("clean_engagement.") + m);
   if (goal_.no_worse_than)
     for (const char* m : {"worst_sync_time", "worst_engagement_time", "worst_sleeve_speed_at_sync",
                           "worst_sleeve_speed_at_end_stop"})
@@ -85,6 +88,24 @@ std::vector<double> TuningProblem::Constraints(const config::Config& config, con
   using R = ScoreReferences;
   std::vector<double> g = MarginConstraintsOf(e.margins);
   g.push_back(config.controller.sync.f_max_N / ReachableSyncForceLimit_N(config) - 1.0);
+  if (goal_.clean_engagement) {
+    // Worst case over every engagement of every case: the work a gear had left when its interval
+    // ended (0 once engaged; a failed run counts 1), then each quality metric beyond its tolerance.
+    double left = 0.0, slip = -1.0, throw_back = -1.0, peak = -1.0;
+    for (std::size_t i = 0; i < e.cases.size(); ++i) {
+      const auto& tolerance = cases_[i].config.simulation.clean_engagement;
+      if (!e.cases[i].score.run_ok) left = std::max(left, 1.0);
+      for (const auto& m : e.cases[i].score.engagements) {
+        left = std::max(left, m.work_left);
+        if (!m.engaged) continue;
+        slip = std::max(slip, (m.slip_at_lock_rad_per_s - tolerance.max_slip_at_lock_rad_per_s) / R::kSlipAtLock_rad_per_s);
+        throw_back = std::max(throw_back, (m.throw_back_speed_m_per_s - tolerance.max_throw_back_speed_m_per_s) /
+                                              R::kThrowBack_m_per_s);
+        peak = std::max(peak, (m.second_force_peak_ratio - tolerance.max_second_force_peak_ratio) / R::kForcePeakRatio);
+      }
+    }
+    g.insert(g.end(), {left, slip, throw_back, peak});
+  }
   if (const auto& b = goal_.no_worse_than) {
     const auto& a = e.aggregate;
     g.push_back((a.censored_worst_sync_time_s - b->censored_worst_sync_time_s) / R::kSyncTime_s);
@@ -108,13 +129,6 @@ TuningEvaluation TuningProblem::Evaluate(const std::vector<double>& x) const {
     at = vector_.Apply(x);
   } catch (const config::InputError& error) {
     e.error = error.what();
-    return e;
-  }
-  const double limit_N = ReachableSyncForceLimit_N(at);
-  if (at.controller.sync.f_max_N > limit_N) {
-    e.margins = sim::TransportLoopMargins(at.plant, at.controller);
-    e.error = "controller.sync.f_max_N = " + config::FormatNumber(at.controller.sync.f_max_N) +
-              " N exceeds the reachable " + config::FormatNumber(limit_N) + " N";
     return e;
   }
   // Task i < n simulates case i; task n computes the loop margins (a quarter of the work).

@@ -38,6 +38,8 @@ struct TuningGoal {
   double cvar_level = 0.8;
   double min_gain_margin_dB = 6.0;
   double min_phase_margin_deg = 45.0;
+  // Every gear of every case engages, and cleanly (simulation.clean_engagement tolerances).
+  bool clean_engagement = true;
   // When set: the censored worst-case metrics may not exceed these (no worse than the baseline).
   std::optional<AggregateMetrics> no_worse_than;
   // When set: worst end-stop speed <= this (the ε of the ε-constraint Pareto front), m/s.

@@ -10,6 +10,7 @@
 #include "reports/html/number_format.hpp"
 #include "reports/html/svg_plot.hpp"
 #include "reports/tune/gain_table_text.hpp"
+#include "reports/tune/tune_validation_html.hpp"
 
 namespace dctsync::reports {
 namespace {
@@ -217,6 +218,8 @@ void AddTuneSections(HtmlPage& page, const Json& tune, int level) {
     AddLineScan(page, point);
     AddPareto(page, point);
     AddSyncTimeBounds(page, point);
+    if (point.contains("uncertainty_set")) AddUncertaintySetSection(page, point, level + 1);
+    if (point.contains("validation")) AddValidationSections(page, point, level + 1);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "reports/tune/tune_json.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "reports/io/envelope.hpp"
@@ -48,7 +49,16 @@ Json AggregateJson(const optimize::AggregateMetrics& a) {
           {"mean_engagement_time_s", NumberOrNull(a.mean_engagement_time_s)},
           {"min_gain_margin_dB", NumberOrNull(a.min_gain_margin_dB)},
           {"min_phase_margin_deg", NumberOrNull(a.min_phase_margin_deg)},
-          {"all_loops_stable", a.all_loops_stable}};
+          {"all_loops_stable", a.all_loops_stable},
+          {"all_engaged_cleanly", a.all_engaged_cleanly},
+          {"cases", a.cases},
+          {"cases_engaged", a.cases_engaged},
+          {"cases_engaged_cleanly", a.cases_engaged_cleanly},
+          {"worst_slip_at_lock_rad_per_s", NumberOrNull(a.worst_slip_at_lock_rad_per_s)},
+          {"worst_throw_back_speed_m_per_s", NumberOrNull(a.worst_throw_back_speed_m_per_s)},
+          {"worst_second_force_peak_ratio", NumberOrNull(a.worst_second_force_peak_ratio)},
+          {"censored_worst_sync_time_s", NumberOrNull(a.censored_worst_sync_time_s)},
+          {"censored_worst_engagement_time_s", NumberOrNull(a.censored_worst_engagement_time_s)}};
 }
 
 Json MarginsJson(const std::vector<sim::StateLoopMargins>& margins) {
@@ -64,19 +74,46 @@ Json MarginsJson(const std::vector<sim::StateLoopMargins>& margins) {
   return out;
 }
 
-// One evaluation, with the truth factors of each Monte Carlo case.
+// One simulated case: status, objective, engagement and the worst of its engagements' metrics.
+Json CaseJson(const optimize::CaseOutcome& c) {
+  double engagement = 0.0, sync = 0.0, v_sync = 0.0, v_end = 0.0, slip = 0.0, throw_back = 0.0, peak = 0.0;
+  for (const auto& m : c.score.engagements) {
+    engagement = std::max(engagement, m.engagement_time_s);
+    sync = std::max(sync, m.sync_time_s);
+    v_sync = std::max(v_sync, m.sleeve_speed_at_sync_m_per_s);
+    v_end = std::max(v_end, m.sleeve_speed_at_end_stop_m_per_s);
+    slip = std::max(slip, m.slip_at_lock_rad_per_s);
+    throw_back = std::max(throw_back, m.throw_back_speed_m_per_s);
+    peak = std::max(peak, m.second_force_peak_ratio);
+  }
+  Json positive_engagement_time = nullptr;
+  for (const auto& m : c.score.engagements)
+    if (m.gear == sim::Gear::kPositive && m.engaged) positive_engagement_time = m.engagement_time_s;
+  return {{"name", c.name},
+          {"status", sim::closed_loop::RunStatusName(c.result.status)},
+          {"message", c.result.message},
+          {"objective", NumberOrNull(c.score.objective)},
+          {"run_ok", c.score.run_ok},
+          {"all_engaged", c.score.all_engaged},
+          {"all_engaged_cleanly", c.score.all_engaged_cleanly},
+          {"unclean_reason", c.score.unclean_reason},
+          {"positive_engagement_time_s", positive_engagement_time},
+          {"worst_engagement_time_s", engagement},  // censored: an unfinished one counts its interval
+          {"worst_sync_time_s", sync},
+          {"worst_sleeve_speed_at_sync_m_per_s", v_sync},
+          {"worst_sleeve_speed_at_end_stop_m_per_s", v_end},
+          {"worst_slip_at_lock_rad_per_s", slip},
+          {"worst_throw_back_speed_m_per_s", throw_back},
+          {"worst_second_force_peak_ratio", peak}};
+}
+
+// One evaluation, with the drawn values of each Monte Carlo case.
 Json EvaluationJson(const TuningEvaluation& e, const TunePointResult& point) {
   Json cases = Json::array();
   for (std::size_t i = 0; i < e.cases.size(); ++i) {
-    const auto& c = e.cases[i];
-    Json item = {{"name", c.name},
-                 {"status", sim::closed_loop::RunStatusName(c.result.status)},
-                 {"message", c.result.message},
-                 {"objective", NumberOrNull(c.score.objective)},
-                 {"run_ok", c.score.run_ok},
-                 {"all_engaged", c.score.all_engaged}};
-    if (i < point.monte_carlo_factors.size() && point.monte_carlo_factors[i])
-      item["monte_carlo_factors"] = config::WriteJson(*point.monte_carlo_factors[i]);
+    Json item = CaseJson(e.cases[i]);
+    if (i < point.case_draws.size() && point.case_draws[i])
+      item["draw"] = optimize::DrawJson(point.uncertainty_set, *point.case_draws[i]);
     cases.push_back(std::move(item));
   }
   return {{"valid", e.valid},
@@ -185,19 +222,46 @@ Json ParetoJson(const TunePointResult& p) {
   return out;
 }
 
-// The top-level groups the design vector changed (e.g. {"controller": {...}}), whole: a file that
-// `--config` merges onto any scenario without overriding the scenario's own sections.
-Json TunedGroups(const TunePointResult& p) {
-  const Json full = config::WriteJson(p.tuned_config);
+Json TraceJson(const optimize::TraceExcerpt& t) {
   Json out = Json::object();
-  for (const auto& v : p.variables) {
-    const std::string group = v.path.substr(0, v.path.find_first_of(".["));
-    out[group] = full.at(group);
-  }
+  for (std::size_t i = 0; i < t.columns.size(); ++i) out[t.columns[i]] = Numbers(t.values[i]);
   return out;
 }
 
-Json PointJson(const TunePointResult& p) {
+Json ValidationSideJson(const optimize::ValidationResult& v, bool tuned) {
+  Json cases = Json::array();
+  for (const auto& c : v.cases) cases.push_back(CaseJson(tuned ? c.tuned : c.baseline));
+  return {{"mean_objective", NumberOrNull(tuned ? v.tuned_mean_objective : v.baseline_mean_objective)},
+          {"aggregate", AggregateJson(tuned ? v.tuned_aggregate : v.baseline_aggregate)},
+          {"cases", std::move(cases)}};
+}
+
+Json ValidationJson(const TunePointResult& p, const config::Config& base) {
+  const auto& v = p.validation;
+  Json draws = Json::object();
+  int count = 0;
+  for (const auto& c : v.cases)
+    if (c.monte_carlo) {
+      draws[c.name] = optimize::DrawJson(p.uncertainty_set, c.draw);
+      ++count;
+    }
+  Json criteria = Json::array();
+  for (const auto& c : optimize::ValidationCriteria(v, base.tune.min_gain_margin_dB, base.tune.min_phase_margin_deg))
+    criteria.push_back({{"name", c.name}, {"pass", c.pass}, {"detail", c.detail}});
+  Json figures = Json::array();
+  for (const auto& f : v.figures)
+    figures.push_back({{"case", f.case_name}, {"why", f.why}, {"baseline", TraceJson(f.baseline)},
+                       {"tuned", TraceJson(f.tuned)}});
+  return {{"validation_draws", count},
+          {"draws", std::move(draws)},
+          {"baseline", ValidationSideJson(v, false)},
+          {"tuned", ValidationSideJson(v, true)},
+          {"regressions", v.regressions},
+          {"criteria", std::move(criteria)},
+          {"figures", std::move(figures)}};
+}
+
+Json PointJson(const TunePointResult& p, const config::Config& base) {
   return {{"operating_point", p.operating_point},
           {"sample_time_s", p.baseline_config.controller.sample_time_s},
           {"oil_temperature_C", p.baseline_config.scenario.oil_temperature_C},
@@ -213,10 +277,24 @@ Json PointJson(const TunePointResult& p) {
           {"history", HistoryJson(p.summary.history)},
           {"line_scan", LineScanJson(p.line_scan)},
           {"pareto", ParetoJson(p)},
-          {"tuned_config", TunedGroups(p)}};
+          {"uncertainty_set", optimize::UncertaintySetJson(p.uncertainty_set)},
+          {"validation", ValidationJson(p, base)},
+          {"tuned_config", TunedConfigJson(p)}};
 }
 
 }  // namespace
+
+config::Json TunedConfigJson(const TunePointResult& p) {
+  const Json full = config::WriteJson(p.tuned_config);
+  Json out = Json::object();
+  for (const auto& v : p.variables) {
+    const auto pointer = optimize::PointerOfPath(v.path);
+    out[pointer] = full.at(pointer);
+    // Tuned transport gains are given, not derived from the model (else --config would contradict).
+    if (v.path.rfind("controller.transport.", 0) == 0) out["controller"]["transport"]["derive_from_model"] = false;
+  }
+  return out;
+}
 
 config::Json TuneJson(const optimize::TuneResult& result, const config::Config& base) {
   if (result.points.empty()) throw std::invalid_argument("TuneJson: the result has no operating point");
@@ -234,7 +312,8 @@ config::Json TuneJson(const optimize::TuneResult& result, const config::Config& 
                   {"aggregate", AggregateJson(first.tuned.aggregate)},
                   {"parameters", Parameters(first.variables, first.tuned_x)}};
   Json points = Json::array();
-  for (const auto& p : result.points) points.push_back(PointJson(p));
+  for (const auto& p : result.points) points.push_back(PointJson(p, base));
+  out["validation"] = points.front().at("validation");
   out["operating_points"] = std::move(points);
   return out;
 }

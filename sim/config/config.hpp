@@ -33,6 +33,12 @@ struct Config {
     v.Group("design", s.design);
     v.Group("tune", s.tune);
   }
+  /// Checks the rules across sections, with the user's sources: the controller against the
+  /// nominal plant it believes, and the true plant of the scenario like the nominal one.
+  void Check(const Checker& c) const {
+    sim::CheckAgainstPlant(controller, plant, "controller", c.sources());
+    sim::CheckTruePlant(plant, scenario.truth, c.sources());
+  }
 };
 
 }  // namespace dctsync::config

@@ -71,6 +71,8 @@ class Checker {
     throw InputError(SourceOf(sources_, path) + ": " + path + ": " + rule);
   }
   const std::string& path() const { return path_; }
+  /// Returns where each leaf value came from, for rules that check other structs.
+  const SourceMap& sources() const { return sources_; }
 
  private:
   std::string path_;

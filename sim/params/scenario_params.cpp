@@ -15,18 +15,67 @@ void PressureProfile::Check(const config::Checker& c) const {
               "must be > t_s[" + std::to_string(i - 1) + "] (times strictly increasing)");
 }
 
-PlantParams TruthFactors::ApplyTo(const PlantParams& nominal) const {
+PlantParams TruthParams::ApplyTo(const PlantParams& nominal) const {
+  const TruthFactors& f = factors;
   PlantParams p = nominal;
-  p.hydraulics.delay_s *= actuator_delay;
-  p.hydraulics.valve_time_constant_s *= valve_time_constant;
-  p.fork.viscous_friction_N_s_per_m *= fork_viscous_friction;
-  p.fork.coulomb_friction_N *= fork_coulomb_friction;
-  p.fork.static_friction_N *= fork_static_friction;
-  p.coupling.stiffness_N_per_m *= coupling_stiffness;
-  p.coupling.damping_N_s_per_m *= coupling_damping;
-  p.sleeve.dynamic_friction_N_s_per_m *= sleeve_dynamic_friction;
-  p.synchronizer.cone_friction *= cone_friction;
+  p.hydraulics.delay_s *= f.actuator_delay;
+  p.hydraulics.valve_time_constant_s *= f.valve_time_constant;
+  p.fork.viscous_friction_N_s_per_m *= f.fork_viscous_friction;
+  p.fork.coulomb_friction_N *= f.fork_coulomb_friction;
+  p.fork.static_friction_N *= f.fork_static_friction;
+  p.fork.mass_kg *= f.fork_mass;
+  p.coupling.stiffness_N_per_m *= f.coupling_stiffness;
+  p.coupling.damping_N_s_per_m *= f.coupling_damping;
+  p.sleeve.dynamic_friction_N_s_per_m *= f.sleeve_dynamic_friction;
+  p.sleeve.mass_kg *= f.sleeve_mass;
+  if (detent) p.sleeve.detent = *detent;
+  for (double& x : p.sleeve.detent.positions_m) x *= f.detent_position;
+  for (double& force : p.sleeve.detent.forces_N) force *= f.detent_force;
+  p.synchronizer.cone_friction *= f.cone_friction;
+  p.shafts.input_inertia_kg_m2 *= f.input_inertia;
+  auto& drag = p.shafts.drag;
+  drag.static_torque_N_m *= f.drag;
+  drag.viscous_coefficient_N_m_s *= f.drag;
+  drag.churning_coefficient *= f.drag;
+  drag.viscosity_100C_mm2_per_s *= f.drag_viscosity_100C;
   return p;
+}
+
+namespace {
+
+// Every leaf path under `prefix` of the JSON object `j` ("plant.fork.mass_kg", ...).
+void LeafPaths(const config::Json& j, const std::string& prefix, std::vector<std::string>& out) {
+  if (!j.is_object()) {
+    out.push_back(prefix);
+    return;
+  }
+  for (const auto& [key, value] : j.items()) LeafPaths(value, config::JoinPath(prefix, key), out);
+}
+
+}  // namespace
+
+void CheckTruePlant(const PlantParams& nominal, const TruthParams& truth, const config::SourceMap& sources) {
+  // Who made the truth what it is: every source of a scenario.truth field (a scenario, a file, --set).
+  std::string truth_sources;
+  for (const auto& [path, source] : sources)
+    if (path.rfind("scenario.truth.", 0) == 0 && truth_sources.find(source) == std::string::npos)
+      truth_sources += (truth_sources.empty() ? "" : ", ") + source;
+  if (truth_sources.empty()) truth_sources = "built-in default scenario.truth";
+  // A true leaf's source is the nominal leaf's source (when the user set it) and the truth's.
+  std::vector<std::string> leaves;
+  const PlantParams true_plant = truth.ApplyTo(nominal);
+  LeafPaths(config::WriteJson(true_plant), "plant", leaves);
+  config::SourceMap true_sources;
+  for (const auto& leaf : leaves) {
+    const auto given = sources.find(leaf);
+    true_sources[leaf] = (given == sources.end() ? "" : given->second + " and ") + truth_sources;
+  }
+  try {
+    config::Validate(true_plant, "plant", true_sources);
+  } catch (const config::InputError& e) {
+    throw config::InputError(std::string(e.what()) +
+                             " (in the true plant: plant with scenario.truth applied, as the scenario simulates it)");
+  }
 }
 
 void ScenarioParams::Check(const config::Checker& c) const {

@@ -47,7 +47,9 @@ struct PressureProfile {
   void Check(const config::Checker& c) const;
 };
 
-/// Multiplicative factors on the plant's truth, the controller's beliefs unchanged (table 5.1).
+/// Multiplicative factors on the plant's truth, the controller's beliefs unchanged: table 5.1's
+/// parameters, and what chapter 6 names uncertain beyond it (REFERENCE.md, engagement quality and
+/// uncertainty): the detent profile, the input-shaft drag, the masses and J_i.
 struct TruthFactors {
   double actuator_delay = 1.0;          // T_ad
   double valve_time_constant = 1.0;     // a_h
@@ -58,6 +60,14 @@ struct TruthFactors {
   double coupling_damping = 1.0;        // c_fs
   double sleeve_dynamic_friction = 1.0; // μ_s,df
   double cone_friction = 1.0;           // μ_cone
+  double fork_mass = 1.0;               // m_f
+  double sleeve_mass = 1.0;             // m_s
+  double input_inertia = 1.0;           // J_i
+  double detent_force = 1.0;            // every force of the true detent table
+  double detent_position = 1.0;         // every breakpoint position of the true detent table
+  double drag = 1.0;                    // the drag law's static, viscous and churning coefficients
+  // ν(100 °C) of the true oil with ν(40 °C) kept: moves the drag's temperature law (Walther slope).
+  double drag_viscosity_100C = 1.0;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -70,15 +80,22 @@ struct TruthFactors {
     v.Number("coupling_damping", s.coupling_damping, Rule::Positive());
     v.Number("sleeve_dynamic_friction", s.sleeve_dynamic_friction, Rule::Positive());
     v.Number("cone_friction", s.cone_friction, Rule::Positive());
+    v.Number("fork_mass", s.fork_mass, Rule::Positive());
+    v.Number("sleeve_mass", s.sleeve_mass, Rule::Positive());
+    v.Number("input_inertia", s.input_inertia, Rule::Positive());
+    v.Number("detent_force", s.detent_force, Rule::Positive());
+    v.Number("detent_position", s.detent_position, Rule::Positive());
+    v.Number("drag", s.drag, Rule::Positive());
+    v.Number("drag_viscosity_100C", s.drag_viscosity_100C, Rule::Positive());
   }
-  /// Returns `nominal` with every factor applied: the plant as it really is.
-  PlantParams ApplyTo(const PlantParams& nominal) const;
 };
 
-/// The plant's truth relative to the nominal `plant` section the controller is built from.
+/// The plant's truth relative to the nominal `plant` section the controller is built from. (The
+/// sensor group `plant.sensor` is truth already: the control software never reads it.)
 struct TruthParams {
   TruthFactors factors;
-  // When set, the plant's real detent profile (the controller keeps compensating with its own).
+  // When set, the plant's real detent profile (the controller keeps compensating with its own);
+  // factors.detent_force and detent_position scale it.
   std::optional<DetentTable> detent;
 
   template <class Self, class V>
@@ -86,7 +103,14 @@ struct TruthParams {
     v.Group("factors", s.factors);
     v.Optional("detent", s.detent);
   }
+  /// Returns `nominal` with the true detent table and every factor applied: the plant as it really is.
+  PlantParams ApplyTo(const PlantParams& nominal) const;
 };
+
+/// Checks the true plant (`truth` applied to `nominal`) by every rule of the nominal plant; throws
+/// config::InputError naming the broken rule on the true value and the sources of the nominal
+/// field and of `scenario.truth` (from `sources`).
+void CheckTruePlant(const PlantParams& nominal, const TruthParams& truth, const config::SourceMap& sources);
 
 /// One simulated case (chapter 5 setup by default: section 5 bullet list).
 struct ScenarioParams {

@@ -83,11 +83,18 @@ struct TuneParams {
   // Empty: the default design vector (transport PID per state and the seven manual parameters).
   std::vector<TuneVariableParams> variables;
   std::vector<std::string> scenarios = {"normal", "cold_positive_slip", "cold_negative_slip"};
-  int monte_carlo_draws = 4;           // plant draws with table 5.1 parameters × U[0.5, 1.5]
-  double monte_carlo_factor_low = 0.5;
-  double monte_carlo_factor_high = 1.5;
+  // Draws of the uncertainty set (optimize/tuning/uncertainty_set.hpp: table 5.1, detent, drag,
+  // masses, J_i, sensor) on the base scenario, from the tuning stream of `seed`.
+  int monte_carlo_draws = 4;
+  double monte_carlo_factor_low = 0.5;   // the spread of every factor (the thesis' ±50 %), cut to
+  double monte_carlo_factor_high = 1.5;  // the physical ranges of REFERENCE.md
+  // Held-out draws (an independent stream of `seed`), run after the solve with every built-in scenario.
+  int validation_draws = 200;
   Aggregation aggregation = Aggregation::kMean;
   double cvar_level = 0.8;             // CVaR: mean of the worst (1 − level) share
+  // Every gear of every tuning case engages cleanly (simulation.clean_engagement tolerances on
+  // the slip at lock, the throw-back speed and the second force peak): worst-case constraints.
+  bool clean_engagement = true;
   TuneWeights weights;
   double min_gain_margin_dB = 6.0;
   double min_phase_margin_deg = 45.0;
@@ -118,10 +125,12 @@ struct TuneParams {
     v.Integer("monte_carlo_draws", s.monte_carlo_draws, Rule::NonNegative());
     v.Number("monte_carlo_factor_low", s.monte_carlo_factor_low, Rule::Positive());
     v.Number("monte_carlo_factor_high", s.monte_carlo_factor_high, Rule::Positive());
+    v.Integer("validation_draws", s.validation_draws, Rule::Between(0, 100000));
     v.Choice("aggregation", s.aggregation,
              config::Choices<Aggregation>{{"mean", Aggregation::kMean}, {"worst", Aggregation::kWorst},
                                           {"cvar", Aggregation::kCvar}});
     v.Number("cvar_level", s.cvar_level, Rule::Between(0.0, 0.99));
+    v.Flag("clean_engagement", s.clean_engagement);
     v.Group("weights", s.weights);
     v.Number("min_gain_margin_dB", s.min_gain_margin_dB, Rule::Any(), "dB");
     v.Number("min_phase_margin_deg", s.min_phase_margin_deg, Rule::Any(), "deg");

@@ -60,12 +60,6 @@ const char* EventKindName(PlantEventKind kind) {
   return "unknown";
 }
 
-PlantParams TruePlantParams(const config::Config& config) {
-  PlantParams params = config.scenario.truth.factors.ApplyTo(config.plant);
-  if (config.scenario.truth.detent) params.sleeve.detent = *config.scenario.truth.detent;
-  return params;
-}
-
 PlantSetup PlantSetupOf(const config::Config& config) {
   return {config.scenario.oil_temperature_C, config.scenario.output_speed_rad_per_s, config.seed,
           config.simulation};

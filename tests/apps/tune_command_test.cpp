@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -12,9 +13,10 @@
 namespace dctsync::testing {
 namespace {
 
-// A small, fast tuning set: the normal scenario and one Monte Carlo draw.
+// A small, fast tuning set: the normal scenario and one Monte Carlo draw; 3 validation draws.
 std::vector<std::string> Small(std::vector<std::string> args) {
-  for (const char* s : {"tune.scenarios=[\"normal\"]", "tune.monte_carlo_draws=1", "tune.line_scan_points=3"}) {
+  for (const char* s : {"tune.scenarios=[\"normal\"]", "tune.monte_carlo_draws=1", "tune.line_scan_points=3",
+                        "tune.validation_draws=3"}) {
     args.push_back("--set");
     args.push_back(s);
   }
@@ -82,7 +84,46 @@ TEST(TuneCommand, EveryBackEndFinishesAndWritesTheGainTables) {
     EXPECT_NE(csv.find("before_sync.K_N_per_m.baseline"), std::string::npos);
     EXPECT_NE(ReadText(out + "/gain_table.md").find("f_max"), std::string::npos);
     EXPECT_TRUE(nlohmann::json::parse(ReadText(out + "/gain_table.json")).contains("points"));
+    EXPECT_NE(ReadText(out + "/gain_table.h").find("static const dctsync_gain_point dctsync_gain_points[1]"),
+              std::string::npos);
+    EXPECT_EQ(tune["validation"]["tuned"]["cases"].size(), tune["validation"]["baseline"]["cases"].size());
+    EXPECT_EQ(tune["validation"]["validation_draws"], 3);
   }
+}
+
+// The leaves of a JSON document as "a.b.c" paths.
+void Leaves(const nlohmann::json& j, const std::string& prefix, std::vector<std::string>& out) {
+  if (!j.is_object()) {
+    out.push_back(prefix);
+    return;
+  }
+  for (auto& [key, value] : j.items()) Leaves(value, prefix.empty() ? key : prefix + "." + key, out);
+}
+
+TEST(TuneCommand, TunedConfigSetsOnlyTheTunedLeavesAndKeepsEachScenariosSettings) {
+  const std::string out = MakeTempFolder("dctsync_tune_leaves");
+  const auto run = RunDctsync(Small({"tune", "--max-evals", "30", "--out", out}));
+  ASSERT_TRUE(run.status == 0 || run.status == 1) << run.err;
+  const auto tune = nlohmann::json::parse(ReadText(out + "/tune.json"));
+  const auto tuned_config = nlohmann::json::parse(ReadText(out + "/tuned_config.json"));
+  EXPECT_EQ(tuned_config, tune["operating_points"][0]["tuned_config"]);
+  std::vector<std::string> leaves;
+  Leaves(tuned_config, "", leaves);
+  std::set<std::string> allowed = {"controller.transport.derive_from_model"};
+  for (const auto& v : tune["operating_points"][0]["variables"]) allowed.insert(v["path"].get<std::string>());
+  EXPECT_EQ(std::set<std::string>(leaves.begin(), leaves.end()), allowed);
+  // With the tuned file, `prediction` still predicts (5.6): it differs from `normal` with it.
+  std::vector<nlohmann::json> metrics;
+  for (const char* scenario : {"normal", "prediction"}) {
+    const std::string sim_out = MakeTempFolder("dctsync_tune_leaves_sim");
+    const auto sim = RunDctsync({"simulate", "--scenario", scenario, "--config", out + "/tuned_config.json", "--out", sim_out});
+    ASSERT_TRUE(sim.status == 0 || sim.status == 1) << scenario << ": " << sim.err;
+    auto m = nlohmann::json::parse(ReadText(sim_out + "/metrics.json"));
+    EXPECT_TRUE(m["config"]["controller"]["observer"]["prediction_for_detent"].get<bool>() ==
+                (std::string(scenario) == "prediction"));
+    metrics.push_back(m["engagements"]);
+  }
+  EXPECT_NE(metrics[0], metrics[1]);
 }
 
 TEST(TuneCommand, SameSeedSameResultOnOneAndTwoThreads) {

@@ -11,6 +11,9 @@
 namespace dctsync::reports {
 namespace {
 
+// Per point: 8 distributions and the 5 trace plots of the one figure case of the fixture.
+constexpr int kValidationPlots = 8 + 5;
+
 int Count(const std::string& text, const std::string& what) {
   int n = 0;
   for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
@@ -24,7 +27,7 @@ std::string Html(const optimize::TuneResult& result) {
 
 TEST(TuneHtml, HasThePlotsOfEachOperatingPoint) {
   const std::string html = Html(testing::FixtureResult({{3.125e-3, 60.0}, {5e-3, 10.0}}));
-  EXPECT_EQ(Count(html, "<svg xmlns"), 2 * 3);
+  EXPECT_EQ(Count(html, "<svg xmlns"), 2 * (3 + kValidationPlots));
   EXPECT_EQ(Count(html, "<title>Convergence: objective per evaluation</title>"), 2);
   EXPECT_EQ(Count(html, "<title>Objective along the line baseline → tuned</title>"), 2);
   EXPECT_EQ(Count(html, "<title>Pareto front: mean engagement time vs worst end-stop speed</title>"), 2);
@@ -37,7 +40,7 @@ TEST(TuneHtml, WithoutParetoPointsThereIsNoParetoPlot) {
   optimize::TuneResult result = testing::FixtureResult();
   result.points[0].pareto.clear();
   const std::string html = Html(result);
-  EXPECT_EQ(Count(html, "<svg xmlns"), 2);
+  EXPECT_EQ(Count(html, "<svg xmlns"), 2 + kValidationPlots);
   EXPECT_EQ(html.find("Pareto front"), std::string::npos);
 }
 
@@ -57,6 +60,21 @@ TEST(TuneHtml, ShowsTheGainTableAndTheAggregates) {
             std::string::npos);
   EXPECT_NE(html.find("<td class=\"pass\">-0.5</td>"), std::string::npos);
   EXPECT_NE(html.find("t_sync / t_min"), std::string::npos);
+}
+
+TEST(TuneHtml, ShowsTheValidationAsTableDistributionsAndTraces) {
+  const std::string html = Html(testing::FixtureResult());
+  EXPECT_NE(html.find("Held-out validation"), std::string::npos);
+  EXPECT_NE(html.find("<td>engages_where_baseline_engages</td><td class=\"fail\">FAIL</td><td>lost: validation_1</td>"),
+            std::string::npos);
+  EXPECT_NE(html.find("does worse than the baseline (engaged → not, clean → unclean): normal, validation_1"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>validation_1</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"fail\">NOT engaged</td>"), std::string::npos);
+  EXPECT_EQ(Count(html, "<title>Distribution over the validation cases: "), 8);
+  EXPECT_EQ(Count(html, "<title>normal: "), 5);
+  EXPECT_NE(html.find("<title>normal: Synchronization force</title>"), std::string::npos);
+  EXPECT_NE(html.find("scenario.truth.factors.detent_position"), std::string::npos);  // the uncertainty set
 }
 
 }  // namespace

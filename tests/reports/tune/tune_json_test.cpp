@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <stdexcept>
 
 #include "tests/reports/tune/tune_result_fixture.hpp"
@@ -92,9 +94,14 @@ TEST(TuneJson, EachPointHasItsRunInFull) {
   ASSERT_EQ(cases.size(), 2u);
   EXPECT_EQ(cases[0].at("status"), "ok");
   EXPECT_DOUBLE_EQ(cases[0].at("objective").get<double>(), 1.25);
-  EXPECT_FALSE(cases[0].contains("monte_carlo_factors"));
-  EXPECT_DOUBLE_EQ(cases[1].at("monte_carlo_factors").at("cone_friction").get<double>(), 1.2);
-  EXPECT_DOUBLE_EQ(cases[1].at("monte_carlo_factors").at("actuator_delay").get<double>(), 1.0);
+  EXPECT_FALSE(cases[0].contains("draw"));
+  const auto set = optimize::UncertaintySet(sim::PlantParams{}, 0.5, 1.5);
+  const auto drawn = optimize::Draw(set, 7, optimize::DrawStream::kTuning, 0);
+  ASSERT_EQ(cases[1].at("draw").size(), set.size());
+  for (std::size_t i = 0; i < set.size(); ++i)
+    EXPECT_DOUBLE_EQ(cases[1].at("draw").at(set[i].path).get<double>(), drawn.values[i]) << set[i].path;
+  ASSERT_EQ(point.at("uncertainty_set").size(), set.size());
+  EXPECT_EQ(point.at("uncertainty_set")[0].at("path"), "scenario.truth.factors.actuator_delay");
   EXPECT_DOUBLE_EQ(point.at("tuned").at("margins")[0].at("K_N_per_m").get<double>(), 1500.0);
   EXPECT_DOUBLE_EQ(point.at("baseline").at("margins")[3].at("phase_margin_deg").get<double>(), 53.0);
 
@@ -124,11 +131,40 @@ TEST(TuneJson, TunedConfigLoadsBackAsTheTunedController) {
   EXPECT_FALSE(loaded.controller.transport.derive_from_model);
   EXPECT_DOUBLE_EQ(loaded.controller.transport.before_sync.K_N_per_m, 1500.0);
   EXPECT_DOUBLE_EQ(loaded.controller.sync.f_max_N, 200.0);
-  EXPECT_DOUBLE_EQ(loaded.controller.sync.k_s_hi_N_per_s, 2.5e4);
-  // Only the groups the design vector touches: merged with --config it leaves a scenario's own
-  // sections (oil temperature, slip, gear requests) alone.
-  EXPECT_EQ(point.at("tuned_config").size(), 1u);
-  EXPECT_TRUE(point.at("tuned_config").contains("controller"));
+  // Only the leaves the design vector sets (and derive_from_model, since it sets a transport
+  // gain): k_s,hi differs in the tuned configuration but is not a variable, so it is not there,
+  // and merged with --config the file leaves a scenario's own controller settings alone.
+  EXPECT_DOUBLE_EQ(loaded.controller.sync.k_s_hi_N_per_s, config::Config{}.controller.sync.k_s_hi_N_per_s);
+  const Json expected = {{"controller",
+                          {{"sync", {{"f_max_N", 200.0}}},
+                           {"transport", {{"before_sync", {{"K_N_per_m", 1500.0}}}, {"derive_from_model", false}}}}}};
+  EXPECT_EQ(point.at("tuned_config"), expected);
+}
+
+TEST(TuneJson, ValidationBlockHasBothSidesTheCriteriaAndTheFigures) {
+  const Json tune = TuneJson(testing::FixtureResult(), testing::FixtureBase());
+  const Json& v = tune.at("validation");
+  EXPECT_EQ(v, tune.at("operating_points")[0].at("validation"));
+  for (const char* side : {"baseline", "tuned"}) {
+    ASSERT_EQ(v.at(side).at("cases").size(), 2u) << side;
+    EXPECT_TRUE(v.at(side).contains("aggregate")) << side;
+  }
+  EXPECT_DOUBLE_EQ(v.at("tuned").at("mean_objective").get<double>(), 6.6);
+  EXPECT_FALSE(v.at("tuned").at("cases")[1].at("all_engaged").get<bool>());
+  EXPECT_EQ(v.at("tuned").at("cases")[0].at("unclean_reason"), "positive: slip at lock 7 rad/s > 2 rad/s");
+  EXPECT_EQ(v.at("regressions"), Json({"normal", "validation_1"}));
+  EXPECT_EQ(v.at("validation_draws"), 1);
+  EXPECT_TRUE(v.at("draws").contains("validation_1"));
+  // The fixture's tuned controller loses the draw and is unclean in `normal`: those criteria fail.
+  std::map<std::string, bool> verdict;
+  for (const auto& c : v.at("criteria")) verdict[c.at("name")] = c.at("pass").get<bool>();
+  EXPECT_FALSE(verdict.at("engages_where_baseline_engages"));
+  EXPECT_FALSE(verdict.at("clean_in_every_builtin_scenario"));
+  EXPECT_FALSE(verdict.at("clean_in_95_pct_of_draws"));
+  EXPECT_FALSE(verdict.at("mean_objective_20_pct_better"));
+  EXPECT_TRUE(verdict.at("no_worse.worst_sleeve_speed_at_end_stop_m_per_s"));
+  ASSERT_EQ(v.at("figures").size(), 1u);
+  EXPECT_EQ(v.at("figures")[0].at("tuned").at("sync_force_N"), Json({0.0, 300.0, 0.0}));
 }
 
 TEST(TuneJson, OnlyTheWallSFieldsDependOnTiming) {

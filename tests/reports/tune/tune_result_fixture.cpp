@@ -86,9 +86,8 @@ optimize::TunePointResult FixturePoint(double T_s, double oil_C) {
                  {"controller.transport.before_sync.K_N_per_m", 100.0, 5000.0, 500.0}};
   p.baseline_x = {160.0, 1000.0};
   p.tuned_x = {200.0, 1500.0};
-  sim::TruthFactors factors;
-  factors.cone_friction = 1.2;
-  p.monte_carlo_factors = {std::nullopt, factors};
+  p.uncertainty_set = optimize::UncertaintySet(sim::PlantParams{}, 0.5, 1.5);
+  p.case_draws = {std::nullopt, optimize::Draw(p.uncertainty_set, 7, optimize::DrawStream::kTuning, 0)};
   p.constraint_names = {"gain_margin_before_sync", "phase_margin_before_sync"};
 
   p.baseline.valid = true;
@@ -145,6 +144,26 @@ optimize::TunePointResult FixturePoint(double T_s, double oil_C) {
     q.evaluation.aggregate = Aggregate(0.3 + cap, cap);
     p.pareto.push_back(q);
   }
+
+  // Validation: `normal`, where the tuned controller engages uncleanly, and a draw it loses.
+  optimize::ValidationCase normal{"normal", false, {}, Case("normal", 1.5), Case("normal", 1.2)};
+  normal.baseline.score.all_engaged_cleanly = true;
+  normal.tuned.score.unclean_reason = "positive: slip at lock 7 rad/s > 2 rad/s";
+  optimize::ValidationCase draw{"validation_1", true,
+                                optimize::Draw(p.uncertainty_set, 7, optimize::DrawStream::kValidation, 0),
+                                Case("validation_1", 2.5), Case("validation_1", 12.0)};
+  draw.tuned.score.all_engaged = false;
+  p.validation.cases = {normal, draw};
+  p.validation.baseline_mean_objective = 2.0;
+  p.validation.tuned_mean_objective = 6.6;
+  p.validation.baseline_aggregate = Aggregate(0.40, 0.45);
+  p.validation.tuned_aggregate = Aggregate(0.35, 0.30);
+  p.validation.regressions = {"normal", "validation_1"};
+  optimize::TraceExcerpt trace{{"t_s", "sleeve_position_m", "position_reference_m", "sleeve_velocity_m_per_s",
+                                "sync_force_N", "slip_rad_per_s", "state"},
+                               {{0.0, 0.1, 0.2}, {0.0, 0.003, 0.008}, {0.0, 0.0035, 0.008}, {0.0, 0.05, 0.0},
+                                {0.0, 300.0, 0.0}, {250.0, 100.0, 0.0}, {0.0, 2.0, 4.0}}};
+  p.validation.figures = {{"normal", "normal conditions (5.1)", trace, trace}};
   return p;
 }
 

@@ -1,0 +1,182 @@
+#include "optimize/tuning/validation.hpp"
+
+#include "optimize/parallel/parallel_map.hpp"
+#include "sim/config/format.hpp"
+#include "sim/config/input_error.hpp"
+
+namespace dctsync::optimize {
+
+namespace {
+
+// The columns of figs. 5.1/5.2: sleeve position with the reference, sleeve velocity, sync force, slip, state.
+const char* const kFigureColumns[] = {"t_s",           "sleeve_position_m", "position_reference_m", "sleeve_velocity_m_per_s",
+                                      "sync_force_N", "slip_rad_per_s",    "state"};
+constexpr double kFigureRowInterval_s = 0.002;
+// Issue 12: clean in at least this share of the draws; the mean objective at least this much better.
+constexpr double kMinCleanDrawShare = 0.95;
+constexpr double kMinMeanImprovement = 0.20;
+
+CaseOutcome Simulate(const std::string& name, const std::function<config::Config()>& build,
+                     const sim::TuneWeights& weights) {
+  CaseOutcome o;
+  o.name = name;
+  config::Config config;
+  try {
+    config = build();
+    o.result = sim::closed_loop::RunClosedLoop(config);
+  } catch (const config::InputError& error) {
+    o.result.message = error.what();
+  }
+  o.score = ScoreCase(o.result, config, weights);
+  return o;
+}
+
+// Empty when the configuration cannot be built (its row in the validation table says why).
+TraceExcerpt Excerpt(const std::function<config::Config()>& build) {
+  TraceExcerpt e;
+  sim::closed_loop::ClosedLoopResult result;
+  try {
+    config::Config config = build();
+    config.simulation.trace_interval_s = kFigureRowInterval_s;
+    sim::closed_loop::ClosedLoopOptions options;
+    options.record_trace = true;
+    result = sim::closed_loop::RunClosedLoop(config, options);
+  } catch (const config::InputError&) {
+    return e;
+  }
+  if (!result.trace) return e;
+  for (const char* column : kFigureColumns) {
+    e.columns.emplace_back(column);
+    std::vector<double> values;
+    for (std::size_t row = 0; row < result.trace->rows(); ++row) values.push_back(result.trace->Value(row, column));
+    e.values.push_back(std::move(values));
+  }
+  return e;
+}
+
+}  // namespace
+
+int EngagementGrade(const CaseScore& score) {
+  if (!score.all_engaged) return 0;
+  return score.all_engaged_cleanly ? 2 : 1;
+}
+
+config::Config WithTunedLeaves(const DesignVector& vector, const config::Config& case_config,
+                               const std::vector<double>& x) {
+  config::Json json = config::WriteJson(case_config);
+  for (const auto& v : vector.variables())
+    if (v.path.rfind("controller.transport.", 0) == 0) json["controller"]["transport"]["derive_from_model"] = false;
+  return vector.ApplyTo(json, x);
+}
+
+ValidationResult RunValidation(const std::vector<TuningCase>& cases, const DesignVector& vector,
+                               const std::vector<double>& tuned_x, const sim::TuneWeights& weights,
+                               const std::vector<sim::StateLoopMargins>& margins_baseline,
+                               const std::vector<sim::StateLoopMargins>& margins_tuned, int threads) {
+  ValidationResult r;
+  r.cases.resize(cases.size());
+  // Task 2i runs case i with the baseline, task 2i + 1 with the tuned controller.
+  ParallelFor(
+      2 * cases.size(),
+      [&](std::size_t task) {
+        const TuningCase& c = cases[task / 2];
+        ValidationCase& v = r.cases[task / 2];
+        if (task % 2 == 0) {
+          v.name = c.name;
+          v.monte_carlo = c.monte_carlo;
+          v.draw = c.draw;
+          v.baseline = Simulate(c.name, [&] { return c.config; }, weights);
+        } else {
+          v.tuned = Simulate(c.name, [&] { return WithTunedLeaves(vector, c.config, tuned_x); }, weights);
+        }
+      },
+      threads);
+  std::vector<CaseScore> baseline, tuned;
+  for (const auto& v : r.cases) {
+    baseline.push_back(v.baseline.score);
+    tuned.push_back(v.tuned.score);
+    if (EngagementGrade(v.tuned.score) < EngagementGrade(v.baseline.score)) r.regressions.push_back(v.name);
+  }
+  r.baseline_aggregate = Aggregate(baseline, margins_baseline);
+  r.tuned_aggregate = Aggregate(tuned, margins_tuned);
+  auto mean = [](const std::vector<CaseScore>& s) {
+    double sum = 0.0;
+    for (const auto& c : s) sum += c.objective;
+    return s.empty() ? 0.0 : sum / static_cast<double>(s.size());
+  };
+  r.baseline_mean_objective = mean(baseline);
+  r.tuned_mean_objective = mean(tuned);
+
+  // The figures: `normal` and the case the tuned controller does worst on (the first of equals).
+  std::vector<std::pair<std::size_t, std::string>> shown;
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    if (cases[i].name == "normal") shown.emplace_back(i, "normal conditions (5.1)");
+  std::size_t worst = cases.size();
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    if (cases[i].name != "normal" && (worst == cases.size() || tuned[i].objective > tuned[worst].objective)) worst = i;
+  if (worst < cases.size()) shown.emplace_back(worst, "the worst validation case (highest tuned objective)");
+  r.figures.resize(shown.size());
+  ParallelFor(
+      2 * shown.size(),
+      [&](std::size_t task) {
+        const auto& [index, why] = shown[task / 2];
+        ValidationFigure& f = r.figures[task / 2];
+        if (task % 2 == 0) {
+          f.case_name = cases[index].name;
+          f.why = why;
+          f.baseline = Excerpt([&] { return cases[index].config; });
+        } else {
+          f.tuned = Excerpt([&] { return WithTunedLeaves(vector, cases[index].config, tuned_x); });
+        }
+      },
+      threads);
+  return r;
+}
+
+std::vector<ValidationCriterion> ValidationCriteria(const ValidationResult& v, double min_gain_margin_dB,
+                                                    double min_phase_margin_deg) {
+  using config::FormatNumber;
+  std::vector<ValidationCriterion> out;
+  std::vector<std::string> lost, unclean_scenarios;
+  int draws = 0, clean_draws = 0;
+  for (const auto& c : v.cases) {
+    if (c.baseline.score.all_engaged && !c.tuned.score.all_engaged) lost.push_back(c.name);
+    if (c.monte_carlo) {
+      ++draws;
+      clean_draws += c.tuned.score.all_engaged_cleanly ? 1 : 0;
+    } else if (!c.tuned.score.all_engaged_cleanly) {
+      unclean_scenarios.push_back(c.name + " (" + c.tuned.score.unclean_reason + ")");
+    }
+  }
+  auto joined = [](const std::vector<std::string>& names) {
+    std::string s;
+    for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s.empty() ? std::string("none") : s;
+  };
+  out.push_back({"engages_where_baseline_engages", lost.empty(), "lost: " + joined(lost)});
+  out.push_back({"clean_in_every_builtin_scenario", unclean_scenarios.empty(), "unclean: " + joined(unclean_scenarios)});
+  const double share = draws > 0 ? static_cast<double>(clean_draws) / draws : 1.0;
+  out.push_back({"clean_in_95_pct_of_draws", share >= kMinCleanDrawShare,
+                 std::to_string(clean_draws) + " of " + std::to_string(draws) + " draws clean"});
+  const auto& b = v.baseline_aggregate;
+  const auto& t = v.tuned_aggregate;
+  const std::pair<const char*, std::pair<double, double>> worst[] = {
+      {"worst_sync_time_s", {b.censored_worst_sync_time_s, t.censored_worst_sync_time_s}},
+      {"worst_engagement_time_s", {b.censored_worst_engagement_time_s, t.censored_worst_engagement_time_s}},
+      {"worst_sleeve_speed_at_sync_m_per_s", {b.worst_sleeve_speed_at_sync_m_per_s, t.worst_sleeve_speed_at_sync_m_per_s}},
+      {"worst_sleeve_speed_at_end_stop_m_per_s",
+       {b.worst_sleeve_speed_at_end_stop_m_per_s, t.worst_sleeve_speed_at_end_stop_m_per_s}}};
+  for (const auto& [name, values] : worst)
+    out.push_back({std::string("no_worse.") + name, values.second <= values.first,
+                   "baseline " + FormatNumber(values.first) + ", tuned " + FormatNumber(values.second)});
+  const double improvement = 1.0 - v.tuned_mean_objective / v.baseline_mean_objective;
+  out.push_back({"mean_objective_20_pct_better", improvement >= kMinMeanImprovement,
+                 "baseline " + FormatNumber(v.baseline_mean_objective) + ", tuned " +
+                     FormatNumber(v.tuned_mean_objective) + " (" + FormatNumber(100.0 * improvement) + " % better)"});
+  out.push_back({"margins", t.all_loops_stable && t.min_gain_margin_dB >= min_gain_margin_dB &&
+                                t.min_phase_margin_deg >= min_phase_margin_deg,
+                 "GM " + FormatNumber(t.min_gain_margin_dB) + " dB, PM " + FormatNumber(t.min_phase_margin_deg) + " deg"});
+  return out;
+}
+
+}  // namespace dctsync::optimize
