@@ -1,10 +1,13 @@
-// Tuning benchmark: one evaluation of the default tuning problem (3 scenarios + 4 Monte Carlo
-// draws simulated, transport-loop margins), on one thread and on all cores; and the margins alone.
+// Tuning benchmark: one evaluation of the default tuning problem (its scenarios and Monte Carlo
+// draws simulated, transport-loop margins), on one thread and on all cores; the margins alone; and
+// the held-out validation (every built-in scenario and the default validation draws, baseline and
+// tuned) on all cores.
 
 #include <benchmark/benchmark.h>
 
 #include "optimize/tuning/default_design_vector.hpp"
 #include "optimize/tuning/tuning_problem.hpp"
+#include "optimize/tuning/validation.hpp"
 #include "sim/config/config_loader.hpp"
 #include "sim/scenarios/builtin_scenarios.hpp"
 
@@ -42,5 +45,17 @@ void BM_TransportMarginConstraints(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(problem.MarginConstraints(x));
 }
 BENCHMARK(BM_TransportMarginConstraints)->Unit(benchmark::kMillisecond);
+
+void BM_Validation(benchmark::State& state) {
+  const config::Config base = Resolve(std::nullopt, {});
+  const auto problem = DefaultProblem(0);
+  const auto cases = optimize::BuildValidationCases(base, Resolve, {});
+  for (auto _ : state) {
+    auto r = optimize::RunValidation(cases, problem.vector(), problem.vector().start(), base.tune.weights, {}, {}, 0);
+    benchmark::DoNotOptimize(r.tuned_mean_objective);
+  }
+  state.counters["cases"] = static_cast<double>(cases.size());
+}
+BENCHMARK(BM_Validation)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

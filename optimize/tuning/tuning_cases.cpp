@@ -25,7 +25,7 @@ std::vector<TuningCase> DrawnCases(const config::Config& nominal, DrawStream str
 std::vector<TuningCase> BuildTuningCases(const config::Config& base, const CaseResolver& resolve,
                                          const std::vector<std::string>& extra_sets) {
   std::vector<TuningCase> cases;
-  for (const auto& name : base.tune.scenarios) cases.push_back({name, resolve(name, extra_sets)});
+  for (const auto& name : base.tune.scenarios) cases.push_back({name, resolve(name, extra_sets), false, {}});
   for (auto& c : DrawnCases(resolve(std::nullopt, extra_sets), DrawStream::kTuning, base.tune.monte_carlo_draws,
                             "monte_carlo_"))
     cases.push_back(std::move(c));
@@ -35,7 +35,7 @@ std::vector<TuningCase> BuildTuningCases(const config::Config& base, const CaseR
 std::vector<TuningCase> BuildValidationCases(const config::Config& base, const CaseResolver& resolve,
                                              const std::vector<std::string>& extra_sets) {
   std::vector<TuningCase> cases;
-  for (const auto& s : sim::BuiltinScenarios()) cases.push_back({s.name, resolve(s.name, extra_sets)});
+  for (const auto& s : sim::BuiltinScenarios()) cases.push_back({s.name, resolve(s.name, extra_sets), false, {}});
   for (auto& c : DrawnCases(resolve(std::nullopt, extra_sets), DrawStream::kValidation, base.tune.validation_draws,
                             "validation_"))
     cases.push_back(std::move(c));

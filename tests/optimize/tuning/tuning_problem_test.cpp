@@ -32,9 +32,12 @@ TEST(TuningProblem, MarginConstraintRejectsAnUnstableGainSet) {
   // A small gain on the same loop keeps a gain margin of more than 6 dB.
   EXPECT_LT(problem.MarginConstraints({2.0e3})[0], 0.0);
   const auto names = problem.ConstraintNames();
-  ASSERT_EQ(names.size(), 9u);  // 4 states × (GM, PM) and the reachable force (no baseline, no cap)
+  // 4 states × (GM, PM), the reachable force and the 4 clean-engagement constraints (no baseline, no cap).
+  ASSERT_EQ(names.size(), 13u);
   EXPECT_EQ(names[0], "before_sync.gain_margin");
   EXPECT_EQ(names[8], "sync_force_reachable");
+  EXPECT_EQ(names[9], "clean_engagement.all_engaged");
+  EXPECT_EQ(names[12], "clean_engagement.second_force_peak");
 }
 
 TEST(TuningProblem, GainMarginConstraintIsZeroAtSixDecibelsBelowTheLargestStableGain) {
@@ -74,7 +77,9 @@ TEST(TuningProblem, ObjectiveFromTheSimulationAndBadPointsAsStatus) {
   // Beyond what the actuator reaches with the back pressure (387 N): refused, named.
   const TuningEvaluation unreachable = problem.Evaluate({450.0, 75.0});
   EXPECT_FALSE(unreachable.valid);
-  EXPECT_NE(unreachable.error.find("reachable"), std::string::npos) << unreachable.error;
+  EXPECT_NE(unreachable.error.find("design vector: controller.sync.f_max_N = 450 N"), std::string::npos)
+      << unreachable.error;
+  EXPECT_NE(unreachable.error.find("saturate"), std::string::npos) << unreachable.error;
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ DesignVector DefaultVector(config::Config& base) {
   return DesignVector(DefaultDesignVariables(base), base, "tune.variables");
 }
 
-TEST(Validation, TunedLeavesKeepEachScenariosOwnControllerSettings) {
+TEST(HeldOutValidation, TunedLeavesKeepEachScenariosOwnControllerSettings) {
   config::Config base = Resolve(std::nullopt, {});
   const DesignVector vector = DefaultVector(base);
   std::vector<double> x = vector.start();
@@ -40,12 +40,12 @@ TEST(Validation, TunedLeavesKeepEachScenariosOwnControllerSettings) {
   }
 }
 
-TEST(Validation, TheBaselineAgainstItselfChangesNothing) {
+TEST(HeldOutValidation, TheBaselineAgainstItselfChangesNothing) {
   config::Config base = Resolve(std::nullopt, {});
   base.tune.validation_draws = 2;
   base.tune.scenarios = {};
   const DesignVector vector = DefaultVector(base);
-  std::vector<TuningCase> cases = {{"normal", Resolve("normal", {})}};
+  std::vector<TuningCase> cases = {{"normal", Resolve("normal", {}), false, {}}};
   for (auto& c : DrawnCases(base, DrawStream::kValidation, 2, "validation_")) cases.push_back(std::move(c));
   const auto r = RunValidation(cases, vector, vector.start(), base.tune.weights, {}, {}, 2);
   ASSERT_EQ(r.cases.size(), 3u);
@@ -78,7 +78,7 @@ std::map<std::string, bool> Verdicts(const ValidationResult& v) {
   return out;
 }
 
-TEST(Validation, CriteriaFollowTheirDefinitions) {
+TEST(HeldOutValidation, CriteriaFollowTheirDefinitions) {
   ValidationResult v;
   v.cases.push_back({"normal", false, {}, Outcome(true, true, 2.0), Outcome(true, true, 1.5)});
   for (int k = 0; k < 20; ++k)  // 19 of 20 draws clean: exactly 95 %

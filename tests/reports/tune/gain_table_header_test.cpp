@@ -34,17 +34,17 @@ std::string Read(const fs::path& path) {
   return s.str();
 }
 
-int Run(const std::string& command) { return std::system((command + " 2>&1").c_str()); }
+int Shell(const std::string& command) { return std::system((command + " 2>&1").c_str()); }
 
 TEST(GainTableHeader, CompilesAloneAsStrictC99) {
   const fs::path dir = Folder();
   Write(dir / "gain_table.h", GainTableHeader(testing::FixtureResult({{3.125e-3, 60.0}, {5e-3, 10.0}}), "0.1.0"));
   // As the main file (every unused static would warn) and included by a translation unit.
-  EXPECT_EQ(Run("cc -std=c99 -Wall -Wextra -pedantic -Werror -x c -c " + (dir / "gain_table.h").string() + " -o " +
+  EXPECT_EQ(Shell("cc -std=c99 -Wall -Wextra -pedantic -Werror -x c -c " + (dir / "gain_table.h").string() + " -o " +
                 (dir / "alone.o").string()),
             0);
   Write(dir / "user.c", "#include \"gain_table.h\"\n#include \"gain_table.h\"\nint dctsync_user(void) { return 0; }\n");
-  EXPECT_EQ(Run("cc -std=c99 -Wall -Werror -c " + (dir / "user.c").string() + " -o " + (dir / "user.o").string()), 0);
+  EXPECT_EQ(Shell("cc -std=c99 -Wall -Werror -c " + (dir / "user.c").string() + " -o " + (dir / "user.o").string()), 0);
   fs::remove_all(dir);
 }
 
@@ -62,8 +62,8 @@ TEST(GainTableHeader, ACProgramReadsBackTheTunedGainsOfEveryPoint) {
   for (const auto& parameter : kSyncParameters) program += std::string("    printf(\"%.17g\\n\", p->sync_") + parameter.name + ");\n";
   program += "  }\n  return dctsync_gain_point_at(dctsync_gain_point_count) == 0 ? 0 : 1;\n}\n";
   Write(dir / "main.c", program);
-  ASSERT_EQ(Run("cc -std=c99 -Wall -Werror " + (dir / "main.c").string() + " -o " + (dir / "main").string()), 0);
-  ASSERT_EQ(Run((dir / "main").string() + " > " + (dir / "out.txt").string()), 0);
+  ASSERT_EQ(Shell("cc -std=c99 -Wall -Werror " + (dir / "main.c").string() + " -o " + (dir / "main").string()), 0);
+  ASSERT_EQ(Shell((dir / "main").string() + " > " + (dir / "out.txt").string()), 0);
   std::istringstream out(Read(dir / "out.txt"));
   for (const auto& point : result.points) {
     const auto& c = point.tuned_config.controller;
