@@ -52,10 +52,10 @@ struct CensoredEngagement {
 struct CaseScore {
   bool run_ok = false;        // the run reached its end (status "ok")
   bool all_engaged = false;   // ... and every requested gear engaged
-  bool all_engaged_cleanly = false;  // ... and cleanly (else unclean_reason: the first reason, "<gear>: <reason>")
-  std::string unclean_reason;
   double objective = 0.0;     // mean over the engagements of the weighted terms, plus penalties
   std::vector<CensoredEngagement> engagements;
+  bool all_engaged_cleanly = false;  // run ok, every gear engaged cleanly (else unclean_reason: "<gear>: <reason>")
+  std::string unclean_reason;
 };
 
 /// Returns the censored metrics of every requested gear of `result` (a run of `duration_s` on a

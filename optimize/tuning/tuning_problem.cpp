@@ -1,5 +1,6 @@
 #include "optimize/tuning/tuning_problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -90,10 +91,18 @@ std::vector<double> TuningProblem::Constraints(const config::Config& config, con
   g.push_back(config.controller.sync.f_max_N / ReachableSyncForceLimit_N(config) - 1.0);
   if (goal_.clean_engagement) {
     // Worst case over every engagement of every case: the work a gear had left when its interval
-    // ended (0 once engaged; a failed run counts 1), then each quality metric beyond its tolerance.
+    // ended (0 once engaged; a failed run counts 1), then each quality metric beyond its cap.
     double left = 0.0, slip = -1.0, throw_back = -1.0, peak = -1.0;
     for (std::size_t i = 0; i < e.cases.size(); ++i) {
-      const auto& tolerance = cases_[i].config.simulation.clean_engagement;
+      auto tolerance = cases_[i].config.simulation.clean_engagement;
+      if (goal_.no_worse_than) {
+        const AggregateMetrics& b = *goal_.no_worse_than;
+        tolerance.max_slip_at_lock_rad_per_s = std::max(tolerance.max_slip_at_lock_rad_per_s, b.worst_slip_at_lock_rad_per_s);
+        tolerance.max_throw_back_speed_m_per_s =
+            std::max(tolerance.max_throw_back_speed_m_per_s, b.worst_throw_back_speed_m_per_s);
+        tolerance.max_second_force_peak_ratio =
+            std::max(tolerance.max_second_force_peak_ratio, b.worst_second_force_peak_ratio);
+      }
       if (!e.cases[i].score.run_ok) left = std::max(left, 1.0);
       for (const auto& m : e.cases[i].score.engagements) {
         left = std::max(left, m.work_left);

@@ -38,7 +38,11 @@ struct TuningGoal {
   double cvar_level = 0.8;
   double min_gain_margin_dB = 6.0;
   double min_phase_margin_deg = 45.0;
-  // Every gear of every case engages, and cleanly (simulation.clean_engagement tolerances).
+  // Every gear of every case engages, and the quality metrics stay within the tolerances of
+  // simulation.clean_engagement — with no_worse_than set, within the larger of the tolerance and
+  // the baseline's worst value: the thesis controller itself clashes on every tuning case
+  // (throw-back 0.45 m/s, a second force peak 3.5× the sync force in `normal`), and with the
+  // tolerances alone CRS2 found no feasible point in 2100 evaluations (2026-12-16).
   bool clean_engagement = true;
   // When set: the censored worst-case metrics may not exceed these (no worse than the baseline).
   std::optional<AggregateMetrics> no_worse_than;

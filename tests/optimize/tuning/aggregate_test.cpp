@@ -34,8 +34,8 @@ CensoredEngagement Engagement(bool engaged, double t_eng, double t_sync, double 
 }
 
 TEST(Aggregate, WorstCasesOverEveryEngagementAndInfinityForAMissingOne) {
-  CaseScore a{true, true, 1.0, {Engagement(true, 0.3, 0.2, 0.05, 0.3), Engagement(true, 0.25, 0.15, 0.08, 0.2)}};
-  CaseScore b{true, false, 9.0, {Engagement(false, 0.6, 0.4, 0.02, 0.0)}};
+  CaseScore a{true, true, 1.0, {Engagement(true, 0.3, 0.2, 0.05, 0.3), Engagement(true, 0.25, 0.15, 0.08, 0.2)}, false, "positive: not clean"};
+  CaseScore b{true, false, 9.0, {Engagement(false, 0.6, 0.4, 0.02, 0.0)}, false, "positive: not engaged"};
   sim::StateLoopMargins m1{"before_sync", 1.0, 0.0, 0.0, true, 9.0, 50.0};
   sim::StateLoopMargins m2{"engaging", 1.0, 0.0, 0.0, true, std::nullopt, 47.0};
   const AggregateMetrics all = Aggregate({a}, {m1, m2});
