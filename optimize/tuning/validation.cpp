@@ -170,7 +170,8 @@ std::vector<ValidationCriterion> ValidationCriteria(const ValidationResult& v, d
     out.push_back({std::string("no_worse.") + name, values.second <= values.first,
                    "baseline " + FormatNumber(values.first) + ", tuned " + FormatNumber(values.second)});
   const double improvement = 1.0 - v.tuned_mean_objective / v.baseline_mean_objective;
-  out.push_back({"mean_objective_20_pct_better", improvement >= kMinMeanImprovement,
+  out.push_back({"mean_objective_20_pct_better",
+                 v.tuned_mean_objective <= (1.0 - kMinMeanImprovement) * v.baseline_mean_objective,
                  "baseline " + FormatNumber(v.baseline_mean_objective) + ", tuned " +
                      FormatNumber(v.tuned_mean_objective) + " (" + FormatNumber(100.0 * improvement) + " % better)"});
   out.push_back({"margins", t.all_loops_stable && t.min_gain_margin_dB >= min_gain_margin_dB &&

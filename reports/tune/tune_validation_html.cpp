@@ -173,8 +173,6 @@ void AddValidationSections(html::HtmlPage& page, const Json& point, int level) {
                  " draws of the uncertainty set from a stream independent of the tuning draws.");
   AddCriteria(page, v);
   AddSummary(page, v);
-  page.Heading("Per case", level + 1);
-  AddCaseTable(page, v);
   page.Heading("Distributions, baseline against tuned", level + 1);
   AddDistributions(page, v);
   for (const auto& figure : v.at("figures")) {
@@ -183,6 +181,8 @@ void AddValidationSections(html::HtmlPage& page, const Json& point, int level) {
                  level + 1);
     AddTraceFigures(page, figure);
   }
+  page.Heading("Per case", level + 1);
+  AddCaseTable(page, v);
 }
 
 }  // namespace dctsync::reports

@@ -19,7 +19,7 @@ config::Config Frozen() {
   return c;
 }
 
-std::vector<TuningCase> NormalOnly(const config::Config& c) { return {{"normal", c}}; }
+std::vector<TuningCase> NormalOnly(const config::Config& c) { return {{"normal", c, false, {}}}; }
 
 TEST(TuningProblem, MarginConstraintRejectsAnUnstableGainSet) {
   const config::Config base = Frozen();
