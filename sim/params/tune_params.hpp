@@ -92,8 +92,10 @@ struct TuneParams {
   int validation_draws = 200;
   Aggregation aggregation = Aggregation::kMean;
   double cvar_level = 0.8;             // CVaR: mean of the worst (1 − level) share
-  // Every gear of every tuning case engages cleanly (simulation.clean_engagement tolerances on
-  // the slip at lock, the throw-back speed and the second force peak): worst-case constraints.
+  // Worst-case constraints over the tuning set: every gear engages, and the slip at lock, the
+  // throw-back speed and the second force peak stay within simulation.clean_engagement — with
+  // no_worse_than_baseline, within the larger of the tolerance and the baseline's worst value
+  // (optimize/tuning/tuning_problem.hpp says why).
   bool clean_engagement = true;
   TuneWeights weights;
   double min_gain_margin_dB = 6.0;

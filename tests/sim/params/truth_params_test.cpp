@@ -37,8 +37,9 @@ TEST(TruthParams, DragFactorScalesTheTorqueAndTheViscosityFactorMovesOnlyTheTemp
   for (double w : {-300.0, 5.0, 120.0, 300.0})
     EXPECT_NEAR(p.shafts.drag.TorqueAt(w, 40.0), 1.4 * nominal.shafts.drag.TorqueAt(w, 40.0),
                 1e-12 * std::fabs(nominal.shafts.drag.TorqueAt(w, 40.0)));
-  EXPECT_DOUBLE_EQ(p.shafts.drag.ViscosityAt(100.0), 0.7 * nominal.shafts.drag.ViscosityAt(100.0));
-  EXPECT_DOUBLE_EQ(p.shafts.drag.ViscosityAt(40.0), nominal.shafts.drag.ViscosityAt(40.0));
+  // The Walther law returns its own end points to rounding (log log and back: ~1e-15 relative).
+  EXPECT_NEAR(p.shafts.drag.ViscosityAt(100.0), 0.7 * 7.4, 1e-12);
+  EXPECT_NEAR(p.shafts.drag.ViscosityAt(40.0), nominal.shafts.drag.ViscosityAt(40.0), 1e-12);
   // Thinner hot oil: less drag than the scale alone at 60 °C, so the compensation's law is off.
   EXPECT_LT(std::fabs(p.shafts.drag.TorqueAt(300.0, 60.0)), 1.4 * std::fabs(nominal.shafts.drag.TorqueAt(300.0, 60.0)));
 }
