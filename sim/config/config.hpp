@@ -36,6 +36,12 @@ struct Config {
     v.Group("tune", s.tune);
     v.Group("sweep", s.sweep);
   }
+  /// Checks the rules across sections, with the user's sources: the controller against the
+  /// nominal plant it believes, and the true plant of the scenario like the nominal one.
+  void Check(const Checker& c) const {
+    sim::CheckAgainstPlant(controller, plant, "controller", c.sources());
+    sim::CheckTruePlant(plant, scenario.truth, c.sources());
+  }
 };
 
 }  // namespace dctsync::config
