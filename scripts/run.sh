@@ -11,6 +11,6 @@ build/release/apps/dctsync design --out "$out/design"
 status=0
 build/release/apps/dctsync tune --verbose --out "$out/tune" || status=$?
 if [[ $status -gt 1 ]]; then exit "$status"; fi
-echo "report: $(pwd)/$out/tune/tune.html (gain tables: gain_table.md, .csv, .json; tune.json)"
+echo "report: $(pwd)/$out/tune/tune.html (gain tables: gain_table.md, .csv, .json, .h; tuned_config.json; tune.json)"
 echo "design: $(pwd)/$out/design/design.html"
 exit "$status"

@@ -8,6 +8,8 @@
 #include <variant>
 
 #include "reports/io/envelope.hpp"
+#include "sim/control/manual_sync_controller.hpp"
+#include "sim/model/force_lag.hpp"
 #include "reports/io/markdown.hpp"
 
 namespace dctsync::reports {
@@ -226,6 +228,10 @@ Json DesignJson(const sim::DesignStudy& s, const config::Config& config) {
                            {"apparent_lag_s", s.integrating->apparent_lag_s}}
                     : Json(nullptr);
   out["ultimate_cycle"] = s.ultimate ? Json{{"Ku", s.ultimate->Ku}, {"Tu_s", s.ultimate->Tu_s}} : Json(nullptr);
+  if (s.transport_model)  // appendix B's T_d: what the manual controller assumes against the model's lag
+    out["force_delay"] = {{"assumed_s", sim::MakeManualSyncSettings(config.controller, config.plant).delay_s},
+                          {"identified_s", sim::IdentifiedForceDelay(config.plant, config.controller)},
+                          {"pressure_to_force_lag_s", sim::PressureToSyncForceLag(config.plant)}};
   Json tuning = Json::object();
   for (const auto& row : s.tuning)
     tuning[row.id] = row.applicable ? Json{{"K", row.setting.K}, {"Ti_s", row.setting.Ti_s}, {"Td_s", row.setting.Td_s},

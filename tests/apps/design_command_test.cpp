@@ -44,6 +44,21 @@ TEST(DesignCommand, DefaultsWriteTheContractFiles) {
   EXPECT_NE(ReadText(out + "/design.md").find("## Verdict"), std::string::npos);
 }
 
+TEST(DesignCommand, ReportsTheManualControllersForceDelayAgainstTheModel) {
+  const std::string out = MakeTempFolder("dctsync_design_td") + "/out";
+  ASSERT_EQ(RunDctsync({"design", "--out", out}).status, 0);
+  const auto j = nlohmann::json::parse(ReadText(out + "/design.json"));
+  // T_ad + T_cd + a_h + μ_a,vf/k_fs of the default plant, assumed when the user gives no value.
+  const double identified = 6.5e-3 + 3.125e-3 + 1.5e-3 + 200.0 / 1.0e6;
+  EXPECT_NEAR(j["force_delay"]["identified_s"].get<double>(), identified, 1e-15);
+  EXPECT_NEAR(j["force_delay"]["assumed_s"].get<double>(), identified, 1e-15);
+  const std::string out2 = MakeTempFolder("dctsync_design_td10") + "/out";
+  ASSERT_EQ(RunDctsync({"design", "--set", "controller.sync.force_dynamics_delay_s=0.01", "--out", out2}).status, 0);
+  const auto k = nlohmann::json::parse(ReadText(out2 + "/design.json"));
+  EXPECT_NEAR(k["force_delay"]["assumed_s"].get<double>(), 6.5e-3 + 3.125e-3 + 10e-3, 1e-15);  // the thesis' 10 ms
+  EXPECT_NEAR(k["force_delay"]["identified_s"].get<double>(), identified, 1e-15);
+}
+
 TEST(DesignCommand, UserPlantFromTheContractExample) {
   const std::string folder = MakeTempFolder("dctsync_design");
   WriteText(folder + "/user.json", R"({"design": {"plant": {"num": [24], "den": [1, 6, 11, 6], "input_delay_s": 0.0},
