@@ -10,5 +10,10 @@ case "$flavour" in
   mpi)     flags=(-DCMAKE_BUILD_TYPE=Release -DDCTSYNC_WITH_MPI=ON -DDCTSYNC_BUILD_TESTS=OFF -DDCTSYNC_BUILD_BENCH=OFF) ;;
   *) echo "build.sh: unknown flavour '$flavour' (release|asan|mpi)" >&2; exit 2 ;;
 esac
+# ccache (installed by setup.sh) lets the flavours share the objects whose compile lines agree.
+if command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR="$PWD"
+  flags+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 cmake -S . -B "build/$flavour" "${flags[@]}" >/dev/null
 cmake --build "build/$flavour" -j "$(nproc)"

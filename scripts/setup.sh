@@ -4,6 +4,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
+  ccache  # the MPI build reuses the design and sim objects of the release build
   libeigen3-dev libnlopt-cxx-dev coinor-libipopt-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
   chromium  # headless-browser checks of sweep.html and design.html (tests/reports)
