@@ -104,8 +104,14 @@ std::vector<double> MarginGrid(const FrequencyFunction& loop, const MarginOption
   const double hi = options.high_rad_per_s.value_or(natural_hi);
   const std::vector<double> base = LogGrid(lo, hi, options.grid_points);
   std::vector<double> grid{base.front()};
+  auto gain = [&](double w) { return std::abs(loop.Rational(w)); };
+  const double gate = options.delay_points_min_gain;
   for (std::size_t i = 1; i < base.size(); ++i) {
     const double span = base[i] - base[i - 1];
+    if (gate > 0.0 && loop.delay_s > 0.0 && gain(base[i - 1]) <= gate && gain(base[i]) <= gate) {
+      grid.push_back(base[i]);
+      continue;
+    }
     const int parts = std::max(1, static_cast<int>(std::ceil(span * loop.delay_s / options.max_phase_step_rad)));
     for (int p = 1; p < parts; ++p) grid.push_back(base[i - 1] + span * p / parts);
     grid.push_back(base[i]);

@@ -18,6 +18,9 @@ struct MarginOptions {
   std::optional<double> high_rad_per_s;  ///< default: NaturalRange().second (π/T for discrete)
   bool peaks = true;                     ///< also Ms, Mt and the disk margin (false: crossovers only)
   bool crossover_roots = true;           ///< join the polynomial-root crossovers (false: the grid's only, faster)
+  /// Delay points only between grid points where |L| exceeds this at either end (0: everywhere);
+  /// a screening that only asks whether |GM| reaches a limit needs no crossover far below it.
+  double delay_points_min_gain = 0.0;
 };
 
 /// Symmetric disk margin (Seiler, Packard & Gahinet 2020, skew σ = 0): the loop stays stable

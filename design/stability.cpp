@@ -51,7 +51,7 @@ bool IsClosedLoopStable(const TransferFunction& loop) {
     return std::all_of(poles.begin(), poles.end(), [](auto p) { return p.real() < 0.0; });
   }
   const RightHalfPlaneCount c = CountClosedLoopRhpRoots(loop);
-  return c.roots == 0 && !c.root_on_imaginary_axis && !c.neutral_unstable;
+  return c.roots == 0 && !c.root_on_imaginary_axis && !c.neutral_unstable && !c.undetermined;
 }
 
 RightHalfPlaneCount CountClosedLoopRhpRoots(const TransferFunction& loop) {
@@ -77,15 +77,22 @@ RightHalfPlaneCount CountClosedLoopRhpRoots(const TransferFunction& loop) {
   // Radius with |L| <= target on the whole right half-plane beyond it (|e^{−sτ}| <= 1 there).
   const double target = (1.0 + neutral) / 2.0 < 0.5 ? 0.5 : (1.0 + neutral) / 2.0;
   double R = 2.0 * root_scale;
-  while (LoopBoundOnCircle(num, den, den_roots, R) > target) R *= 2.0;
+  while (LoopBoundOnCircle(num, den, den_roots, R) > target && R * tau <= 0.3 * kMaxNyquistPoints) R *= 2.0;
+  if (R * tau > 0.3 * kMaxNyquistPoints) {
+    count.undetermined = true;
+    return count;
+  }
 
-  auto delta = [&](double w) {
-    const std::complex<double> s(0.0, w);
-    return den(s) + num(s) * std::polar(1.0, -w * tau);
+  // Δ(jω) = den + num·e^{−jωτ}, flagged as zero when |Δ| <= 1e-12·√(|den|² + |num|²).
+  struct Value {
+    std::complex<double> delta;
+    bool zero;
   };
-  auto near_zero = [&](double w, std::complex<double> v) {
-    const std::complex<double> s(0.0, w);
-    return std::abs(v) <= 1e-12 * (std::abs(den(s)) + std::abs(num(s)));
+  auto at = [&](double w) {
+    const std::complex<double> s(0.0, w), d = den(s), n = num(s), v = d + n * std::polar(1.0, -w * tau);
+    const double scale = std::norm(d) + std::norm(n);  // squares: no hypot on the hot path
+    return Value{v, std::isfinite(scale) ? std::norm(v) <= 1e-24 * scale
+                                         : std::abs(v) <= 1e-12 * (std::abs(d) + std::abs(n))};
   };
   // Base grid: 0, then log spacing (ratio 1.02) merged with steps of 0.3 rad of delay phase.
   std::vector<double> grid{0.0};
@@ -97,22 +104,22 @@ RightHalfPlaneCount CountClosedLoopRhpRoots(const TransferFunction& loop) {
   }
   grid.push_back(R);
   double total = 0.0;  // unwrapped change of arg Δ(jω) over [0, R]
-  std::complex<double> previous = delta(0.0);
-  if (near_zero(0.0, previous)) { count.root_on_imaginary_axis = true; return count; }
+  Value previous = at(0.0);
+  if (previous.zero) { count.root_on_imaginary_axis = true; return count; }
   // Accumulates the phase change from (a, va) to (b, vb), bisecting while it exceeds 0.5 rad.
   std::function<bool(double, std::complex<double>, double, std::complex<double>, int)> track =
       [&](double a, std::complex<double> va, double b, std::complex<double> vb, int depth) {
-        const double step = std::arg(vb / va);
+        const double step = std::arg(vb * std::conj(va));
         if (std::abs(step) <= 0.5) { total += step; return true; }
         if (depth > 60) return false;
         const double m = 0.5 * (a + b);
-        const std::complex<double> vm = delta(m);
-        if (near_zero(m, vm)) return false;
-        return track(a, va, m, vm, depth + 1) && track(m, vm, b, vb, depth + 1);
+        const Value vm = at(m);
+        if (vm.zero) return false;
+        return track(a, va, m, vm.delta, depth + 1) && track(m, vm.delta, b, vb, depth + 1);
       };
   for (std::size_t i = 1; i < grid.size(); ++i) {
-    const std::complex<double> v = delta(grid[i]);
-    if (near_zero(grid[i], v) || !track(grid[i - 1], previous, grid[i], v, 0)) {
+    const Value v = at(grid[i]);
+    if (v.zero || !track(grid[i - 1], previous.delta, grid[i], v.delta, 0)) {
       count.root_on_imaginary_axis = true;
       return count;
     }

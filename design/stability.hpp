@@ -15,7 +15,12 @@ struct RightHalfPlaneCount {
   bool root_on_imaginary_axis = false;  ///< a root on (or numerically at) the jω axis
   bool neutral_unstable = false;        ///< biproper delayed loop with |L(j∞)| >= 1: a root chain
                                         ///< at Re s >= 0 (infinitely many roots)
+  bool undetermined = false;  ///< the sweep would need over kMaxNyquistPoints frequencies (a
+                              ///< neutral loop with |L(j∞)| within rounding of 1): not counted
 };
+
+/// Frequency budget of CountClosedLoopRhpRoots (about 20 ms of sweep).
+inline constexpr double kMaxNyquistPoints = 2e5;
 
 /// Returns the closed-loop poles: roots of den·z^d + num.
 std::vector<std::complex<double>> ClosedLoopPoles(const DiscreteTransferFunction& loop);
@@ -25,7 +30,7 @@ std::vector<std::complex<double>> ClosedLoopPoles(const TransferFunction& loop);
 /// Returns true when every closed-loop pole lies strictly inside the unit circle.
 bool IsClosedLoopStable(const DiscreteTransferFunction& loop);
 /// Returns true when the closed loop is exponentially stable: Hurwitz roots without delay,
-/// CountClosedLoopRhpRoots with one.
+/// CountClosedLoopRhpRoots with one (false when that count is undetermined: not certified).
 bool IsClosedLoopStable(const TransferFunction& loop);
 /// Counts the closed-loop roots in the closed right half-plane exactly, by the argument
 /// principle on den(s) + num(s)·e^{−sτ} along the jω axis (adaptive phase tracking, so

@@ -131,30 +131,104 @@ std::vector<Sample> Trace(const Candidate& c, const Window& w, int n) {
   return out;
 }
 
-// The segments of a traced curve inside the window that separate points where `in` differs.
-std::vector<RegionPiece> Separating(const Candidate& c, const std::vector<Sample>& s, const Window& w,
-                                    const std::function<bool(const Point&)>& in) {
-  std::vector<RegionPiece> pieces;
-  bool open = false;
-  for (std::size_t i = 1; i < s.size(); ++i) {
-    bool boundary = false;
-    if (s[i - 1].p && s[i].p) {
-      const std::optional<Point> m = c.at(0.5 * (s[i - 1].t + s[i].t));
-      const double dK = (s[i].p->K - s[i - 1].p->K) / w.K, dKi = (s[i].p->Ki - s[i - 1].p->Ki) / w.Ki;
-      const double length = std::hypot(dK, dKi);
-      if (m && InWindow(*m, w) && length > 0.0) {
-        const double d = std::clamp(1e-3 * length, 1e-9, 1e-4);
-        const Point plus{m->K - d * dKi / length * w.K, m->Ki + d * dK / length * w.Ki};
-        const Point minus{m->K + d * dKi / length * w.K, m->Ki - d * dK / length * w.Ki};
-        boundary = in(plus) != in(minus);
+// Whether segment i (s[i-1] → s[i]) of a traced curve lies in the window and separates points
+// where `in` differs: tested just either side of the curve's point at the segment's middle.
+bool Separates(const Candidate& c, const std::vector<Sample>& s, std::size_t i, const Window& w,
+               const std::function<bool(const Point&)>& in) {
+  if (!s[i - 1].p || !s[i].p) return false;
+  const std::optional<Point> m = c.at(0.5 * (s[i - 1].t + s[i].t));
+  const double dK = (s[i].p->K - s[i - 1].p->K) / w.K, dKi = (s[i].p->Ki - s[i - 1].p->Ki) / w.Ki;
+  const double length = std::hypot(dK, dKi);
+  if (!m || !InWindow(*m, w) || !(length > 0.0)) return false;
+  const double d = std::clamp(1e-3 * length, 1e-9, 1e-4);
+  const Point plus{m->K - d * dKi / length * w.K, m->Ki + d * dK / length * w.Ki};
+  const Point minus{m->K + d * dKi / length * w.K, m->Ki - d * dK / length * w.Ki};
+  return in(plus) != in(minus);
+}
+
+struct Traced {
+  const Candidate* curve;
+  std::vector<Sample> s;
+  std::vector<bool> crossed;  // per segment: another segment (of any curve) crosses it
+};
+
+// Window-scaled coordinates of a sample.
+std::array<double, 2> InWindowUnits(const Point& p, const Window& w) { return {p.K / w.K, p.Ki / w.Ki}; }
+
+bool SegmentsCross(std::array<double, 2> a, std::array<double, 2> b, std::array<double, 2> c, std::array<double, 2> d) {
+  auto side = [](std::array<double, 2> p, std::array<double, 2> q, std::array<double, 2> r) {
+    const double v = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+    return (v > 0.0) - (v < 0.0);
+  };
+  const int s1 = side(a, b, c), s2 = side(a, b, d), s3 = side(c, d, a), s4 = side(c, d, b);
+  return s1 != s2 && s3 != s4 && !(s1 == 0 && s2 == 0);
+}
+
+// Marks every segment that another segment crosses, via a grid over the window (segments
+// outside it are never boundary, so they need no cut).
+void MarkCrossings(std::vector<Traced>& curves, const Window& w) {
+  constexpr int kCells = 48;
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> grid(kCells * kCells);
+  auto cell = [](double v) { return std::clamp(static_cast<int>(std::floor(v * kCells)), 0, kCells - 1); };
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    const auto& s = curves[k].s;
+    curves[k].crossed.assign(s.size(), false);
+    for (std::size_t i = 1; i < s.size(); ++i) {
+      if (!s[i - 1].p || !s[i].p) continue;
+      const auto a = InWindowUnits(*s[i - 1].p, w), b = InWindowUnits(*s[i].p, w);
+      if (std::max(a[0], b[0]) < 0.0 || std::min(a[0], b[0]) > 1.0 || std::max(a[1], b[1]) < 0.0 ||
+          std::min(a[1], b[1]) > 1.0)
+        continue;
+      for (int x = cell(std::min(a[0], b[0])); x <= cell(std::max(a[0], b[0])); ++x)
+        for (int y = cell(std::min(a[1], b[1])); y <= cell(std::max(a[1], b[1])); ++y) grid[x * kCells + y].emplace_back(k, i);
+    }
+  }
+  for (const auto& members : grid)
+    for (std::size_t u = 0; u < members.size(); ++u)
+      for (std::size_t v = u + 1; v < members.size(); ++v) {
+        const auto [k1, i1] = members[u];
+        const auto [k2, i2] = members[v];
+        if (k1 == k2 && (i1 == i2 || i1 + 1 == i2 || i2 + 1 == i1)) continue;
+        const auto& s1 = curves[k1].s;
+        const auto& s2 = curves[k2].s;
+        if (!SegmentsCross(InWindowUnits(*s1[i1 - 1].p, w), InWindowUnits(*s1[i1].p, w), InWindowUnits(*s2[i2 - 1].p, w),
+                           InWindowUnits(*s2[i2].p, w)))
+          continue;
+        curves[k1].crossed[i1] = true;
+        curves[k2].crossed[i2] = true;
       }
+}
+
+// The separating segments of one traced curve. Which cells of the D-decomposition lie either
+// side of a curve changes only where another curve crosses it, so each run of uncrossed
+// segments is tested at its ends and middle and, where those agree, takes their answer; a
+// crossed segment, or a run whose tests disagree, is tested segment by segment.
+std::vector<RegionPiece> Separating(const Traced& t, const Window& w, const std::function<bool(const Point&)>& in) {
+  const auto& s = t.s;
+  std::vector<bool> boundary(s.size(), false);
+  auto test = [&](std::size_t i) { return Separates(*t.curve, s, i, w, in); };
+  auto in_window = [&](std::size_t i) {
+    return s[i - 1].p && s[i].p && (InWindow(*s[i - 1].p, w) || InWindow(*s[i].p, w));
+  };
+  for (std::size_t i = 1; i < s.size();) {
+    if (!in_window(i) || t.crossed[i]) {
+      boundary[i] = in_window(i) && test(i);
+      ++i;
+      continue;
     }
-    if (boundary) {
-      if (!open) pieces.push_back({c.kind, {s[i - 1].p->K}, {s[i - 1].p->Ki}});
-      pieces.back().K.push_back(s[i].p->K);
-      pieces.back().Ki_per_s.push_back(s[i].p->Ki);
-    }
-    open = boundary;
+    std::size_t end = i;
+    while (end + 1 < s.size() && in_window(end + 1) && !t.crossed[end + 1]) ++end;
+    const bool first = test(i), middle = test((i + end) / 2), last = test(end);
+    for (std::size_t j = i; j <= end; ++j)
+      boundary[j] = first == middle && middle == last ? first : test(j);
+    i = end + 1;
+  }
+  std::vector<RegionPiece> pieces;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    if (!boundary[i]) continue;
+    if (!boundary[i - 1]) pieces.push_back({t.curve->kind, {s[i - 1].p->K}, {s[i - 1].p->Ki}});
+    pieces.back().K.push_back(s[i].p->K);
+    pieces.back().Ki_per_s.push_back(s[i].p->Ki);
   }
   return pieces;
 }
@@ -184,9 +258,12 @@ std::vector<Candidate> MarginCandidates(const Family& f, const Window& w, const 
 
 std::vector<RegionPiece> Boundary(const std::vector<Candidate>& candidates, const Window& w, int n,
                                   const std::function<bool(const Point&)>& in) {
+  std::vector<Traced> curves;
+  for (const auto& c : candidates) curves.push_back({&c, Trace(c, w, n), {}});
+  MarkCrossings(curves, w);
   std::vector<RegionPiece> out;
-  for (const auto& c : candidates)
-    for (auto& piece : Separating(c, Trace(c, w, n), w, in)) out.push_back(std::move(piece));
+  for (const auto& t : curves)
+    for (auto& piece : Separating(t, w, in)) out.push_back(std::move(piece));
   return out;
 }
 
@@ -282,12 +359,14 @@ std::function<bool(const PidController&)> MarginTest(std::function<Margins(const
   };
 }
 
-// GM and PM only, bracketed on a 300-point grid (4–5 % apart): the test runs at thousands of points.
-MarginOptions ScreeningMargins() {
+// GM and PM only, bracketed on a 300-point grid (4–5 % apart), with delay points only where |L|
+// exceeds a quarter of the gain-margin limit 1/Γ: the test runs at thousands of points.
+MarginOptions ScreeningMargins(const StabilityRegionOptions& o) {
   MarginOptions m;
   m.grid_points = 300;
   m.peaks = false;
   m.crossover_roots = false;
+  m.delay_points_min_gain = 0.25 * std::pow(10.0, -o.min_gain_margin_dB / 20.0);
   return m;
 }
 
@@ -315,7 +394,7 @@ StabilityRegion ComputeStabilityRegion(const DiscreteTransferFunction& path, con
              {"real_root_z_minus_1", 2 * T * dp(-1.0), (2 * T + 4 * Kd) * np(-1.0), T * T * np(-1.0)}};
   if (f.lines[1].cx == 0.0 && f.lines[1].cy == 0.0) f.lines.pop_back();
   f.stable = [=](const PidController& c) { return IsClosedLoopStable(Series(DiscretePid(c, T), path)); };
-  f.meets = MarginTest([=](const PidController& c) { return ComputeMargins(Series(DiscretePid(c, T), path), ScreeningMargins()); },
+  f.meets = MarginTest([=](const PidController& c) { return ComputeMargins(Series(DiscretePid(c, T), path), ScreeningMargins(options)); },
                        options);
   return Compute(f, loop, options);
 }
@@ -350,7 +429,7 @@ StabilityRegion ComputeStabilityRegion(const TransferFunction& plant, const PidC
     f.lines.push_back({"infinite_root", tau > 0.0 ? -std::abs(ratio) : ratio, 1.0, 0.0});
   }
   f.stable = [=](const PidController& c) { return IsClosedLoopStable(Series(ContinuousPid(c), plant)); };
-  f.meets = MarginTest([=](const PidController& c) { return ComputeMargins(Series(ContinuousPid(c), plant), ScreeningMargins()); },
+  f.meets = MarginTest([=](const PidController& c) { return ComputeMargins(Series(ContinuousPid(c), plant), ScreeningMargins(options)); },
                        options);
   return Compute(f, loop, options);
 }

@@ -121,8 +121,13 @@ StepResult ClosedLoopStep(const TransferFunction& loop, const StepOptions& o) {
   if (!IsClosedLoopStable(loop)) return Unstable(Run(s, o.duration_s > 0 ? o.duration_s : 200 * h, o.max_samples, true), StepStatus::kUnstable);
   double duration = o.duration_s;
   if (duration <= 0.0) {
-    const DiscreteTransferFunction d = FoldDelay(ToDiscreteTransferFunction(s));
-    duration = AutoDuration(std::min(MaxRadius(d.den + d.num), 1.0 - 1e-12), h, s.delay_samples);
+    // The slowest closed-loop time constant from a sampling whose folded delay stays within
+    // kMaxFoldedDelaySamples (the roots of a polynomial of degree τ/h would be unaffordable).
+    constexpr double kMaxFoldedDelaySamples = 200.0;
+    const double h_roots = std::max(h, loop.input_delay_s / kMaxFoldedDelaySamples);
+    const SampledStateSpace coarse = h_roots == h ? s : Sample(loop, h_roots);
+    const DiscreteTransferFunction d = FoldDelay(ToDiscreteTransferFunction(coarse));
+    duration = AutoDuration(std::min(MaxRadius(d.den + d.num), 1.0 - 1e-12), h_roots, coarse.delay_samples);
   }
   if (duration / h > o.max_samples - 1) {
     h = duration / (o.max_samples - 1);

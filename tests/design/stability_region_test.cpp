@@ -1,5 +1,6 @@
-// Stabilizing (K, K_i) regions: the boundary against a Routh–Hurwitz closed form, and every
-// boundary piece confirmed by the closed-loop poles on it and just either side of it.
+// Stabilizing (K, K_i) regions: the boundary against a Routh–Hurwitz closed form, every
+// boundary piece confirmed by the closed-loop poles on it and just either side of it, and every
+// stability change found by scanning the poles lying on a boundary piece.
 
 #include "design/stability_region.hpp"
 
@@ -94,11 +95,59 @@ void ExpectDiscreteBoundaryConfirmedByPoles(const DiscreteTransferFunction& path
   }
 }
 
+// Distance, in units of the region's extent, from (K, K_i) to the nearest boundary polyline.
+double DistanceToBoundary(const StabilityRegion& r, double K, double Ki) {
+  const double sK = r.K_range->second, sKi = std::max(*r.Ki_max_per_s, 1e-9);
+  double best = INFINITY;
+  for (const auto& piece : r.boundary)
+    for (std::size_t i = 1; i < piece.K.size(); ++i) {
+      const double ax = piece.K[i - 1] / sK, ay = piece.Ki_per_s[i - 1] / sKi;
+      const double bx = piece.K[i] / sK - ax, by = piece.Ki_per_s[i] / sKi - ay;
+      const double px = K / sK - ax, py = Ki / sKi - ay;
+      const double t = std::clamp((px * bx + py * by) / std::max(bx * bx + by * by, 1e-300), 0.0, 1.0);
+      best = std::min(best, std::hypot(px - t * bx, py - t * by));
+    }
+  return best;
+}
+
+// Completeness: along horizontal lines K_i = const, every K where the closed-loop poles leave or
+// enter the unit disk (found by a fine scan and bisection, independently of the region code)
+// lies on a reported boundary piece.
+void ExpectEveryStabilityChangeOnTheBoundary(const DiscreteTransferFunction& path, const StabilityRegion& r) {
+  ASSERT_TRUE(r.K_range && r.Ki_max_per_s);
+  const double K_top = 1.1 * r.K_range->second;
+  auto stable = [&](double K, double Ki) { return MaxPoleRadius(path, K, Ki, r.Kd_s) < 1.0; };
+  int changes = 0;
+  for (double fraction : {0.05, 0.2, 0.4, 0.6, 0.8, 0.95}) {
+    const double Ki = fraction * *r.Ki_max_per_s;
+    constexpr int kSamples = 3000;
+    double previous_K = 2e-3 * K_top;
+    bool previous = stable(previous_K, Ki);
+    for (int i = 1; i <= kSamples; ++i) {
+      const double K = 2e-3 * K_top + (K_top - 2e-3 * K_top) * i / kSamples;
+      const bool now = stable(K, Ki);
+      if (now != previous) {
+        double lo = previous_K, hi = K;
+        for (int b = 0; b < 60; ++b) {
+          const double mid = 0.5 * (lo + hi);
+          (stable(mid, Ki) == previous ? lo : hi) = mid;
+        }
+        ++changes;
+        EXPECT_LT(DistanceToBoundary(r, lo, Ki), 3e-3) << "stability changes at K = " << lo << ", K_i = " << Ki;
+      }
+      previous = now;
+      previous_K = K;
+    }
+  }
+  EXPECT_GT(changes, 0);
+}
+
 TEST(StabilityRegion, DctLikeDiscretePidBoundaryConfirmedByPoles) {
   const double T = 3.125e-3, Kd = 4.81e-3, Ki = 52.0;
   const DiscreteTransferFunction path = Series(Discretize(testing::FifthOrderPlant(), T), PureDelay(1, T));
   const StabilityRegion r = ComputeStabilityRegion(path, {1.1e4, Ki, Kd});
   ExpectDiscreteBoundaryConfirmedByPoles(path, r);
+  ExpectEveryStabilityChangeOnTheBoundary(path, r);
   // The stabilizing K along the loop's K_i starts at 0 and ends at k_max of the PID shape.
   const GainLimit g = LargestStableGain(Series(DiscretePid({1.0, Ki, Kd}, T), path));
   ASSERT_TRUE(g.k_max);
@@ -119,6 +168,7 @@ TEST(StabilityRegion, OpenLoopUnstableAndNonMinimumPhasePlantsConfirmedByPoles) 
       Series(Discretize({{-0.25, 1.0}, {1.0, 0.5, -0.5}, 0.0}, T), PureDelay(1, T));
   const StabilityRegion r = ComputeStabilityRegion(unstable, {1.0, 0.005, 0.05});
   ExpectDiscreteBoundaryConfirmedByPoles(unstable, r);
+  ExpectEveryStabilityChangeOnTheBoundary(unstable, r);
   EXPECT_TRUE(r.loop_inside);
   // Continuous P control needs 0.5 < K < 2 (s² + (0.5 − 0.25K)s + K − 0.5); the region stays near it.
   EXPECT_GT(r.K_range->first, 0.45);
@@ -130,6 +180,7 @@ TEST(StabilityRegion, OpenLoopUnstableAndNonMinimumPhasePlantsConfirmedByPoles) 
   const StabilityRegion r2 = ComputeStabilityRegion(type2, {0.5, 0.05, 2.0});
   EXPECT_TRUE(r2.loop_inside);
   ExpectDiscreteBoundaryConfirmedByPoles(type2, r2);
+  ExpectEveryStabilityChangeOnTheBoundary(type2, r2);
 }
 
 TEST(StabilityRegion, ContinuousBoundaryConfirmedByPoles) {

@@ -61,5 +61,18 @@ TEST(Stability, NeutralDelayedLoopWithUnitHighFrequencyGainIsUnstable) {
   EXPECT_THROW(CountClosedLoopRhpRoots({{1.0, 0.0, 0.0}, {1.0, 1.0}, 0.1}), std::invalid_argument);
 }
 
+// a·s/(s + 1)·e^{−0.1s} has |L(jω)| = aω/√(1 + ω²) < 1 for every ω when a < 1, so the small-gain
+// theorem makes it stable. At a = 0.99 the sweep confirms it; at a = 1 − 1e-9 the root chain sits
+// within rounding of the axis and the sweep would need ~1e9 frequencies: undetermined, and not
+// certified stable.
+TEST(Stability, NeutralLoopWithinRoundingOfUnitGainIsUndeterminedNotStable) {
+  const RightHalfPlaneCount clear = CountClosedLoopRhpRoots({{0.99, 0.0}, {1.0, 1.0}, 0.1});
+  EXPECT_FALSE(clear.undetermined);
+  EXPECT_EQ(clear.roots, 0);
+  EXPECT_TRUE(IsClosedLoopStable(TransferFunction{{0.99, 0.0}, {1.0, 1.0}, 0.1}));
+  EXPECT_TRUE(CountClosedLoopRhpRoots({{1.0 - 1e-9, 0.0}, {1.0, 1.0}, 0.1}).undetermined);
+  EXPECT_FALSE(IsClosedLoopStable(TransferFunction{{1.0 - 1e-9, 0.0}, {1.0, 1.0}, 0.1}));
+}
+
 }  // namespace
 }  // namespace dctsync::design
