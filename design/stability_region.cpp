@@ -277,11 +277,11 @@ void Extent(const std::vector<RegionPiece>& pieces, std::optional<std::pair<doub
     }
 }
 
-// Initial window from the complex-root curve near the loop's scale.
-Window FirstWindow(const Family& f, const PidController& loop, int n) {
+// Initial window from the complex-root curve near the scale of the loops (K, K_i: their largest).
+Window FirstWindow(const Family& f, double K, double Ki, int n) {
   const Candidate c = ComplexCurve(f, "", 0.0, 1.0);
-  const double K_cap = 20.0 * loop.K;
-  double K_top = 1.5 * loop.K, Ki_top = 1.5 * loop.Ki_per_s;
+  const double K_cap = 20.0 * K;
+  double K_top = 1.5 * K, Ki_top = 1.5 * Ki;
   std::vector<double> kis;
   for (int i = 0; i < 4 * n; ++i) {
     const double t = c.t0 * std::pow(c.t1 / c.t0, double(i) / (4 * n - 1));
@@ -291,7 +291,7 @@ Window FirstWindow(const Family& f, const PidController& loop, int n) {
     }
   }
   std::sort(kis.begin(), kis.end());
-  const double Ki_ref = loop.Ki_per_s > 0.0 ? loop.Ki_per_s : (kis.empty() ? 1.0 : std::max(kis[kis.size() / 2], 1e-12));
+  const double Ki_ref = Ki > 0.0 ? Ki : (kis.empty() ? 1.0 : std::max(kis[kis.size() / 2], 1e-12));
   for (double ki : kis) if (ki <= 20.0 * Ki_ref) Ki_top = std::max(Ki_top, ki);
   return {K_top, Ki_top > 0.0 ? Ki_top : Ki_ref};
 }
@@ -322,15 +322,22 @@ std::vector<std::pair<double, double>> IntervalsAlong(const Family& f, const std
   return intervals;
 }
 
-StabilityRegion Compute(const Family& f, const PidController& loop, const StabilityRegionOptions& o) {
+// The region at f's K_d, traced over a window that holds every loop, then located for each loop.
+std::vector<StabilityRegion> Compute(const Family& f, const std::vector<PidController>& loops,
+                                     const StabilityRegionOptions& o) {
   if (o.curve_points < 8) throw std::invalid_argument("curve_points = " + std::to_string(o.curve_points) + "; must be >= 8");
   auto pid = [&](const Point& p) { return PidController{p.K, p.Ki, f.Kd_s}; };
   auto stable = [&](const Point& p) { return p.K > 0.0 && p.Ki >= 0.0 && f.stable(pid(p)); };
   auto meets = [&](const Point& p) { return stable(p) && f.meets(pid(p)); };
+  double K = 0.0, Ki = 0.0;
+  for (const auto& l : loops) {
+    K = std::max(K, l.K);
+    Ki = std::max(Ki, l.Ki_per_s);
+  }
   StabilityRegion r;
   r.Kd_s = f.Kd_s;
   // Pass 1 finds where the sets lie; pass 2 traces them again at the resolution of their extent.
-  Window w = FirstWindow(f, loop, o.curve_points);
+  Window w = FirstWindow(f, K, Ki, o.curve_points);
   for (int pass = 0; pass < 2; ++pass) {
     const int n = pass == 0 ? std::max(8, o.curve_points / 3) : o.curve_points;
     r.boundary = Boundary(StabilityCandidates(f, w), w, n, stable);
@@ -341,13 +348,29 @@ StabilityRegion Compute(const Family& f, const PidController& loop, const Stabil
     r.margin_Ki_max_per_s.reset();
     Extent(r.boundary, r.K_range, r.Ki_max_per_s);
     Extent(r.margin_boundary, r.margin_K_range, r.margin_Ki_max_per_s);
-    if (pass == 0 && r.K_range) w = {1.15 * std::max(r.K_range->second, loop.K), 1.15 * std::max(*r.Ki_max_per_s, loop.Ki_per_s)};
+    if (pass == 0 && r.K_range) w = {1.15 * std::max(r.K_range->second, K), 1.15 * std::max(*r.Ki_max_per_s, Ki)};
   }
-  if (loop.Ki_per_s > 0.0)
-    r.K_intervals = IntervalsAlong(f, StabilityCandidates(f, w), w, o.curve_points, loop.Ki_per_s);
-  r.loop_inside = stable({loop.K, loop.Ki_per_s});
-  r.loop_meets_margins = r.loop_inside && f.meets(loop);
-  return r;
+  std::vector<StabilityRegion> located;
+  for (const auto& loop : loops) {
+    StabilityRegion l = r;
+    if (loop.Ki_per_s > 0.0)
+      l.K_intervals = IntervalsAlong(f, StabilityCandidates(f, w), w, o.curve_points, loop.Ki_per_s);
+    l.loop_inside = stable({loop.K, loop.Ki_per_s});
+    l.loop_meets_margins = l.loop_inside && f.meets(loop);
+    located.push_back(std::move(l));
+  }
+  return located;
+}
+
+// Loops for one region: validated, all at one K_d.
+void ValidateSharedKd(const std::vector<PidController>& loops) {
+  if (loops.empty()) throw std::invalid_argument("no loops given for the stabilizing region");
+  for (const auto& l : loops) {
+    Validate(l);
+    if (l.Kd_s != loops.front().Kd_s)
+      throw std::invalid_argument("Kd_s = " + std::to_string(l.Kd_s) + " s and " + std::to_string(loops.front().Kd_s) +
+                                  " s; the loops of one region share K_d");
+  }
 }
 
 std::function<bool(const PidController&)> MarginTest(std::function<Margins(const PidController&)> margins,
@@ -372,13 +395,14 @@ MarginOptions ScreeningMargins(const StabilityRegionOptions& o) {
 
 }  // namespace
 
-StabilityRegion ComputeStabilityRegion(const DiscreteTransferFunction& path, const PidController& loop,
-                                       const StabilityRegionOptions& options) {
+std::vector<StabilityRegion> ComputeStabilityRegions(const DiscreteTransferFunction& path,
+                                                     const std::vector<PidController>& loops,
+                                                     const StabilityRegionOptions& options) {
   ValidatePlant(path);
-  Validate(loop);
+  ValidateSharedKd(loops);
   const DiscreteTransferFunction folded = FoldDelay(path);
   const Polynomial np = folded.num, dp = folded.den;
-  const double T = path.sample_time_s, Kd = loop.Kd_s;
+  const double T = path.sample_time_s, Kd = loops.front().Kd_s;
   Family f;
   f.Kd_s = Kd;
   // T z(z − 1)·D + K((T + K_d)z² − (T + 2K_d)z + K_d)·N + K·K_i·T² z²·N (eq. 4.10 over T z(z − 1)).
@@ -396,15 +420,15 @@ StabilityRegion ComputeStabilityRegion(const DiscreteTransferFunction& path, con
   f.stable = [=](const PidController& c) { return IsClosedLoopStable(Series(DiscretePid(c, T), path)); };
   f.meets = MarginTest([=](const PidController& c) { return ComputeMargins(Series(DiscretePid(c, T), path), ScreeningMargins(options)); },
                        options);
-  return Compute(f, loop, options);
+  return Compute(f, loops, options);
 }
 
-StabilityRegion ComputeStabilityRegion(const TransferFunction& plant, const PidController& loop,
-                                       const StabilityRegionOptions& options) {
+std::vector<StabilityRegion> ComputeStabilityRegions(const TransferFunction& plant, const std::vector<PidController>& loops,
+                                                     const StabilityRegionOptions& options) {
   ValidatePlant(plant);
-  Validate(loop);
+  ValidateSharedKd(loops);
   const Polynomial np = plant.num.Trimmed(), dp = plant.den;
-  const double tau = plant.input_delay_s, Kd = loop.Kd_s;
+  const double tau = plant.input_delay_s, Kd = loops.front().Kd_s;
   const int n = dp.Degree(), m = np.Degree();
   if (Kd > 0.0 && m + 2 > n + 1) {
     throw std::invalid_argument("Kd_s = " + std::to_string(Kd) + " s on a plant of relative degree " +
@@ -431,7 +455,17 @@ StabilityRegion ComputeStabilityRegion(const TransferFunction& plant, const PidC
   f.stable = [=](const PidController& c) { return IsClosedLoopStable(Series(ContinuousPid(c), plant)); };
   f.meets = MarginTest([=](const PidController& c) { return ComputeMargins(Series(ContinuousPid(c), plant), ScreeningMargins(options)); },
                        options);
-  return Compute(f, loop, options);
+  return Compute(f, loops, options);
+}
+
+StabilityRegion ComputeStabilityRegion(const DiscreteTransferFunction& path, const PidController& loop,
+                                       const StabilityRegionOptions& options) {
+  return ComputeStabilityRegions(path, {loop}, options).front();
+}
+
+StabilityRegion ComputeStabilityRegion(const TransferFunction& plant, const PidController& loop,
+                                       const StabilityRegionOptions& options) {
+  return ComputeStabilityRegions(plant, {loop}, options).front();
 }
 
 }  // namespace dctsync::design

@@ -53,5 +53,13 @@ StabilityRegion ComputeStabilityRegion(const DiscreteTransferFunction& path, con
 /// included); throws like ValidatePlant / Validate and std::invalid_argument for an improper loop.
 StabilityRegion ComputeStabilityRegion(const TransferFunction& plant, const PidController& loop,
                                        const StabilityRegionOptions& options = {});
+/// The regions of several loops that share one K_d (a PID and its PD), traced once over a window
+/// holding all of them and located for each; throws std::invalid_argument if K_d differs.
+std::vector<StabilityRegion> ComputeStabilityRegions(const DiscreteTransferFunction& path,
+                                                     const std::vector<PidController>& loops,
+                                                     const StabilityRegionOptions& options = {});
+/// Continuous counterpart of the above.
+std::vector<StabilityRegion> ComputeStabilityRegions(const TransferFunction& plant, const std::vector<PidController>& loops,
+                                                     const StabilityRegionOptions& options = {});
 
 }  // namespace dctsync::design

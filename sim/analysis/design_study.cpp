@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include "design/zoh.hpp"
@@ -186,18 +187,31 @@ DesignStudy RunDesignStudy(const config::Config& config) {
   region.min_phase_margin_deg = d.min_phase_margin_deg;
   for (std::size_t i = 0; i < controllers.size(); ++i) {
     const auto& [name, pid] = controllers[i];
-    if (s.domain == DesignDomain::kDiscrete) {
-      s.loops.push_back({name, design::AnalyzeLoop(discrete_path, pid, 0, options),
-                         design::ComputeStabilityRegion(discrete_path, pid, region)});
-    } else {
+    if (s.domain == DesignDomain::kContinuous) {
       const int n = continuous_path.den.Degree(), m = continuous_path.num.Trimmed().Degree();
       if (pid.Kd_s > 0.0 && m == n)
         throw config::InputError("design.controllers[" + std::to_string(i) + "].Kd_s = " + std::to_string(pid.Kd_s) +
                                  " s; a continuous controller with derivative action on a biproper plant (degree(num) "
                                  "= degree(den)) makes an improper loop; use a strictly proper plant or the discrete domain");
-      s.loops.push_back({name, design::AnalyzeLoop(continuous_path, pid, options),
-                         design::ComputeStabilityRegion(continuous_path, pid, region)});
     }
+  }
+  // One region per K_d (the default PID and PD share theirs), traced once for all its loops.
+  std::map<double, std::vector<std::size_t>> by_Kd;
+  for (std::size_t i = 0; i < controllers.size(); ++i) by_Kd[controllers[i].second.Kd_s].push_back(i);
+  std::vector<design::StabilityRegion> regions(controllers.size());
+  for (const auto& [Kd, members] : by_Kd) {
+    std::vector<design::PidController> loops;
+    for (std::size_t i : members) loops.push_back(controllers[i].second);
+    const auto located = s.domain == DesignDomain::kDiscrete ? design::ComputeStabilityRegions(discrete_path, loops, region)
+                                                             : design::ComputeStabilityRegions(continuous_path, loops, region);
+    for (std::size_t k = 0; k < members.size(); ++k) regions[members[k]] = located[k];
+  }
+  for (std::size_t i = 0; i < controllers.size(); ++i) {
+    const auto& [name, pid] = controllers[i];
+    s.loops.push_back({name,
+                       s.domain == DesignDomain::kDiscrete ? design::AnalyzeLoop(discrete_path, pid, 0, options)
+                                                           : design::AnalyzeLoop(continuous_path, pid, options),
+                       std::move(regions[i])});
   }
   return s;
 }

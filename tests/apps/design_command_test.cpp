@@ -222,15 +222,23 @@ std::string RandomDesignInput(std::mt19937& rng) {
       .dump();
 }
 
-// 60 plants by default (continuous loops with delay decide stability by the argument principle
-// at every region point, up to seconds per plant); DCTSYNC_DESIGN_PROPERTY_TRIALS sets more.
-TEST(DesignCommandProperty, NoDesignInputIsAnInternalError) {
+// 1000 plants by default, in four shards that ctest runs in parallel (continuous loops with long
+// delays cost up to seconds each: their margins and Nyquist counts sweep the delay's phase);
+// DCTSYNC_DESIGN_PROPERTY_TRIALS sets another total. Shard k takes trials k, k + 4, ... of one
+// seeded sequence, so the set of plants does not depend on the sharding.
+constexpr int kPropertyShards = 4;
+
+class DesignCommandProperty : public ::testing::TestWithParam<int> {};
+
+TEST_P(DesignCommandProperty, NoDesignInputIsAnInternalError) {
   std::mt19937 rng(14);
   const char* env = std::getenv("DCTSYNC_DESIGN_PROPERTY_TRIALS");
-  const int trials = env ? std::atoi(env) : 60;
-  int analysed = 0, rejected = 0;
+  const int trials = env ? std::atoi(env) : 1000;
+  int analysed = 0, rejected = 0, mine = 0;
   for (int trial = 0; trial < trials; ++trial) {
     const std::string input = RandomDesignInput(rng);
+    if (trial % kPropertyShards != GetParam()) continue;
+    ++mine;
     try {
       config::ResolvedConfig r;
       config::ApplyPatch(config::Json::parse(input), "property", r);
@@ -246,9 +254,11 @@ TEST(DesignCommandProperty, NoDesignInputIsAnInternalError) {
       ADD_FAILURE() << "trial " << trial << ": " << e.what() << "\n" << input;
     }
   }
-  EXPECT_GT(analysed, trials * 3 / 4);
+  EXPECT_GT(analysed, mine * 3 / 4);
   std::cout << "analysed " << analysed << ", rejected as input errors " << rejected << "\n";
 }
+
+INSTANTIATE_TEST_SUITE_P(Shards, DesignCommandProperty, ::testing::Range(0, kPropertyShards));
 
 }  // namespace
 }  // namespace dctsync::testing
