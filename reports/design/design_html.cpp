@@ -81,7 +81,7 @@ void AddRobustnessTable(html::HtmlPage& page, const Json& d, int level) {
                     std::string(r.at("loop_inside").get<bool>() ? "yes" : "no") + " / " +
                         (r.at("loop_meets_margins").get<bool>() ? "yes" : "no")});
   }
-  page.Table({"loop", "disk α", "disk gain interval", "disk phase [deg]", "stabilizing K (at K_d)", "max K_i [1/s]",
+  page.Table({"loop", "disk α", "disk gain interval", "disk phase [deg]", "K extent of the region", "max K_i [1/s]",
               "K meeting margins", "max K_i meeting margins [1/s]", "loop inside / meets"},
              rows);
   page.Paragraph(kDiskRegionNote);

@@ -187,7 +187,9 @@ const char* const kDiskRegionNote =
     "perturbation f = (1 + δ/2)/(1 − δ/2), |δ| < α, with α = 1/max_ω |S − 1/2| = 2/max_ω |S − T|; it implies the gain interval and the "
     "phase ±2·atan(α/2). The stabilizing region is the exact set of (K, K_i) at the loop's K_d, from the "
     "D-decomposition boundaries (real roots at z = 1 / s = 0 and z = −1, complex roots solved along the unit circle / "
-    "imaginary axis); the margin part keeps |GM| and PM at the design.min_* limits.";
+    "imaginary axis); the margin part keeps |GM| and PM at the design.min_* limits. Regions are traced for K above "
+    "1e-3 of their extent (closer to K = 0 the closed-loop poles cluster at z = 1 / s = 0, where no root test is "
+    "reliable), so the lower end of each K extent is that limit, not a boundary.";
 
 const char* const kSensitivityBandNote =
     "A loop with integral action has |S| ~ ω² instead of ~ω well below crossover, so it must win the low band on "
@@ -307,7 +309,7 @@ std::string DesignMarkdown(const sim::DesignStudy& s) {
   md << loops.Render() << "\n";
   md << kKmaxNote << "\n\n";
   md << "## Disk margins and stabilizing regions\n\n";
-  MarkdownTable robust({"loop", "disk α", "disk gain interval", "disk phase [deg]", "stabilizing K (at K_d)",
+  MarkdownTable robust({"loop", "disk α", "disk gain interval", "disk phase [deg]", "K extent of the region",
                         "max K_i [1/s]", "K meeting margins", "max K_i meeting margins [1/s]", "loop inside / meets"});
   auto range = [](const std::optional<std::pair<double, double>>& r) {
     return r ? FormatSignificant(r->first, 4) + "–" + FormatSignificant(r->second, 4) : std::string("empty");
