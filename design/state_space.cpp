@@ -39,6 +39,10 @@ StateSpace ToStateSpace(const TransferFunction& g) {
   return ToStateSpace(g.num, g.den);
 }
 
+namespace {
+constexpr double kMaxBalancingExponent = 64.0;  // scales stay within 2^±64
+}  // namespace
+
 Eigen::VectorXd BalancingScales(const Eigen::MatrixXd& M) {
   const Eigen::Index n = M.rows();
   Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
@@ -51,6 +55,8 @@ Eigen::VectorXd BalancingScales(const Eigen::MatrixXd& M) {
       const double r = B.row(i).norm() - std::abs(B(i, i));
       if (c <= 0.0 || r <= 0.0) continue;
       const double f = std::exp2(std::round(0.5 * std::log2(r / c)));
+      // A reducible matrix (e.g. a zero row) has no finite balance: bounded scales end the drift.
+      if (std::abs(std::log2(d(i) * f)) > kMaxBalancingExponent) continue;
       if ((c * f) * (c * f) + (r / f) * (r / f) < 0.95 * (c * c + r * r)) {
         converged = false;
         d(i) *= f;

@@ -40,5 +40,22 @@ TEST(StateSpace, BalancingIsASimilarityThatEqualisesNorms) {
   EXPECT_THROW(ToStateSpace(Polynomial{1.0, 0.0, 0.0}, Polynomial{1.0, 1.0}), std::invalid_argument);
 }
 
+// A reducible matrix (zero last row, as in the augmented state of a fractionally delayed ZOH
+// model) has no finite balance; the scales stay finite and the characteristic polynomial is
+// det of the leading block times x. Found by the design property test: the same block in a
+// 0.64 s sampled model had made the scales, and the discrete transfer function, NaN.
+TEST(StateSpace, BalancingAReducibleMatrixStaysFinite) {
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(3, 3);
+  M << 1.0, 0.01, 2.0,
+       -5e-5, 0.99, 0.02,
+       0.0, 0.0, 0.0;
+  const Eigen::VectorXd d = BalancingScales(M);
+  EXPECT_TRUE(d.allFinite());
+  const Polynomial p = CharacteristicPolynomial(M);
+  // det(xI − M) = x·((x − 1)(x − 0.99) + 5e-7).
+  const Polynomial expected = Polynomial{1.0, 0.0} * Polynomial{1.0, -1.99, 0.99 + 5e-7};
+  for (int i = 0; i <= 3; ++i) EXPECT_NEAR(p.Coefficient(i), expected.Coefficient(i), 1e-12);
+}
+
 }  // namespace
 }  // namespace dctsync::design
