@@ -49,6 +49,13 @@ std::vector<double> MajorTicks(const AxisRange& range, AxisScale scale) {
   }
   const double step = NiceStep(range.low, range.high);
   const double span = range.high - range.low;
+  // Tick indices must stay exact integers (|low/step| < 2^53): a range far narrower than its
+  // distance from 0, or not finite, gets its two ends as ticks instead.
+  if (!std::isfinite(span) || !(span > 0.0) || !(std::max(std::abs(range.low), std::abs(range.high)) / step < 1e15)) {
+    if (std::isfinite(range.low)) ticks.push_back(range.low);
+    if (std::isfinite(range.high) && range.high != range.low) ticks.push_back(range.high);
+    return ticks;
+  }
   for (double k = std::ceil(range.low / step - 1e-9); k * step <= range.high + 1e-9 * span; k += 1.0)
     ticks.push_back(k * step);
   return ticks;

@@ -55,6 +55,16 @@ TEST(NiceTicks, StepsAreOneTwoTwoAndAHalfOrFiveTimesAPowerOfTen) {
   EXPECT_EQ(FormatTick(3e5, 1e5), "3e+05");
 }
 
+// Found by the design property test (trial 1358 of 3000, a design.html plot): on a range far
+// narrower than its distance from 0, k += 1 no longer changed the tick index and the loop only
+// ended when memory did.
+TEST(NiceTicks, NarrowRangeFarFromZeroOrNonFiniteGetsItsEnds) {
+  const std::vector<double> far = MajorTicks({1e20, 1e20 + 1e4}, AxisScale::kLinear);
+  EXPECT_EQ(far, (std::vector<double>{1e20, 1e20 + 1e4}));
+  EXPECT_EQ(MajorTicks({0.0, INFINITY}, AxisScale::kLinear), (std::vector<double>{0.0}));
+  EXPECT_EQ(MajorTicks({2.0, 2.0}, AxisScale::kLinear), (std::vector<double>{2.0}));
+}
+
 TEST(NiceTicks, LogRangeIsWholeDecadesAndIgnoresNonPositiveValues) {
   const AxisRange r = AutoRange({0.0, -3.0, 2.0, 800.0}, AxisScale::kLog10);
   EXPECT_DOUBLE_EQ(r.low, 1.0);
