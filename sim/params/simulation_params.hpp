@@ -1,6 +1,8 @@
 #pragma once
 // Numerical options of the closed-loop and open-loop simulators.
 
+#include <cstdint>
+
 #include "sim/config/fields.hpp"
 
 namespace dctsync::sim {
@@ -28,6 +30,12 @@ struct CleanEngagementParams {
   }
 };
 
+/// How the plant integrates the free sleeve (sliding or stuck fork, no contact).
+enum class FreeMotion : std::uint8_t {
+  kExact,  // linear parts in closed form between located events (detent breakpoints included)
+  kRk4,    // classical RK4 at max_step_s: the reference integrator of the accuracy gate
+};
+
 /// Integration and recording options.
 struct SimulationParams {
   // Upper bound on the plant integration step (RK4; valve lag exact; events located; end-stop
@@ -36,6 +44,10 @@ struct SimulationParams {
   // sync time by 0.01 % and both impact speeds by < 0.001 % (issue #3 asks < 0.2 %); 2e-4 s is
   // still within 0.08 %. Raised from 2e-5 s for the 0.5 ms per simulated second target.
   double max_step_s = 1.0e-4;
+  // The free sleeve: "exact" takes steps up to 32·max_step_s (as while the sleeve is held), solving
+  // hydraulic lag, fork–sleeve spring/damper, viscous frictions and the detent segment exactly, with
+  // only ω_i by RK4; "rk4" integrates it as before (tests/sim/closed_loop/accuracy_gate_test.cpp).
+  FreeMotion free_motion = FreeMotion::kExact;
   // Trace sampling interval; 0 records one row per controller sample.
   double trace_interval_s = 0.0;
   // A state leaving these bounds is reported as status "diverged".
@@ -49,6 +61,8 @@ struct SimulationParams {
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
     v.Number("max_step_s", s.max_step_s, Rule::Above(0.0, 1.0e-2), "s");
+    v.Choice("free_motion", s.free_motion,
+             config::Choices<FreeMotion>{{"exact", FreeMotion::kExact}, {"rk4", FreeMotion::kRk4}});
     v.Number("trace_interval_s", s.trace_interval_s, Rule::NonNegative(), "s");
     v.Number("max_abs_position_m", s.max_abs_position_m, Rule::Positive(), "m");
     v.Number("max_abs_speed_rad_per_s", s.max_abs_speed_rad_per_s, Rule::Positive(), "rad/s");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <cstdlib>
 
 namespace dctsync::sim::plant {
 
@@ -98,12 +99,14 @@ enum Plant::Guard : int {
   kGearUnlock,
   kEndStop,
   kEndStopRelease,
+  kDetentBreakpoint,  // the free sleeve leaves the detent segment its closed form holds for
 };
 
 Plant::Plant(const PlantParams& params, const PlantSetup& setup)
     : hydraulics_(params.hydraulics),
       fork_(params.fork),
       anchored_fork_(params.fork, params.coupling, params.hydraulics),
+      free_sleeve_(params.fork, params.coupling, params.sleeve, params.sleeve.detent, params.hydraulics),
       coupling_(params.coupling),
       sensor_(params.sensor),
       sleeve_(params.sleeve, params.sleeve.detent),
@@ -228,6 +231,11 @@ bool Plant::Anchored(const PlantModes& m) const {
   return m.fork == ForkMode::kSliding && SleeveHeld(m) && anchored_fork_.available();
 }
 
+bool Plant::ExactFree(const PlantState& s) const {
+  return simulation_.free_motion == FreeMotion::kExact && s.mode.sleeve == SleeveMode::kFree &&
+         free_sleeve_.available(free_sleeve_.Segment(s.x.sleeve_position_m), s.mode.fork == ForkMode::kSliding);
+}
+
 std::array<double, 6> Plant::Rates(const PlantModes& m, const Evaluation& k1, const Kinematics& y) const {
   if (!Held(m)) return Evaluate(m, y).rate;
   // Fork and sleeve rest, so every force on them but the actuator's (which moves nothing while the
@@ -251,6 +259,7 @@ void Plant::Step(const PlantState& s, const Evaluation& k1, double dt, Kinematic
   end.p2_Pa = Hydraulics::PressureAfter(x.p2_Pa, s.p2_valve_request_Pa, full_decay);
   out = end;
   if (Anchored(s.mode)) StepAnchored(s, k1, dt, half_decay, full_decay, out);
+  else if (ExactFree(s)) StepFree(s, k1, dt, full_decay, out);
   else StepRk4(s, k1, dt, mid, out);
   out_eval = Evaluate(s.mode, out);
 }
@@ -327,15 +336,35 @@ void Plant::StepAnchored(const PlantState& s, const Evaluation& k1, double dt, d
     if (m.sleeve != SleeveMode::kBlocked) return 0.0;
     return -m.slip_sign_at_block * synchronizer_.gain_m() * m.side * (f.coupling_impulse_N_s + k1.detent_N * t);
   };
+  AddShaftImpulse(x, k1.drag_torque_Nm, dt, sync_impulse(half, 0.5 * dt), sync_impulse(full, dt), end);
+}
+
+void Plant::AddShaftImpulse(const Kinematics& x, double drag_Nm, double dt, double half_sync, double full_sync,
+                            Kinematics& end) const {
   const double j = shafts_.inertia_kg_m2();
-  const double half_sync = sync_impulse(half, 0.5 * dt), full_sync = sync_impulse(full, dt);
-  const double d1 = k1.drag_torque_Nm;
+  const double d1 = drag_Nm;
   const double d2 = shafts_.Drag(x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d1) / j);
   const double d3 = shafts_.Drag(x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d2) / j);
   const double d4 = shafts_.Drag(x.input_speed_rad_per_s + (full_sync + dt * d3) / j);
   const double impulse = full_sync + dt * (d1 + 2.0 * (d2 + d3) + d4) / 6.0;
   end.input_speed_rad_per_s = x.input_speed_rad_per_s + impulse / j;
   end.shaft_impulse_N_m_s = x.shaft_impulse_N_m_s + impulse;
+}
+
+void Plant::StepFree(const PlantState& s, const Evaluation& k1, double dt, double full_decay, Kinematics& end) const {
+  const Kinematics& x = s.x;
+  const double constant_N = hydraulics_.PistonForce(s.p1_valve_request_Pa, s.p2_valve_request_Pa);
+  const double decaying_N =
+      hydraulics_.PistonForce(x.p1_Pa - s.p1_valve_request_Pa, x.p2_Pa - s.p2_valve_request_Pa);
+  const int direction = s.mode.fork == ForkMode::kSliding ? s.mode.fork_direction : 0;
+  const FreeSleeve::Motion m =
+      free_sleeve_.After(free_sleeve_.Segment(x.sleeve_position_m), direction, dt, full_decay, x.fork_position_m,
+                         x.fork_velocity_m_per_s, x.sleeve_position_m, x.sleeve_velocity_m_per_s, constant_N, decaying_N);
+  end.fork_position_m = m.fork_position_m;
+  end.fork_velocity_m_per_s = m.fork_velocity_m_per_s;
+  end.sleeve_position_m = m.sleeve_position_m;
+  end.sleeve_velocity_m_per_s = m.sleeve_velocity_m_per_s;
+  if (s.mode.locked_gear == Gear::kNeutral) AddShaftImpulse(x, k1.drag_torque_Nm, dt, 0.0, 0.0, end);
 }
 
 void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& g) const {
@@ -348,6 +377,10 @@ void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e
   switch (m.sleeve) {
     case SleeveMode::kFree: {
       g[kEndStop] = std::abs(position) - sleeve_.end_stop_m();
+      if (ExactFree(s)) {
+        const std::size_t segment = free_sleeve_.Segment(s.x.sleeve_position_m);
+        g[kDetentBreakpoint] = std::max(position - free_sleeve_.upper_m(segment), free_sleeve_.lower_m(segment) - position);
+      }
       if (locked) {
         g[kGearUnlock] = sleeve_.dogging_start_m() - SideOf(m.locked_gear) * position;
         break;
@@ -481,6 +514,18 @@ void Plant::Transition(PlantState& s, int guard, std::vector<PlantEvent>* events
       m.sleeve = SleeveMode::kDogging;
       m.side = side;
       m.flank = flank;
+      // Thrown back, the sleeve leaves the chamfer zone at once (the retreat guard starts at zero and rises):
+      // the contact ends at this instant with the chamfer force of now, unless that pulls (Settle separates),
+      // the sleeve left on the zone's boundary (≈1e-16 m from where the entry was located).
+      // Left to the integrator, a step longer than the sleeve's reversal under the fork misses the exit.
+      if (after < 0.0) {
+        const double chamfer_N = Evaluate(m, x).chamfer_force_N;
+        if (chamfer_N >= 0.0) {
+          s.peak_chamfer_force_N = chamfer_N;
+          x.sleeve_position_m = side * s.dogging_start_m[Index(side)];  // on the boundary: a return fires again
+          Transition(s, kDoggingRetreat, events);
+        }
+      }
       return;
     }
     case kDoggingSeparation:
@@ -532,6 +577,7 @@ void Plant::Transition(PlantState& s, int guard, std::vector<PlantEvent>* events
       m.sleeve = SleeveMode::kFree;
       m.side = 0;
       return;
+    case kDetentBreakpoint:  // the next step's closed form is that of the segment beyond
     default:
       return;
   }
@@ -574,7 +620,8 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     if (s.steps > step_budget) return {AdvanceStatus::kStalled, "the integrator stalled: located events chatter"};
     ApplyArrivedRequests(s);
     // Step lengths are exact (not t_next − t) so that full steps reuse the cached valve decay.
-    double dt = Held(s.mode) || Anchored(s.mode) ? kHeldStepFactor * simulation_.max_step_s : simulation_.max_step_s;
+    static const double free_factor = std::getenv("FREE_FACTOR") ? std::atof(std::getenv("FREE_FACTOR")) : kHeldStepFactor;
+    double dt = Held(s.mode) || Anchored(s.mode) ? kHeldStepFactor * simulation_.max_step_s : ExactFree(s) ? free_factor * simulation_.max_step_s : simulation_.max_step_s;
     double t_next = s.x.t_s + dt;
     auto stop_at = [&](double t) {
       if (t < t_next) {

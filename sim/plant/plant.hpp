@@ -13,7 +13,9 @@
 // Advance integrates with classical RK4 and a step bounded by SimulationParams::max_step_s (32 times
 // that while the sleeve is held: with the fork stuck only ω_i is integrated; with the fork sliding
 // against the blocked or end-stopped sleeve the fork follows its closed form, AnchoredFork, and ω_i
-// takes the sync impulse from it). The
+// takes the sync impulse from it; and 32 times that while the sleeve is free: fork and sleeve follow
+// their closed form FreeSleeve on one detent segment, the breakpoints being located events, and only
+// ω_i is integrated, by RK4 on the drag). The
 // valve lag is solved exactly inside each step, and steps end exactly at the arrival instants
 // of delayed pressure requests. Every other discontinuity is located by root finding on a guard
 // function (to ≈1e-13 s) and handled there: fork stick↔slip, arrival at ±l_synch (blocking or
@@ -33,6 +35,7 @@
 #include "sim/plant/coupling.hpp"
 #include "sim/plant/dogging.hpp"
 #include "sim/plant/fork.hpp"
+#include "sim/plant/free_sleeve.hpp"
 #include "sim/plant/hydraulics.hpp"
 #include "sim/plant/plant_state.hpp"
 #include "sim/plant/position_sensor.hpp"
@@ -111,7 +114,7 @@ class Plant {
  private:
   struct Evaluation;
   enum Guard : int;
-  static constexpr int kGuardCount = 13;
+  static constexpr int kGuardCount = 14;
   using GuardValues = std::array<double, kGuardCount>;
 
   // True when the fork is stuck and the sleeve blocked or at an end stop: nothing stiff moves, only
@@ -120,6 +123,9 @@ class Plant {
   // True when the fork slides against a held sleeve (blocked or at an end stop) and AnchoredFork
   // moves it in closed form.
   bool Anchored(const PlantModes& mode) const;
+  // True when the sleeve is free and FreeSleeve moves fork and sleeve in closed form on the detent
+  // segment holding the sleeve at the start of the step (simulation.free_motion = "exact").
+  bool ExactFree(const PlantState& s) const;
   Evaluation Evaluate(const PlantModes& mode, const Kinematics& x) const;
   // The RK4 stage rates at `y`; in a held mode only ω_i's, with the other forces taken from `k1`.
   std::array<double, 6> Rates(const PlantModes& mode, const Evaluation& k1, const Kinematics& y) const;
@@ -133,6 +139,13 @@ class Plant {
   // The closed-form step of Step for an Anchored mode, given the valve decays over dt/2 and dt.
   void StepAnchored(const PlantState& s, const Evaluation& k1, double dt, double half_decay, double full_decay,
                     Kinematics& end) const;
+  // The closed-form step of Step for an ExactFree state, given the valve decay over dt.
+  void StepFree(const PlantState& s, const Evaluation& k1, double dt, double full_decay, Kinematics& end) const;
+  // Sets ω_i and the shaft impulse at the end of a step of length dt from `x` on which the sync torque
+  // gives the impulses `half_sync`, `full_sync` over dt/2 and dt in closed form, the drag (torque
+  // `drag_Nm` at `x`) by RK4 on ω_i − ∫M_a dt / J_i.
+  void AddShaftImpulse(const Kinematics& x, double drag_Nm, double dt, double half_sync, double full_sync,
+                       Kinematics& end) const;
   void Guards(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& g) const;
   double Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo, double g_hi) const;
   void Transition(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
@@ -146,6 +159,7 @@ class Plant {
   Hydraulics hydraulics_;
   Fork fork_;
   AnchoredFork anchored_fork_;
+  FreeSleeve free_sleeve_;
   Coupling coupling_;
   PositionSensor sensor_;
   Sleeve sleeve_;

@@ -1,0 +1,155 @@
+#include "sim/plant/free_sleeve.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace dctsync::sim::plant {
+
+namespace {
+
+using Complex = std::complex<double>;
+
+// Below this |x| φ₁(x) = (eˣ − 1)/x is summed as its series (to x⁵: truncation < |x|⁶/5040 ≈ 2e-16).
+constexpr double kSeriesBound = 1e-2;
+// A segment whose eigenvector matrix is worse conditioned than this (nearly defective modes) is left to RK4.
+constexpr double kMaxCondition = 1e10;
+
+Complex Phi1(Complex x) {
+  if (std::abs(x) < kSeriesBound)
+    return 1.0 + x * (1.0 / 2.0 + x * (1.0 / 6.0 + x * (1.0 / 24.0 + x * (1.0 / 120.0 + x * (1.0 / 720.0)))));
+  return (std::exp(x) - 1.0) / x;
+}
+
+}  // namespace
+
+template <int N>
+FreeSleeve::Modes<N> FreeSleeve::Diagonalise(const double (&a)[N][N]) {
+  using Matrix = Eigen::Matrix<double, N, N>;
+  using ComplexMatrix = Eigen::Matrix<Complex, N, N>;
+  Matrix m;
+  for (int r = 0; r < N; ++r)
+    for (int c = 0; c < N; ++c) m(r, c) = a[r][c];
+  Modes<N> out;
+  Eigen::EigenSolver<Matrix> solver(m);
+  if (solver.info() != Eigen::Success) return out;
+  const ComplexMatrix v = solver.eigenvectors();
+  const ComplexMatrix inverse = v.inverse();
+  const double condition = v.cwiseAbs().rowwise().sum().maxCoeff() * inverse.cwiseAbs().rowwise().sum().maxCoeff();
+  if (!std::isfinite(condition) || condition > kMaxCondition) return out;
+  for (int i = 0; i < N; ++i) {
+    out.eigenvalue[i] = solver.eigenvalues()(i);
+    for (int j = 0; j < N; ++j) {
+      out.vectors[i][j] = v(i, j);
+      out.inverse[i][j] = inverse(i, j);
+    }
+  }
+  out.available = true;
+  return out;
+}
+
+template <int N>
+std::array<double, N> FreeSleeve::Modes<N>::After(const std::array<double, N>& z0, const std::array<double, N>& b0,
+                                                   const std::array<double, N>& b1, double t, double decay,
+                                                   double lag_rate) const {
+  // The increment z(t) − z(0) in modal coordinates: (e^(λt) − 1)·w0 = λt·φ₁(λt)·w0.
+  std::array<Complex, N> dw{};
+  for (int i = 0; i < N; ++i) {
+    Complex w0 = 0.0, beta = 0.0, gamma = 0.0;
+    for (int j = 0; j < N; ++j) {
+      w0 += inverse[i][j] * z0[j];
+      beta += inverse[i][j] * b0[j];
+      gamma += inverse[i][j] * b1[j];
+    }
+    const Complex lambda = eigenvalue[i];
+    const Complex phi = t * Phi1(lambda * t);
+    dw[i] = phi * (lambda * w0 + beta);
+    if (gamma != 0.0) dw[i] += decay * t * Phi1((lambda + lag_rate) * t) * gamma;
+  }
+  std::array<double, N> z = z0;
+  for (int r = 0; r < N; ++r) {
+    Complex sum = 0.0;
+    for (int i = 0; i < N; ++i) sum += vectors[r][i] * dw[i];
+    z[r] += sum.real();
+  }
+  return z;
+}
+
+FreeSleeve::FreeSleeve(const ForkParams& fork, const CouplingParams& coupling, const SleeveParams& sleeve,
+                       const DetentTable& detent, const HydraulicsParams& hydraulics)
+    : fork_mass_kg_(fork.mass_kg),
+      sleeve_mass_kg_(sleeve.mass_kg),
+      stiffness_N_per_m_(coupling.stiffness_N_per_m),
+      damping_N_s_per_m_(coupling.damping_N_s_per_m),
+      coulomb_N_(fork.coulomb_friction_N),
+      lag_rate_per_s_(1.0 / hydraulics.valve_time_constant_s),
+      breakpoints_m_(detent.positions_m) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<double>& p = detent.positions_m;
+  const std::vector<double>& f = detent.forces_N;
+  std::vector<double> slopes;
+  for (std::size_t i = 0; i <= p.size(); ++i) {
+    Segment_ s{};
+    s.lower_m = i == 0 ? -inf : p[i - 1];
+    s.upper_m = i == p.size() ? inf : p[i];
+    s.force_at_lower_N = i == 0 ? f.front() : f[i - 1];
+    s.slope_N_per_m = i == 0 || i == p.size() ? 0.0 : (f[i] - f[i - 1]) / (p[i] - p[i - 1]);
+    const auto known = std::find(slopes.begin(), slopes.end(), s.slope_N_per_m);
+    s.modes = static_cast<std::size_t>(known - slopes.begin());
+    if (known == slopes.end()) slopes.push_back(s.slope_N_per_m);
+    segments_.push_back(s);
+  }
+  const double mf = fork_mass_kg_, ms = sleeve_mass_kg_, k = stiffness_N_per_m_, c = damping_N_s_per_m_;
+  const double mu_a = fork.viscous_friction_N_s_per_m, mu_s = sleeve.dynamic_friction_N_s_per_m;
+  for (const double sigma : slopes) {
+    const double sliding[4][4] = {{0.0, 1.0, 0.0, 0.0},
+                                  {-k / mf, -(c + mu_a) / mf, k / mf, c / mf},
+                                  {0.0, 0.0, 0.0, 1.0},
+                                  {k / ms, c / ms, (sigma - k) / ms, -(c + mu_s) / ms}};
+    const double stuck[2][2] = {{0.0, 1.0}, {(sigma - k) / ms, -(c + mu_s) / ms}};
+    sliding_.push_back(Diagonalise<4>(sliding));
+    stuck_.push_back(Diagonalise<2>(stuck));
+  }
+}
+
+std::size_t FreeSleeve::Segment(double position_m) const {
+  return static_cast<std::size_t>(std::upper_bound(breakpoints_m_.begin(), breakpoints_m_.end(), position_m) -
+                                  breakpoints_m_.begin());
+}
+
+bool FreeSleeve::available(std::size_t segment, bool fork_sliding) const {
+  const std::size_t m = segments_[segment].modes;
+  return fork_sliding ? sliding_[m].available : stuck_[m].available;
+}
+
+FreeSleeve::Motion FreeSleeve::After(std::size_t segment, int direction, double t, double decay, double fork_m,
+                                     double fork_m_per_s, double sleeve_m, double sleeve_m_per_s,
+                                     double piston_constant_N, double piston_decaying_N) const {
+  const Segment_& s = segments_[segment];
+  // The detent as σ·l_s + (F_lo − σ·l_lo); beyond the table σ = 0 and F_lo the end value.
+  const double detent_offset_N = s.force_at_lower_N - (s.slope_N_per_m == 0.0 ? 0.0 : s.slope_N_per_m * s.lower_m);
+  Motion out;
+  if (direction == 0) {
+    // The fork rests at fork_m: k_fs·l_f (its velocity is zero) is a constant force on the sleeve.
+    const std::array<double, 2> z = stuck_[s.modes].After(
+        {sleeve_m, sleeve_m_per_s}, {0.0, (stiffness_N_per_m_ * fork_m + detent_offset_N) / sleeve_mass_kg_}, {0.0, 0.0},
+        t, decay, lag_rate_per_s_);
+    out.fork_position_m = fork_m;
+    out.fork_velocity_m_per_s = 0.0;
+    out.sleeve_position_m = z[0];
+    out.sleeve_velocity_m_per_s = z[1];
+    return out;
+  }
+  const std::array<double, 4> z = sliding_[s.modes].After(
+      {fork_m, fork_m_per_s, sleeve_m, sleeve_m_per_s},
+      {0.0, (piston_constant_N - direction * coulomb_N_) / fork_mass_kg_, 0.0, detent_offset_N / sleeve_mass_kg_},
+      {0.0, piston_decaying_N / fork_mass_kg_, 0.0, 0.0}, t, decay, lag_rate_per_s_);
+  out.fork_position_m = z[0];
+  out.fork_velocity_m_per_s = z[1];
+  out.sleeve_position_m = z[2];
+  out.sleeve_velocity_m_per_s = z[3];
+  return out;
+}
+
+}  // namespace dctsync::sim::plant

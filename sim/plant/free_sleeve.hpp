@@ -1,0 +1,88 @@
+#pragma once
+// The free sleeve (no blocking, dogging or end-stop contact) on the fork–sleeve spring and damper,
+// solved in closed form between detent breakpoints. On one segment of the piecewise-linear detent
+// table (F_s,det = F_lo + σ·(l_s − l_lo)) and with the fork mode fixed, eqs. 2.2–2.10 are linear:
+//   sliding fork:  m_f·v̇_f = F_0 + F_1·e^(−t/a_h) − F_fs − μ_a,vf·v_f,   F_0 = A_1·r_1 − A_2·r_2 − d·f_coulomb
+//   stuck fork:    v_f = 0, l_f fixed
+//   sleeve:        m_s·v̇_s = F_fs − μ_s,df·v_s + F_lo + σ·(l_s − l_lo),   F_fs = k_fs·(l_f − l_s) + c_fs·(v_f − v_s)
+// (F_1: the part of the piston force still following the valve lag). With ż = A·z + b_0 + b_1·e^(−t/a_h),
+// A = V·Λ·V⁻¹ once per distinct slope σ, each mode w = V⁻¹z moves as
+//   w(t) = e^(λt)·w(0) + t·φ₁(λt)·V⁻¹b_0 + e^(−t/a_h)·t·φ₁((λ + 1/a_h)t)·V⁻¹b_1,  φ₁(x) = (eˣ − 1)/x,
+// exact for any step length, also where the rigid mode of a flat segment (λ = 0) makes a constant
+// force a drift, and at the valve-lag resonance λ = −1/a_h. The plant takes steps up to the next
+// located event or breakpoint instead of the stiff coupling's ≈ 1e-4 s.
+
+#include <array>
+#include <complex>
+#include <cstddef>
+#include <vector>
+
+#include "sim/params/plant_params.hpp"
+
+namespace dctsync::sim::plant {
+
+/// The free sleeve and its fork in closed form, segment by segment of the detent table.
+class FreeSleeve {
+ public:
+  /// The fork and sleeve after a step.
+  struct Motion {
+    double fork_position_m = 0.0;
+    double fork_velocity_m_per_s = 0.0;
+    double sleeve_position_m = 0.0;
+    double sleeve_velocity_m_per_s = 0.0;
+  };
+
+  /// Builds the closed forms of every detent segment from validated parameters (`detent`: the true table).
+  FreeSleeve(const ForkParams& fork, const CouplingParams& coupling, const SleeveParams& sleeve,
+             const DetentTable& detent, const HydraulicsParams& hydraulics);
+
+  /// Returns the detent segment holding `position_m`: [lower, upper) bounds, ±inf beyond the table.
+  std::size_t Segment(double position_m) const;
+  double lower_m(std::size_t segment) const { return segments_[segment].lower_m; }
+  double upper_m(std::size_t segment) const { return segments_[segment].upper_m; }
+
+  /// Returns false when the segment's modes are (nearly) defective: the caller integrates numerically.
+  bool available(std::size_t segment, bool fork_sliding) const;
+
+  /// Returns the fork and sleeve `t_s` after the given state on `segment` (the sleeve must stay inside
+  /// it), with the fork sliding in `direction` (±1) or stuck (0), the constant piston force
+  /// `piston_constant_N`, its lagging part `piston_decaying_N` and `decay` = e^(−t/a_h).
+  Motion After(std::size_t segment, int direction, double t_s, double decay, double fork_m, double fork_m_per_s,
+               double sleeve_m, double sleeve_m_per_s, double piston_constant_N, double piston_decaying_N) const;
+
+ private:
+  // ż = A·z + b_0 + b_1·e^(−t/a) diagonalised: z = Re(V·w).
+  template <int N>
+  struct Modes {
+    bool available = false;
+    std::array<std::complex<double>, N> eigenvalue{};
+    std::array<std::array<std::complex<double>, N>, N> vectors{};  // V[row][mode]
+    std::array<std::array<std::complex<double>, N>, N> inverse{};  // V⁻¹[mode][row]
+    // Returns z(t) for z(0) = z0 and the inputs b0, b1 (decay = e^(−t/a), lag_rate = 1/a).
+    std::array<double, N> After(const std::array<double, N>& z0, const std::array<double, N>& b0,
+                                const std::array<double, N>& b1, double t, double decay, double lag_rate) const;
+  };
+  template <int N>
+  static Modes<N> Diagonalise(const double (&a)[N][N]);
+
+  struct Segment_ {
+    double lower_m;
+    double upper_m;
+    double force_at_lower_N;
+    double slope_N_per_m;
+    std::size_t modes;  // index into sliding_ / stuck_ (one per distinct slope)
+  };
+
+  double fork_mass_kg_;
+  double sleeve_mass_kg_;
+  double stiffness_N_per_m_;
+  double damping_N_s_per_m_;
+  double coulomb_N_;
+  double lag_rate_per_s_;  // 1/a_h
+  std::vector<double> breakpoints_m_;
+  std::vector<Segment_> segments_;
+  std::vector<Modes<4>> sliding_;  // [l_f, v_f, l_s, v_s]
+  std::vector<Modes<2>> stuck_;    // [l_s, v_s]
+};
+
+}  // namespace dctsync::sim::plant
