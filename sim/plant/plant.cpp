@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <cstdlib>
 
 namespace dctsync::sim::plant {
 
@@ -408,6 +407,66 @@ void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e
   }
 }
 
+void Plant::GuardSlopes(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& d) const {
+  d.fill(0.0);
+  const PlantModes& m = s.mode;
+  if (m.fork == ForkMode::kSliding) d[kForkStop] = -m.fork_direction * e.rate[1];
+  const double position = x.sleeve_position_m, v = x.sleeve_velocity_m_per_s;
+  switch (m.sleeve) {
+    case SleeveMode::kFree: {
+      d[kEndStop] = SideOf(position) * v;
+      if (m.locked_gear != Gear::kNeutral) {
+        d[kGearUnlock] = -SideOf(m.locked_gear) * v;
+      } else {
+        d[kSyncPositive] = v;
+        d[kSyncNegative] = -v;
+        d[kDoggingEntry] = SideOf(position) * v;
+        d[kGearLock] = SideOf(position) * v;
+      }
+      if (ExactFree(s)) {
+        const std::size_t segment = free_sleeve_.Segment(s.x.sleeve_position_m);
+        d[kDetentBreakpoint] =
+            position - free_sleeve_.upper_m(segment) > free_sleeve_.lower_m(segment) - position ? v : -v;
+      }
+      return;
+    }
+    case SleeveMode::kDogging:
+      d[kDoggingRetreat] = -m.side * v;
+      d[kGearLock] = m.side * v;
+      return;
+    default:
+      return;
+  }
+}
+
+double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const GuardValues& g0, double dt,
+                             const Kinematics& x1, const Evaluation& e1, const GuardValues& g1) const {
+  GuardValues d0, d1, g, d;
+  GuardSlopes(s, s.x, k1, d0);
+  GuardSlopes(s, x1, e1, d1);
+  Kinematics x;
+  Evaluation e;
+  double shortest = dt;
+  for (int i = 0; i < kGuardCount; ++i) {
+    if (!(g0[i] < 0.0 && g1[i] < 0.0 && d0[i] > 0.0 && d1[i] < 0.0)) continue;
+    // The guard rises and falls again inside the step: bisect on its slope for the maximum, stopping
+    // as soon as the guard is found to have reached zero.
+    double lo = 0.0, hi = dt;
+    for (int iteration = 0; iteration < kPeakBisections; ++iteration) {
+      const double mid = 0.5 * (lo + hi);
+      Step(s, k1, mid, x, e);
+      Guards(s, x, e, g);
+      if (g[i] >= 0.0) {
+        shortest = std::min(shortest, mid);
+        break;
+      }
+      GuardSlopes(s, x, e, d);
+      (d[i] > 0.0 ? lo : hi) = mid;
+    }
+  }
+  return shortest;
+}
+
 double Plant::Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo,
                      double g_hi) const {
   // Illinois regula falsi on the step length; returns a length at which the guard has fired. A
@@ -620,8 +679,8 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     if (s.steps > step_budget) return {AdvanceStatus::kStalled, "the integrator stalled: located events chatter"};
     ApplyArrivedRequests(s);
     // Step lengths are exact (not t_next − t) so that full steps reuse the cached valve decay.
-    static const double free_factor = std::getenv("FREE_FACTOR") ? std::atof(std::getenv("FREE_FACTOR")) : kHeldStepFactor;
-    double dt = Held(s.mode) || Anchored(s.mode) ? kHeldStepFactor * simulation_.max_step_s : ExactFree(s) ? free_factor * simulation_.max_step_s : simulation_.max_step_s;
+    double dt = Held(s.mode) || Anchored(s.mode) || ExactFree(s) ? kHeldStepFactor * simulation_.max_step_s
+                                                                 : simulation_.max_step_s;
     double t_next = s.x.t_s + dt;
     auto stop_at = [&](double t) {
       if (t < t_next) {
@@ -633,6 +692,12 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     if (s.pending_head < s.pending.size()) stop_at(s.pending[s.pending_head].arrival_s);
     Step(s, k1, dt, x1, e1);
     Guards(s, x1, e1, g1);
+    if (const double hidden = HiddenCrossing(s, k1, g0, dt, x1, e1, g1); hidden < dt) {
+      dt = hidden;
+      t_next = s.x.t_s + dt;
+      Step(s, k1, dt, x1, e1);
+      Guards(s, x1, e1, g1);
+    }
     double tau = dt;
     int first = -1;  // the guard that fires first
     for (int i = 0; i < kGuardCount; ++i)
@@ -670,13 +735,16 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
       g0 = g1;
       continue;
     }
-    // The fork and the sleeve switch independently: one located instant may switch both.
+    // The fork, the sleeve and the detent segment switch independently: one located instant may switch
+    // each (the breakpoints coincide with l_synch, l_dogg,start and the end stops in the default table).
+    auto group = [](int guard) { return guard == kForkStop || guard == kForkBreakaway ? 0 : guard == kDetentBreakpoint ? 2 : 1; };
+    std::array<bool, 3> switched{};
+    switched[group(first)] = true;
     Transition(s, first, events);
-    const bool fork_first = first == kForkStop || first == kForkBreakaway;
     for (int i = 0; i < kGuardCount; ++i)
-      if ((i == kForkStop || i == kForkBreakaway) != fork_first && Fires(g0[i], g1[i])) {
+      if (!switched[group(i)] && Fires(g0[i], g1[i])) {
+        switched[group(i)] = true;
         Transition(s, i, events);
-        break;
       }
     Settle(s, events);
     k1 = Evaluate(s.mode, s.x);

@@ -147,6 +147,12 @@ class Plant {
   void AddShaftImpulse(const Kinematics& x, double drag_Nm, double dt, double half_sync, double full_sync,
                        Kinematics& end) const;
   void Guards(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& g) const;
+  // Sets `d` to the slopes dg/dt of the guards at `x` that have one in closed form (0 for the others).
+  void GuardSlopes(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& d) const;
+  // Returns a step length ≤ dt at which a guard that is negative at both ends of the step from `s` to
+  // `x1` but rises and falls inside it has reached zero (a double crossing the ends do not show); dt if none.
+  double HiddenCrossing(const PlantState& s, const Evaluation& k1, const GuardValues& g0, double dt,
+                        const Kinematics& x1, const Evaluation& e1, const GuardValues& g1) const;
   double Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo, double g_hi) const;
   void Transition(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
   void Redraw(PlantState& s, int side) const;
