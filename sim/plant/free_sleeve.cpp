@@ -16,16 +16,30 @@ constexpr double kSeriesBound = 1e-2;
 // A segment whose eigenvector matrix is worse conditioned than this (nearly defective modes) is left to RK4.
 constexpr double kMaxCondition = 1e10;
 
-Complex Phi1(Complex x) {
+// Returns t·φ₁(x) for x = λt given e = eˣ and 1/λ (the series where |x| is small; then 1/λ is unused).
+template <class T>
+T TimesPhi1(T x, double t, T e, T inverse_lambda) {
   if (std::abs(x) < kSeriesBound)
-    return 1.0 + x * (1.0 / 2.0 + x * (1.0 / 6.0 + x * (1.0 / 24.0 + x * (1.0 / 120.0 + x * (1.0 / 720.0)))));
-  return (std::exp(x) - 1.0) / x;
+    return t * (1.0 + x * (1.0 / 2.0 + x * (1.0 / 6.0 + x * (1.0 / 24.0 + x * (1.0 / 120.0 + x * (1.0 / 720.0))))));
+  return (e - 1.0) * inverse_lambda;
+}
+
+// The modal increment of FreeSleeve's closed form for one mode (see the header), in T = double or complex.
+template <class T>
+T ModalIncrement(T lambda, T inverse_lambda, T inverse_lagged, T w0, T beta, T gamma, double t, double decay,
+                 double lag_rate) {
+  const T x = lambda * t;
+  const T e = std::exp(x);
+  T dw = TimesPhi1(x, t, e, inverse_lambda) * (lambda * w0 + beta);
+  // e^(−t/a)·t·φ₁((λ + 1/a)t) with e^((λ + 1/a)t) = eˣ / decay.
+  if (gamma != 0.0) dw += decay * TimesPhi1(x + lag_rate * t, t, e / decay, inverse_lagged) * gamma;
+  return dw;
 }
 
 }  // namespace
 
 template <int N>
-FreeSleeve::Modes<N> FreeSleeve::Diagonalise(const double (&a)[N][N]) {
+FreeSleeve::Modes<N> FreeSleeve::Diagonalise(const double (&a)[N][N], double lag_rate) {
   using Matrix = Eigen::Matrix<double, N, N>;
   using ComplexMatrix = Eigen::Matrix<Complex, N, N>;
   Matrix m;
@@ -38,11 +52,17 @@ FreeSleeve::Modes<N> FreeSleeve::Diagonalise(const double (&a)[N][N]) {
   const ComplexMatrix inverse = v.inverse();
   const double condition = v.cwiseAbs().rowwise().sum().maxCoeff() * inverse.cwiseAbs().rowwise().sum().maxCoeff();
   if (!std::isfinite(condition) || condition > kMaxCondition) return out;
+  out.real = true;
   for (int i = 0; i < N; ++i) {
-    out.eigenvalue[i] = solver.eigenvalues()(i);
+    const Complex lambda = solver.eigenvalues()(i);
+    out.eigenvalue[i] = lambda;
+    out.inverse_eigenvalue[i] = lambda == 0.0 ? 0.0 : 1.0 / lambda;
+    out.inverse_lagged[i] = lambda + lag_rate == 0.0 ? 0.0 : 1.0 / (lambda + lag_rate);
+    if (lambda.imag() != 0.0) out.real = false;
     for (int j = 0; j < N; ++j) {
       out.vectors[i][j] = v(i, j);
       out.inverse[i][j] = inverse(i, j);
+      if (v(i, j).imag() != 0.0 || inverse(i, j).imag() != 0.0) out.real = false;
     }
   }
   out.available = true;
@@ -53,7 +73,25 @@ template <int N>
 std::array<double, N> FreeSleeve::Modes<N>::After(const std::array<double, N>& z0, const std::array<double, N>& b0,
                                                    const std::array<double, N>& b1, double t, double decay,
                                                    double lag_rate) const {
-  // The increment z(t) − z(0) in modal coordinates: (e^(λt) − 1)·w0 = λt·φ₁(λt)·w0.
+  // The increment z(t) − z(0), mode by mode: (e^(λt) − 1)·w0 = λ·t·φ₁(λt)·w0.
+  std::array<double, N> z = z0;
+  if (real) {
+    std::array<double, N> dw{};
+    for (int i = 0; i < N; ++i) {
+      double w0 = 0.0, beta = 0.0, gamma = 0.0;
+      for (int j = 0; j < N; ++j) {
+        const double u = inverse[i][j].real();
+        w0 += u * z0[j];
+        beta += u * b0[j];
+        gamma += u * b1[j];
+      }
+      dw[i] = ModalIncrement(eigenvalue[i].real(), inverse_eigenvalue[i].real(), inverse_lagged[i].real(), w0, beta,
+                             gamma, t, decay, lag_rate);
+    }
+    for (int r = 0; r < N; ++r)
+      for (int i = 0; i < N; ++i) z[r] += vectors[r][i].real() * dw[i];
+    return z;
+  }
   std::array<Complex, N> dw{};
   for (int i = 0; i < N; ++i) {
     Complex w0 = 0.0, beta = 0.0, gamma = 0.0;
@@ -62,12 +100,8 @@ std::array<double, N> FreeSleeve::Modes<N>::After(const std::array<double, N>& z
       beta += inverse[i][j] * b0[j];
       gamma += inverse[i][j] * b1[j];
     }
-    const Complex lambda = eigenvalue[i];
-    const Complex phi = t * Phi1(lambda * t);
-    dw[i] = phi * (lambda * w0 + beta);
-    if (gamma != 0.0) dw[i] += decay * t * Phi1((lambda + lag_rate) * t) * gamma;
+    dw[i] = ModalIncrement(eigenvalue[i], inverse_eigenvalue[i], inverse_lagged[i], w0, beta, gamma, t, decay, lag_rate);
   }
-  std::array<double, N> z = z0;
   for (int r = 0; r < N; ++r) {
     Complex sum = 0.0;
     for (int i = 0; i < N; ++i) sum += vectors[r][i] * dw[i];
@@ -108,8 +142,10 @@ FreeSleeve::FreeSleeve(const ForkParams& fork, const CouplingParams& coupling, c
                                   {0.0, 0.0, 0.0, 1.0},
                                   {k / ms, c / ms, (sigma - k) / ms, -(c + mu_s) / ms}};
     const double stuck[2][2] = {{0.0, 1.0}, {(sigma - k) / ms, -(c + mu_s) / ms}};
-    sliding_.push_back(Diagonalise<4>(sliding));
-    stuck_.push_back(Diagonalise<2>(stuck));
+    sliding_.push_back(Diagonalise<4>(sliding, lag_rate_per_s_));
+    stuck_.push_back(Diagonalise<2>(stuck, lag_rate_per_s_));
+    all_sliding_available_ = all_sliding_available_ && sliding_.back().available;
+    all_stuck_available_ = all_stuck_available_ && stuck_.back().available;
   }
 }
 

@@ -41,8 +41,11 @@ class FreeSleeve {
   double lower_m(std::size_t segment) const { return segments_[segment].lower_m; }
   double upper_m(std::size_t segment) const { return segments_[segment].upper_m; }
 
-  /// Returns false when the segment's modes are (nearly) defective: the caller integrates numerically.
-  bool available(std::size_t segment, bool fork_sliding) const;
+  /// Returns false when the modes of the segment holding `position_m` are (nearly) defective: the
+  /// caller integrates numerically there.
+  bool available_at(double position_m, bool fork_sliding) const {
+    return (fork_sliding ? all_sliding_available_ : all_stuck_available_) || available(Segment(position_m), fork_sliding);
+  }
 
   /// Returns the fork and sleeve `t_s` after the given state on `segment` (the sleeve must stay inside
   /// it), with the fork sliding in `direction` (±1) or stuck (0), the constant piston force
@@ -51,11 +54,14 @@ class FreeSleeve {
                double sleeve_m, double sleeve_m_per_s, double piston_constant_N, double piston_decaying_N) const;
 
  private:
-  // ż = A·z + b_0 + b_1·e^(−t/a) diagonalised: z = Re(V·w).
+  // ż = A·z + b_0 + b_1·e^(−t/a) diagonalised: z = Re(V·w); real arithmetic when every λ is real.
   template <int N>
   struct Modes {
     bool available = false;
+    bool real = false;
     std::array<std::complex<double>, N> eigenvalue{};
+    std::array<std::complex<double>, N> inverse_eigenvalue{};      // 1/λ (0 for λ = 0)
+    std::array<std::complex<double>, N> inverse_lagged{};          // 1/(λ + 1/a) (0 at the resonance)
     std::array<std::array<std::complex<double>, N>, N> vectors{};  // V[row][mode]
     std::array<std::array<std::complex<double>, N>, N> inverse{};  // V⁻¹[mode][row]
     // Returns z(t) for z(0) = z0 and the inputs b0, b1 (decay = e^(−t/a), lag_rate = 1/a).
@@ -63,7 +69,7 @@ class FreeSleeve {
                                 const std::array<double, N>& b1, double t, double decay, double lag_rate) const;
   };
   template <int N>
-  static Modes<N> Diagonalise(const double (&a)[N][N]);
+  static Modes<N> Diagonalise(const double (&a)[N][N], double lag_rate);
 
   struct Segment_ {
     double lower_m;
@@ -72,6 +78,8 @@ class FreeSleeve {
     double slope_N_per_m;
     std::size_t modes;  // index into sliding_ / stuck_ (one per distinct slope)
   };
+
+  bool available(std::size_t segment, bool fork_sliding) const;
 
   double fork_mass_kg_;
   double sleeve_mass_kg_;
@@ -83,6 +91,8 @@ class FreeSleeve {
   std::vector<Segment_> segments_;
   std::vector<Modes<4>> sliding_;  // [l_f, v_f, l_s, v_s]
   std::vector<Modes<2>> stuck_;    // [l_s, v_s]
+  bool all_sliding_available_ = true;
+  bool all_stuck_available_ = true;
 };
 
 }  // namespace dctsync::sim::plant

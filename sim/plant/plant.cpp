@@ -18,6 +18,11 @@ constexpr std::uint64_t kStallSteps = 20000;  // steps beyond the regular ones b
 constexpr double kHeldStepFactor = 32.0;
 // Bisections locating the sync-force maximum inside a long blocked step (to dt·2⁻²⁴ ≈ 0.2 ns).
 constexpr int kPeakBisections = 24;
+// The search for a guard's maximum inside a step (a double crossing): at most this many evaluations,
+// ending once the bracket is below dt·2⁻²⁰ (3 ns at 3.2 ms; a maximum within ½|g''|·(3 ns)² of zero,
+// < 1e-14 m for the positions, may pass unseen).
+constexpr int kHiddenIterations = 24;
+constexpr double kHiddenResolution = 0x1.0p-20;
 
 // A guard fires when it reaches zero from below, or leaves zero upwards (a contact that was
 // released exactly at its boundary and is pushed back into it).
@@ -232,7 +237,7 @@ bool Plant::Anchored(const PlantModes& m) const {
 
 bool Plant::ExactFree(const PlantState& s) const {
   return simulation_.free_motion == FreeMotion::kExact && s.mode.sleeve == SleeveMode::kFree &&
-         free_sleeve_.available(free_sleeve_.Segment(s.x.sleeve_position_m), s.mode.fork == ForkMode::kSliding);
+         free_sleeve_.available_at(s.x.sleeve_position_m, s.mode.fork == ForkMode::kSliding);
 }
 
 std::array<double, 6> Plant::Rates(const PlantModes& m, const Evaluation& k1, const Kinematics& y) const {
@@ -444,26 +449,47 @@ double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const Gu
   GuardValues d0, d1, g, d;
   GuardSlopes(s, s.x, k1, d0);
   GuardSlopes(s, x1, e1, d1);
+  // Guards negative at both ends that rise at the start and fall at the end have a maximum inside.
+  std::array<bool, kGuardCount> rises_and_falls{};
+  for (int i = 0; i < kGuardCount; ++i) rises_and_falls[i] = g0[i] < 0.0 && g1[i] < 0.0 && d0[i] > 0.0 && d1[i] < 0.0;
   Kinematics x;
   Evaluation e;
   double shortest = dt;
-  for (int i = 0; i < kGuardCount; ++i) {
-    if (!(g0[i] < 0.0 && g1[i] < 0.0 && d0[i] > 0.0 && d1[i] < 0.0)) continue;
-    // The guard rises and falls again inside the step: bisect on its slope for the maximum, stopping
-    // as soon as the guard is found to have reached zero.
-    double lo = 0.0, hi = dt;
-    for (int iteration = 0; iteration < kPeakBisections; ++iteration) {
-      const double mid = 0.5 * (lo + hi);
-      Step(s, k1, mid, x, e);
+  // Illinois search for the root of guard `slope_guard`'s slope, returning early where any of `group`
+  // has reached zero. The sleeve-position guards (slope ±v_s) share their maximum, where v_s = 0.
+  auto search = [&](int slope_guard, auto in_group) {
+    double lo = 0.0, hi = dt, d_lo = d0[slope_guard], d_hi = d1[slope_guard];
+    int last = 0;
+    for (int iteration = 0; iteration < kHiddenIterations && hi - lo > kHiddenResolution * dt; ++iteration) {
+      double t = lo - d_lo * (hi - lo) / (d_hi - d_lo);
+      if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
+      Step(s, k1, t, x, e);
       Guards(s, x, e, g);
-      if (g[i] >= 0.0) {
-        shortest = std::min(shortest, mid);
-        break;
-      }
+      for (int i = 0; i < kGuardCount; ++i)
+        if (in_group(i) && g[i] >= 0.0) {
+          shortest = std::min(shortest, t);
+          return;
+        }
       GuardSlopes(s, x, e, d);
-      (d[i] > 0.0 ? lo : hi) = mid;
+      if (d[slope_guard] > 0.0) {
+        lo = t;
+        d_lo = d[slope_guard];
+        if (last == 1) d_hi *= 0.5;
+        last = 1;
+      } else {
+        hi = t;
+        d_hi = d[slope_guard];
+        if (last == -1) d_lo *= 0.5;
+        last = -1;
+      }
     }
-  }
+  };
+  if (rises_and_falls[kForkStop]) search(kForkStop, [](int i) { return i == kForkStop; });
+  for (int i = 0; i < kGuardCount; ++i)
+    if (i != kForkStop && rises_and_falls[i]) {
+      search(i, [&](int j) { return j != kForkStop && rises_and_falls[j]; });
+      break;
+    }
   return shortest;
 }
 
