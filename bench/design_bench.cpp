@@ -12,6 +12,9 @@
 #include "design/stability_region.hpp"
 #include "design/step_response.hpp"
 #include "design/zoh.hpp"
+#include "sim/analysis/design_study.hpp"
+#include "sim/config/config_loader.hpp"
+#include "sim/scenarios/builtin_scenarios.hpp"
 
 namespace {
 
@@ -103,5 +106,19 @@ void BM_StabilityRegionDiscretePid(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(ComputeStabilityRegion(path, kPid));
 }
 BENCHMARK(BM_StabilityRegionDiscretePid)->Unit(benchmark::kMillisecond);
+
+// The default analysis of `dctsync design` (thesis baseline, no --config), in process and without
+// writing files: the transport model G_t(s) of the plant section with its input delay, its exact ZOH
+// discretisation at T_s (fractional delay), the integrating fit and the ultimate cycle of P control,
+// the tuning rules (Ziegler–Nichols step and ultimate cycle, AMIGO, SIMC), and for each of the two
+// loops, PID and PD at K = 0.3·K̃ with one sample of control delay: k_max, gain/phase/delay margins,
+// Ms, Mt and the disk margin, the 2000-point open-loop and S/T responses, the closed-loop step, and
+// the stabilizing (K, K_i) region at its K_d (D-decomposition, with the part meeting the margins).
+void BM_DesignDefaultBothLoops(benchmark::State& state) {
+  const dctsync::config::Config config =
+      dctsync::config::ResolveConfig(dctsync::config::ConfigRequest{}, dctsync::sim::BuiltinScenarioPatch).config;
+  for (auto _ : state) benchmark::DoNotOptimize(dctsync::sim::RunDesignStudy(config).loops.size());
+}
+BENCHMARK(BM_DesignDefaultBothLoops)->Unit(benchmark::kMillisecond);
 
 }  // namespace

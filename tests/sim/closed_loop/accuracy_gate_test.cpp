@@ -5,12 +5,16 @@
 //
 // A relative bound means nothing for a metric that is (nearly) zero, so each kind of metric has an
 // absolute floor below which a difference is physically meaningless (kFloor*, justified there).
-// Cost: one production and one reference run per scenario, ≈ 30 ms per scenario in Release.
+// The reference resolves what a long step could hide; the production integrator must find the same
+// events in the same order (a missed double crossing or a different end of a Zeno series of chamfer
+// touches or end-stop bounces shows as a different event list).
+// Cost: one production and one reference run per scenario, 15–140 ms per scenario in Release on the
+// shared 2-core machine (≈ 0.7 s for all eleven).
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
+#include <cstdio>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -54,10 +58,13 @@ ClosedLoopResult Reference(const std::string& name) {
   return RunClosedLoop(ScenarioConfig(name, {step, "simulation.free_motion=rk4"}));
 }
 
-// Tracks the worst deviation of one run pair, relative to max(|reference|, floor) ≤ 1 when within.
+// Tracks the worst deviation of one run pair: as a fraction of its bound max(0.2 %·|reference|, floor)
+// (≤ 1 when within), and relative to the reference where the relative bound governs.
 struct Gate {
   double worst_ratio = 0.0;
   std::string worst;
+  double worst_relative = 0.0;
+  std::string worst_relative_name;
   void Check(const std::string& what, double value, double reference, double floor) {
     ASSERT_EQ(std::isfinite(value), std::isfinite(reference)) << what << ": " << value << " vs " << reference;
     if (!std::isfinite(reference)) return;
@@ -66,6 +73,10 @@ struct Gate {
     if (ratio > worst_ratio) {
       worst_ratio = ratio;
       worst = what;
+    }
+    if (kRelative * std::abs(reference) >= floor && std::abs(value - reference) / std::abs(reference) > worst_relative) {
+      worst_relative = std::abs(value - reference) / std::abs(reference);
+      worst_relative_name = what;
     }
     EXPECT_LE(std::abs(value - reference), allowed)
         << what << ": production " << value << ", reference " << reference << " (relative "
@@ -110,15 +121,6 @@ TEST_P(AccuracyGate, MetricsAndEventTimesMatchTheRefinedReference) {
     gate.Check(g + "sleeve_travel_left", a.sleeve_travel_left_m, b.sleeve_travel_left_m, kFloorSpeed_m_per_s * kFloorTime_s);
     gate.Check(g + "slip_left", a.slip_left_rad_per_s, b.slip_left_rad_per_s, kFloorSlip_rad_per_s);
   }
-  if (std::getenv("GATE_DUMP")) {
-    for (std::size_t i = 0; i < std::max(run.events.size(), ref.events.size()); ++i) {
-      auto pr = [](const std::vector<plant::PlantEvent>& v, std::size_t i) {
-        if (i >= v.size()) { std::printf("%-60s", ""); return; }
-        std::printf("%-20s %+d %.9f v=%+.6f val=%+.5g   ", plant::EventKindName(v[i].kind), v[i].side, v[i].t_s, v[i].sleeve_velocity_m_per_s, v[i].value);
-      };
-      std::printf("%3zu ", i); pr(run.events, i); pr(ref.events, i); std::printf("\n");
-    }
-  }
   // Every located event, in order, of the same kind and side, at the same time.
   ASSERT_EQ(run.events.size(), ref.events.size());
   double worst_event_s = 0.0;
@@ -129,9 +131,10 @@ TEST_P(AccuracyGate, MetricsAndEventTimesMatchTheRefinedReference) {
     worst_event_s = std::max(worst_event_s, std::abs(a.t_s - b.t_s));
     EXPECT_NEAR(a.t_s, b.t_s, kEventTime_s) << "event " << i << " " << plant::EventKindName(b.kind);
   }
-  std::printf("[ gate     ] %s: worst metric %s at %.3g of its bound, worst event-time deviation %.3g s, "
-              "%zu events\n", GetParam().c_str(), gate.worst.c_str(), gate.worst_ratio, worst_event_s,
-              ref.events.size());
+  std::printf("[ gate     ] %s: worst metric %s at %.3g of its bound; worst relative deviation %.3g (%s); "
+              "worst event-time deviation %.3g s over %zu events\n",
+              GetParam().c_str(), gate.worst.c_str(), gate.worst_ratio, gate.worst_relative,
+              gate.worst_relative_name.c_str(), worst_event_s, ref.events.size());
 }
 
 std::vector<std::string> ScenarioNames() {

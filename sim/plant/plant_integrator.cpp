@@ -1,0 +1,298 @@
+// The plant integrator: one step in each mode (RK4, AnchoredFork, FreeSleeve), located events, Advance.
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/plant/plant.hpp"
+#include "sim/plant/plant_internal.hpp"
+
+namespace dctsync::sim::plant {
+
+using namespace internal;
+
+std::array<double, 6> Plant::Rates(const PlantModes& m, const Evaluation& k1, const Kinematics& y) const {
+  if (!Held(m)) return Evaluate(m, y).rate;
+  // Fork and sleeve rest, so every force on them but the actuator's (which moves nothing while the
+  // fork is stuck) is that of k1; the same sums as Evaluate's, so the result is bitwise the same.
+  if (m.locked_gear != Gear::kNeutral) return {};
+  const double torque = k1.sync_torque_Nm + k1.dogging_torque_Nm + shafts_.Drag(y.input_speed_rad_per_s);
+  return {0.0, 0.0, 0.0, 0.0, torque / shafts_.inertia_kg_m2(), torque};
+}
+
+void Plant::Step(const PlantState& s, const Evaluation& k1, double dt, Kinematics& out, Evaluation& out_eval) const {
+  const bool full = dt == simulation_.max_step_s;
+  const double half_decay = full ? decay_half_ : hydraulics_.Decay(0.5 * dt);
+  const double full_decay = full ? decay_full_ : half_decay * half_decay;
+  const Kinematics& x = s.x;
+  Kinematics mid = x, end = x;
+  mid.t_s = x.t_s + 0.5 * dt;
+  end.t_s = x.t_s + dt;
+  mid.p1_Pa = Hydraulics::PressureAfter(x.p1_Pa, s.p1_valve_request_Pa, half_decay);
+  mid.p2_Pa = Hydraulics::PressureAfter(x.p2_Pa, s.p2_valve_request_Pa, half_decay);
+  end.p1_Pa = Hydraulics::PressureAfter(x.p1_Pa, s.p1_valve_request_Pa, full_decay);
+  end.p2_Pa = Hydraulics::PressureAfter(x.p2_Pa, s.p2_valve_request_Pa, full_decay);
+  out = end;
+  if (Anchored(s.mode)) StepAnchored(s, k1, dt, half_decay, full_decay, out);
+  else if (ExactFree(s)) StepFree(s, k1, dt, full_decay, out);
+  else StepRk4(s, k1, dt, mid, out);
+  out_eval = Evaluate(s.mode, out);
+}
+
+void Plant::StepRk4(const PlantState& s, const Evaluation& k1, double dt, const Kinematics& mid,
+                    Kinematics& end) const {
+  const Kinematics& x = s.x;
+  auto set = [&x](Kinematics& y, const std::array<double, 6>& r, double h) {
+    y.fork_position_m = x.fork_position_m + h * r[0];
+    y.fork_velocity_m_per_s = x.fork_velocity_m_per_s + h * r[1];
+    y.sleeve_position_m = x.sleeve_position_m + h * r[2];
+    y.sleeve_velocity_m_per_s = x.sleeve_velocity_m_per_s + h * r[3];
+    y.input_speed_rad_per_s = x.input_speed_rad_per_s + h * r[4];
+    y.shaft_impulse_N_m_s = x.shaft_impulse_N_m_s + h * r[5];
+  };
+  Kinematics y = mid;
+  set(y, k1.rate, 0.5 * dt);
+  const std::array<double, 6> k2 = Rates(s.mode, k1, y);
+  set(y, k2, 0.5 * dt);
+  const std::array<double, 6> k3 = Rates(s.mode, k1, y);
+  y = end;
+  set(y, k3, dt);
+  const std::array<double, 6> k4 = Rates(s.mode, k1, y);
+  std::array<double, 6> r;
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = (k1.rate[i] + 2.0 * (k2[i] + k3[i]) + k4[i]) / 6.0;
+  set(end, r, dt);
+}
+
+AnchoredFork::Motion Plant::AnchoredMotion(const PlantState& s, double t, double decay) const {
+  const Kinematics& x = s.x;
+  const double constant_N = hydraulics_.PistonForce(s.p1_valve_request_Pa, s.p2_valve_request_Pa);
+  const double decaying_N =
+      hydraulics_.PistonForce(x.p1_Pa - s.p1_valve_request_Pa, x.p2_Pa - s.p2_valve_request_Pa);
+  return anchored_fork_.After(t, decay, x.fork_position_m, x.fork_velocity_m_per_s, x.sleeve_position_m,
+                              s.mode.fork_direction, constant_N, decaying_N);
+}
+
+double Plant::PeakSyncForce(const PlantState& s, double dt) const {
+  const Kinematics& x = s.x;
+  const int sigma = s.mode.side;
+  // Returns σ·dF_s,r/dt at t and sets `force` to F_s,r (the sleeve rests: its friction is zero, its detent constant).
+  auto rise = [&](double t, double& force) {
+    const double decay = hydraulics_.Decay(t);
+    const AnchoredFork::Motion f = AnchoredMotion(s, t, decay);
+    const double coupling = coupling_.Force(f.position_m, f.velocity_m_per_s, x.sleeve_position_m, 0.0);
+    const double piston = hydraulics_.PistonForce(Hydraulics::PressureAfter(x.p1_Pa, s.p1_valve_request_Pa, decay),
+                                                  Hydraulics::PressureAfter(x.p2_Pa, s.p2_valve_request_Pa, decay));
+    const double accel = fork_.Acceleration(s.mode, f.velocity_m_per_s, piston - coupling);
+    force = coupling + sleeve_.Detent(x.sleeve_position_m);
+    return sigma * coupling_.Force(f.velocity_m_per_s, accel, 0.0, 0.0);  // F_fs is linear: k_fs·v + c_fs·a
+  };
+  double force = 0.0;
+  if (rise(0.0, force) <= 0.0 || rise(dt, force) >= 0.0) return 0.0;  // no maximum inside the step
+  double lo = 0.0, hi = dt;
+  for (int i = 0; i < kPeakBisections; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (rise(mid, force) > 0.0 ? lo : hi) = mid;
+  }
+  rise(lo, force);
+  return std::max(0.0, sigma * force);
+}
+
+void Plant::StepAnchored(const PlantState& s, const Evaluation& k1, double dt, double half_decay, double full_decay,
+                         Kinematics& end) const {
+  const Kinematics& x = s.x;
+  const PlantModes& m = s.mode;
+  const AnchoredFork::Motion half = AnchoredMotion(s, 0.5 * dt, half_decay), full = AnchoredMotion(s, dt, full_decay);
+  end.fork_position_m = full.position_m;
+  end.fork_velocity_m_per_s = full.velocity_m_per_s;
+  if (m.locked_gear != Gear::kNeutral) return;
+  // Sync impulse ∫M_a dt in closed form (M_a is linear in F_s,r = F_fs + F_s,det while blocked, eq. 2.9;
+  // the sleeve rests, so its friction is zero); the drag, slow in ω_i, by RK4 on ω_i − ∫M_a dt / J_i.
+  auto sync_impulse = [&](const AnchoredFork::Motion& f, double t) {
+    if (m.sleeve != SleeveMode::kBlocked) return 0.0;
+    return -m.slip_sign_at_block * synchronizer_.gain_m() * m.side * (f.coupling_impulse_N_s + k1.detent_N * t);
+  };
+  AddShaftImpulse(x, k1.drag_torque_Nm, dt, sync_impulse(half, 0.5 * dt), sync_impulse(full, dt), end);
+}
+
+void Plant::AddShaftImpulse(const Kinematics& x, double drag_Nm, double dt, double half_sync, double full_sync,
+                            Kinematics& end) const {
+  const double j = shafts_.inertia_kg_m2();
+  const double d1 = drag_Nm;
+  const double d2 = shafts_.Drag(x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d1) / j);
+  const double d3 = shafts_.Drag(x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d2) / j);
+  const double d4 = shafts_.Drag(x.input_speed_rad_per_s + (full_sync + dt * d3) / j);
+  const double impulse = full_sync + dt * (d1 + 2.0 * (d2 + d3) + d4) / 6.0;
+  end.input_speed_rad_per_s = x.input_speed_rad_per_s + impulse / j;
+  end.shaft_impulse_N_m_s = x.shaft_impulse_N_m_s + impulse;
+}
+
+void Plant::StepFree(const PlantState& s, const Evaluation& k1, double dt, double full_decay, Kinematics& end) const {
+  const Kinematics& x = s.x;
+  const double constant_N = hydraulics_.PistonForce(s.p1_valve_request_Pa, s.p2_valve_request_Pa);
+  const double decaying_N =
+      hydraulics_.PistonForce(x.p1_Pa - s.p1_valve_request_Pa, x.p2_Pa - s.p2_valve_request_Pa);
+  const int direction = s.mode.fork == ForkMode::kSliding ? s.mode.fork_direction : 0;
+  const FreeSleeve::Motion m =
+      free_sleeve_.After(free_sleeve_.Segment(x.sleeve_position_m), direction, dt, full_decay, x.fork_position_m,
+                         x.fork_velocity_m_per_s, x.sleeve_position_m, x.sleeve_velocity_m_per_s, constant_N, decaying_N);
+  end.fork_position_m = m.fork_position_m;
+  end.fork_velocity_m_per_s = m.fork_velocity_m_per_s;
+  end.sleeve_position_m = m.sleeve_position_m;
+  end.sleeve_velocity_m_per_s = m.sleeve_velocity_m_per_s;
+  if (s.mode.locked_gear == Gear::kNeutral) AddShaftImpulse(x, k1.drag_torque_Nm, dt, 0.0, 0.0, end);
+}
+
+double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const GuardValues& g0, double dt,
+                             const Kinematics& x1, const Evaluation& e1, const GuardValues& g1) const {
+  GuardValues d0, d1, g, d;
+  GuardSlopes(s, s.x, k1, d0);
+  GuardSlopes(s, x1, e1, d1);
+  // Guards negative at both ends that rise at the start and fall at the end have a maximum inside.
+  std::array<bool, kGuardCount> rises_and_falls{};
+  for (int i = 0; i < kGuardCount; ++i) rises_and_falls[i] = g0[i] < 0.0 && g1[i] < 0.0 && d0[i] > 0.0 && d1[i] < 0.0;
+  Kinematics x;
+  Evaluation e;
+  double shortest = dt;
+  // Illinois search for the root of guard `slope_guard`'s slope, returning early where any of `group`
+  // has reached zero. The sleeve-position guards (slope ±v_s) share their maximum, where v_s = 0.
+  auto search = [&](int slope_guard, auto in_group) {
+    IllinoisBracket b{0.0, dt, d0[slope_guard], d1[slope_guard]};
+    for (int iteration = 0; iteration < kHiddenIterations && b.hi - b.lo > kHiddenResolution * dt; ++iteration) {
+      const double t = b.Next();
+      Step(s, k1, t, x, e);
+      Guards(s, x, e, g);
+      for (int i = 0; i < kGuardCount; ++i)
+        if (in_group(i) && g[i] >= 0.0) {
+          shortest = std::min(shortest, t);
+          return;
+        }
+      GuardSlopes(s, x, e, d);
+      b.Update(t, d[slope_guard], d[slope_guard] <= 0.0);
+    }
+  };
+  if (rises_and_falls[kForkStop]) search(kForkStop, [](int i) { return i == kForkStop; });
+  for (int i = 0; i < kGuardCount; ++i)
+    if (i != kForkStop && rises_and_falls[i]) {
+      search(i, [&](int j) { return j != kForkStop && rises_and_falls[j]; });
+      break;
+    }
+  return shortest;
+}
+
+double Plant::Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo,
+                     double g_hi) const {
+  // Illinois regula falsi on the step length; returns a length at which the guard has fired. A
+  // guard starting at zero (a contact left exactly at its boundary) fires only once it is positive:
+  // a length too short to move the state would otherwise count and repeat the last event forever.
+  const double g_start = g_lo;
+  IllinoisBracket b{0.0, dt, g_lo, g_hi};
+  Kinematics x;
+  Evaluation e;
+  GuardValues g;
+  for (int iteration = 0; iteration < 100 && b.hi - b.lo > kLocateTolerance_s; ++iteration) {
+    const double tau = b.Next();
+    Step(s, k1, tau, x, e);
+    Guards(s, x, e, g);
+    b.Update(tau, g[guard], Fires(g_start, g[guard]));
+  }
+  return b.hi;
+}
+
+bool Plant::Healthy(const Kinematics& x) const {
+  const double p = simulation_.max_abs_position_m, w = simulation_.max_abs_speed_rad_per_s;
+  return std::isfinite(x.p1_Pa) && std::isfinite(x.p2_Pa) && std::isfinite(x.fork_velocity_m_per_s) &&
+         std::isfinite(x.sleeve_velocity_m_per_s) && std::isfinite(x.shaft_impulse_N_m_s) &&
+         std::abs(x.fork_position_m) <= p && std::abs(x.sleeve_position_m) <= p &&
+         std::abs(x.input_speed_rad_per_s) <= w;
+}
+
+AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEvent>* events,
+                              PlantRecorder* recorder) const {
+  Evaluation k1 = Evaluate(s.mode, s.x);
+  GuardValues g0, g1;
+  Guards(s, s.x, k1, g0);
+  Kinematics x1;
+  Evaluation e1;
+  // Regular motion needs one step per max_step_s plus a few per located event; far more means the
+  // located events chatter (a Zeno sequence) and time no longer advances.
+  const double span_steps = std::max(0.0, t_end_s - s.x.t_s) / simulation_.max_step_s;
+  const std::uint64_t step_budget = s.steps + static_cast<std::uint64_t>(16.0 * span_steps) + kStallSteps;
+  while (s.x.t_s < t_end_s) {
+    if (s.steps > step_budget) return {AdvanceStatus::kStalled, "the integrator stalled: located events chatter"};
+    ApplyArrivedRequests(s);
+    // Step lengths are exact (not t_next − t) so that full steps reuse the cached valve decay.
+    double dt = Held(s.mode) || Anchored(s.mode) || ExactFree(s) ? kHeldStepFactor * simulation_.max_step_s
+                                                                 : simulation_.max_step_s;
+    double t_next = s.x.t_s + dt;
+    auto stop_at = [&](double t) {
+      if (t < t_next) {
+        t_next = t;
+        dt = t - s.x.t_s;
+      }
+    };
+    stop_at(t_end_s);
+    if (s.pending_head < s.pending.size()) stop_at(s.pending[s.pending_head].arrival_s);
+    Step(s, k1, dt, x1, e1);
+    Guards(s, x1, e1, g1);
+    if (const double hidden = HiddenCrossing(s, k1, g0, dt, x1, e1, g1); hidden < dt) {
+      dt = hidden;
+      t_next = s.x.t_s + dt;
+      Step(s, k1, dt, x1, e1);
+      Guards(s, x1, e1, g1);
+    }
+    double tau = dt;
+    int first = -1;  // the guard that fires first
+    for (int i = 0; i < kGuardCount; ++i)
+      if (Fires(g0[i], g1[i])) {
+        const double tau_i = Locate(s, k1, dt, i, g0[i], g1[i]);
+        if (first < 0 || tau_i < tau) {
+          tau = tau_i;
+          first = i;
+        }
+      }
+    const bool fired = first >= 0;
+    if (fired && tau < dt) {
+      Step(s, k1, tau, x1, e1);
+      Guards(s, x1, e1, g1);
+    }
+    if (!fired || tau == dt) x1.t_s = t_next;  // land exactly on the end or the valve switch
+    if (s.mode.sleeve == SleeveMode::kDogging)
+      s.peak_chamfer_force_N = std::max({s.peak_chamfer_force_N, k1.chamfer_force_N, e1.chamfer_force_N});
+    if (s.mode.sleeve == SleeveMode::kBlocked) {
+      // At the start (the fork's damper force jumps at arrival), inside and at the end of the step.
+      const double inside = Anchored(s.mode) ? PeakSyncForce(s, x1.t_s - s.x.t_s) : 0.0;
+      s.peak_sync_force_N =
+          std::max({s.peak_sync_force_N, std::abs(k1.sync_force_N), inside, std::abs(e1.sync_force_N)});
+    }
+    const Kinematics before = s.x;
+    s.x = x1;
+    ++s.steps;
+    s.peak_pressure_Pa = std::max({s.peak_pressure_Pa, x1.p1_Pa, x1.p2_Pa});
+    if (s.mode.passed_sync_side != 0 && s.mode.passed_sync_side * s.x.sleeve_position_m < sleeve_.sync_position_m())
+      s.mode.passed_sync_side = 0;
+    if (recorder) recorder->OnStep(*this, before, s);
+    if (!Healthy(s.x)) return {AdvanceStatus::kDiverged, "the plant state became non-finite or left the bounds"};
+    if (!fired) {
+      k1 = e1;
+      g0 = g1;
+      continue;
+    }
+    // The fork, the sleeve and the detent segment switch independently: one located instant may switch
+    // each (the breakpoints coincide with l_synch, l_dogg,start and the end stops in the default table).
+    auto group = [](int guard) { return guard == kForkStop || guard == kForkBreakaway ? 0 : guard == kDetentBreakpoint ? 2 : 1; };
+    std::array<bool, 3> switched{};
+    switched[group(first)] = true;
+    Transition(s, first, events);
+    for (int i = 0; i < kGuardCount; ++i)
+      if (!switched[group(i)] && Fires(g0[i], g1[i])) {
+        switched[group(i)] = true;
+        Transition(s, i, events);
+      }
+    Settle(s, events);
+    k1 = Evaluate(s.mode, s.x);
+    Guards(s, s.x, k1, g0);
+  }
+  ApplyArrivedRequests(s);
+  return {AdvanceStatus::kOk, "reached the end time"};
+}
+
+}  // namespace dctsync::sim::plant

@@ -1,0 +1,113 @@
+#pragma once
+// What the parts of the plant (plant.cpp: assembly and signals; plant_integrator.cpp: steps, event
+// location and Advance; plant_events.cpp: guards and the handling of each located event) share.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "sim/plant/plant.hpp"
+
+namespace dctsync::sim::plant {
+
+namespace internal {
+
+constexpr double kInactive = -1.0;         // guard value of a guard that cannot fire in this mode
+constexpr double kLocateTolerance_s = 2e-13;
+constexpr std::size_t kPendingReserve = 64;
+constexpr std::uint64_t kStallSteps = 20000;  // steps beyond the regular ones before an Advance is stalled
+// A step with the sleeve held (Plant::Held, Plant::Anchored) or free in closed form (Plant::ExactFree)
+// may be this many times max_step_s: fork and sleeve are at rest or in closed form, and only ω_i is
+// integrated, whose rate varies with the drag law alone (relative change < 1e-3 over 3.2 ms at the
+// default step); the accuracy gate (tests/sim/closed_loop/accuracy_gate_test.cpp) checks the result.
+constexpr double kHeldStepFactor = 32.0;
+// Bisections locating the sync-force maximum inside a long blocked step (to dt·2⁻²⁴ ≈ 0.2 ns).
+constexpr int kPeakBisections = 24;
+// The search for a guard's maximum inside a step (a double crossing): at most this many evaluations,
+// ending once the bracket is below dt·2⁻²⁰ (3 ns at 3.2 ms; a maximum within ½|g''|·(3 ns)² of zero,
+// < 1e-14 m for the positions, may pass unseen).
+constexpr int kHiddenIterations = 24;
+constexpr double kHiddenResolution = 0x1.0p-20;
+
+// A guard fires when it reaches zero from below, or leaves zero upwards (a contact that was
+// released exactly at its boundary and is pushed back into it).
+inline bool Fires(double g_start, double g_end) { return (g_start < 0.0 && g_end >= 0.0) || (g_start == 0.0 && g_end > 0.0); }
+
+inline int SideOf(double position_m) { return position_m >= 0.0 ? 1 : -1; }
+inline std::size_t Index(int side) { return side > 0 ? 0 : 1; }
+inline Gear GearOf(int side) { return side > 0 ? Gear::kPositive : Gear::kNegative; }
+inline int SideOf(Gear gear) { return gear == Gear::kPositive ? 1 : gear == Gear::kNegative ? -1 : 0; }
+inline bool SleeveHeld(const PlantModes& m) { return m.sleeve == SleeveMode::kBlocked || m.sleeve == SleeveMode::kAtEndStop; }
+
+// splitmix64: a small, fast generator whose whole state is one integer in PlantState.
+inline double NextUniform(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+// An Illinois regula-falsi bracket [lo, hi] of a root of f, f(lo) on the one side and f(hi) on the other.
+struct IllinoisBracket {
+  double lo, hi, f_lo, f_hi;
+  int last = 0;
+  // Returns the next trial point: the secant's root, or the midpoint when it falls outside.
+  double Next() const {
+    const double t = hi - f_hi * (hi - lo) / (f_hi - f_lo);
+    return t > lo && t < hi ? t : 0.5 * (lo + hi);
+  }
+  // Moves the end on `t`'s side (`beyond`: the side of hi), halving the other end's value when the same end moves twice.
+  void Update(double t, double f, bool beyond) {
+    if (beyond) {
+      hi = t;
+      f_hi = f;
+      if (last == 1) f_lo *= 0.5;
+      last = 1;
+    } else {
+      lo = t;
+      f_lo = f;
+      if (last == -1) f_hi *= 0.5;
+      last = -1;
+    }
+  }
+};
+
+}  // namespace internal
+
+// Forces, torques and the rates of [x_f, v_f, x_s, v_s, ω_i, impulse] at one instant.
+struct Plant::Evaluation {
+  double actuator_N = 0.0;
+  double coupling_N = 0.0;
+  double fork_other_N = 0.0;   // F_a,r: all forces on the fork but its friction
+  double fork_friction_N = 0.0;
+  double sleeve_other_N = 0.0;  // F_s,r: all forces on the sleeve but blocking, dogging, end stop
+  double detent_N = 0.0;
+  double sync_force_N = 0.0;
+  double dogging_force_N = 0.0;
+  double chamfer_force_N = 0.0;  // F_c ≥ 0 in contact
+  double end_stop_force_N = 0.0;
+  double sync_torque_Nm = 0.0;
+  double dogging_torque_Nm = 0.0;
+  double drag_torque_Nm = 0.0;
+  std::array<double, 6> rate{};
+};
+
+enum Plant::Guard : int {
+  kForkStop,
+  kForkBreakaway,
+  kSyncPositive,
+  kSyncNegative,
+  kSynchronized,
+  kBlockRelease,
+  kDoggingEntry,
+  kDoggingSeparation,
+  kDoggingRetreat,
+  kGearLock,
+  kGearUnlock,
+  kEndStop,
+  kEndStopRelease,
+  kDetentBreakpoint,  // the free sleeve leaves the detent segment its closed form holds for
+};
+
+}  // namespace dctsync::sim::plant
