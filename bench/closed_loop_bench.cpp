@@ -3,6 +3,8 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "sim/closed_loop/closed_loop.hpp"
 #include "sim/config/config_loader.hpp"
@@ -12,9 +14,10 @@ namespace {
 
 using namespace dctsync;
 
-config::Config NormalConfig() {
+config::Config NormalConfig(const std::vector<std::string>& sets = {}) {
   config::ConfigRequest request;
   request.scenario_name = "normal";
+  request.sets = sets;
   return config::ResolveConfig(request, sim::BuiltinScenarioPatch).config;
 }
 
@@ -25,9 +28,8 @@ void CountSimulatedTime(benchmark::State& state, double duration_s, std::uint64_
   state.counters["steps"] = static_cast<double>(steps);
 }
 
-// One run of a loop built once (what a tuner's repeated evaluations cost).
-void BM_ClosedLoopNormalRun(benchmark::State& state) {
-  const config::Config config = NormalConfig();
+// Runs a loop built once from `config` (what a tuner's repeated evaluations cost).
+void RunBuiltLoop(benchmark::State& state, const config::Config& config) {
   sim::closed_loop::ClosedLoop loop(config);
   std::uint64_t steps = 0;
   for (auto _ : state) {
@@ -37,7 +39,16 @@ void BM_ClosedLoopNormalRun(benchmark::State& state) {
   }
   CountSimulatedTime(state, config.scenario.duration_s, steps);
 }
+
+void BM_ClosedLoopNormalRun(benchmark::State& state) { RunBuiltLoop(state, NormalConfig()); }
 BENCHMARK(BM_ClosedLoopNormalRun)->Unit(benchmark::kMillisecond);
+
+// The same with the free sleeve integrated by RK4 at max_step_s (simulation.free_motion = "rk4": the
+// integrator before issue 11, with today's event handling), for a comparison inside one binary.
+void BM_ClosedLoopNormalRunRk4FreeMotion(benchmark::State& state) {
+  RunBuiltLoop(state, NormalConfig({"simulation.free_motion=rk4"}));
+}
+BENCHMARK(BM_ClosedLoopNormalRunRk4FreeMotion)->Unit(benchmark::kMillisecond);
 
 // Construction (drag fit, gain derivation) plus one run.
 void BM_ClosedLoopNormalBuildAndRun(benchmark::State& state) {
