@@ -7,7 +7,7 @@
 //   the request o_{k-d}, d = controller.control_delay_samples, is issued to the plant at t_k
 //   (so what the controller computed at t_k is issued at t_k + T_cd, T_cd = d·T_s, and reaches
 //   the valves at t_k + T_cd + T_ad: the plant adds T_ad itself)
-//   plant.Advance(x, t_{k+1})                   (located events, RK4 between them)
+//   plant.Advance(x, t_{k+1})                   (located events; closed forms or RK4 between them)
 // The controller is built from the NOMINAL config.plant (its beliefs); the plant from
 // TruePlantParams(config) (scenario.truth applied). Engagement metrics come from the plant's
 // located events, not from samples.

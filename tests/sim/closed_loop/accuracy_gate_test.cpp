@@ -8,8 +8,8 @@
 // The reference resolves what a long step could hide; the production integrator must find the same
 // events in the same order (a missed double crossing or a different end of a Zeno series of chamfer
 // touches or end-stop bounces shows as a different event list).
-// Cost: one production and one reference run per scenario, 15–140 ms per scenario in Release on the
-// shared 2-core machine (≈ 0.7 s for all eleven).
+// Cost: one production and one reference run per scenario, 0.06–0.28 s per scenario as a ctest process
+// in Release on the shared 2-core machine (≈ 2.2 s for all eleven).
 
 #include <gtest/gtest.h>
 
