@@ -2,6 +2,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
+#include <string>
+#include <vector>
+
 #include "sim/closed_loop/closed_loop.hpp"
 #include "sim/config/config_loader.hpp"
 #include "sim/scenarios/builtin_scenarios.hpp"
@@ -10,29 +14,52 @@ namespace {
 
 using namespace dctsync;
 
-config::Config NormalConfig() {
+config::Config NormalConfig(const std::vector<std::string>& sets = {}) {
   config::ConfigRequest request;
   request.scenario_name = "normal";
+  request.sets = sets;
   return config::ResolveConfig(request, sim::BuiltinScenarioPatch).config;
 }
 
-// One run of a loop built once (what a tuner's repeated evaluations cost).
-void BM_ClosedLoopNormalRun(benchmark::State& state) {
-  sim::closed_loop::ClosedLoop loop(NormalConfig());
+// Adds the CPU time per simulated second ("s_per_simulated_s") and the integration steps of one run.
+void CountSimulatedTime(benchmark::State& state, double duration_s, std::uint64_t steps) {
+  state.counters["s_per_simulated_s"] = benchmark::Counter(
+      duration_s, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["steps"] = static_cast<double>(steps);
+}
+
+// Runs a loop built once from `config` (what a tuner's repeated evaluations cost).
+void RunBuiltLoop(benchmark::State& state, const config::Config& config) {
+  sim::closed_loop::ClosedLoop loop(config);
+  std::uint64_t steps = 0;
   for (auto _ : state) {
     auto result = loop.Run();
+    steps = result.integration_steps;
     benchmark::DoNotOptimize(result.engagements);
   }
+  CountSimulatedTime(state, config.scenario.duration_s, steps);
 }
+
+void BM_ClosedLoopNormalRun(benchmark::State& state) { RunBuiltLoop(state, NormalConfig()); }
 BENCHMARK(BM_ClosedLoopNormalRun)->Unit(benchmark::kMillisecond);
+
+// The same with the free sleeve integrated by RK4 at max_step_s (simulation.free_motion = "rk4": the
+// integrator before issue 11, with today's event handling), for a comparison inside one binary.
+void BM_ClosedLoopNormalRunRk4FreeMotion(benchmark::State& state) {
+  RunBuiltLoop(state, NormalConfig({"simulation.free_motion=rk4"}));
+}
+BENCHMARK(BM_ClosedLoopNormalRunRk4FreeMotion)->Unit(benchmark::kMillisecond);
 
 // Construction (drag fit, gain derivation) plus one run.
 void BM_ClosedLoopNormalBuildAndRun(benchmark::State& state) {
   const config::Config config = NormalConfig();
+  std::uint64_t steps = 0;
   for (auto _ : state) {
     auto result = sim::closed_loop::RunClosedLoop(config);
+    steps = result.integration_steps;
     benchmark::DoNotOptimize(result.engagements);
   }
+  CountSimulatedTime(state, config.scenario.duration_s, steps);
 }
 BENCHMARK(BM_ClosedLoopNormalBuildAndRun)->Unit(benchmark::kMillisecond);
 
