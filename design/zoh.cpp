@@ -10,26 +10,18 @@
 
 namespace dctsync::design {
 
-namespace {
-
-struct HoldIntegral {
-  Eigen::MatrixXd transition;  // e^{A t}
-  Eigen::VectorXd input;       // ∫_0^t e^{A s} ds · B
-};
-
-// exp([[A, B], [0, 0]]·t) = [[e^{At}, ∫_0^t e^{As}ds B], [0, 1]], computed balanced.
-HoldIntegral IntegrateHold(const StateSpace& ss, double t) {
-  const Eigen::Index n = ss.A.rows();
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + 1, n + 1);
-  M.topLeftCorner(n, n) = ss.A * t;
-  M.topRightCorner(n, 1) = ss.B * t;
+HoldIntegral IntegrateHold(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double t) {
+  // exp([[A, B], [0, 0]]·t) = [[e^{At}, ∫_0^t e^{As}ds B], [0, I]], computed balanced.
+  const Eigen::Index n = A.rows();
+  const Eigen::Index m = B.cols();
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + m, n + m);
+  M.topLeftCorner(n, n) = A * t;
+  M.topRightCorner(n, m) = B * t;
   const Eigen::VectorXd d = BalancingScales(M);
   const Eigen::MatrixXd scaled = d.cwiseInverse().asDiagonal() * M * d.asDiagonal();
   const Eigen::MatrixXd E = d.asDiagonal() * Eigen::MatrixXd(scaled.exp()) * d.cwiseInverse().asDiagonal();
-  return {E.topLeftCorner(n, n), E.topRightCorner(n, 1)};
+  return {E.topLeftCorner(n, n), E.topRightCorner(n, m)};
 }
-
-}  // namespace
 
 SampledStateSpace Sample(const TransferFunction& g, double sample_time_s) {
   ValidateStructure(g);
@@ -53,14 +45,14 @@ SampledStateSpace Sample(const TransferFunction& g, double sample_time_s) {
   s.delay_samples = static_cast<int>(whole);
   s.sample_time_s = T;
   if (theta == 0.0) {
-    const HoldIntegral full = IntegrateHold(ss, T);
+    const HoldIntegral full = IntegrateHold(ss.A, ss.B, T);
     s.Phi = full.transition;
     s.Gamma0 = full.input;
     s.Gamma1 = Eigen::VectorXd::Zero(ss.A.rows());
     s.D0 = ss.D;
   } else {
-    const HoldIntegral late = IntegrateHold(ss, T - theta);  // new input held over [θ, T)
-    const HoldIntegral early = IntegrateHold(ss, theta);     // previous input over [0, θ)
+    const HoldIntegral late = IntegrateHold(ss.A, ss.B, T - theta);  // new input held over [θ, T)
+    const HoldIntegral early = IntegrateHold(ss.A, ss.B, theta);     // previous input over [0, θ)
     s.Phi = late.transition * early.transition;
     s.Gamma0 = late.input;
     s.Gamma1 = late.transition * early.input;

@@ -8,6 +8,16 @@
 
 namespace dctsync::design {
 
+/// The transition and input matrices of one held-input interval of length t.
+struct HoldIntegral {
+  Eigen::MatrixXd transition;  ///< e^{A t}
+  Eigen::MatrixXd input;       ///< ∫_0^t e^{A s} ds · B (one column per input)
+};
+
+/// Returns e^{At} and ∫_0^t e^{As}ds·B from one augmented matrix exponential (singular A such as
+/// integrators is fine); A is n×n, B n×m, t >= 0 in the units of A's inverse.
+HoldIntegral IntegrateHold(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double t);
+
 /// Returns the exact ZOH sampled model of g at sample_time_s: the delay τ = d·T + θ
 /// (0 <= θ < T) gives delay_samples = d and, for θ > 0, Gamma0 = ∫_0^{T−θ} e^{As}ds·B,
 /// Gamma1 = e^{A(T−θ)}∫_0^θ e^{As}ds·B (integrals from augmented matrix exponentials, so

@@ -54,7 +54,7 @@ ControlOutputs ControlSoftware::Step(const ControlInputs& in) {
   pin.slip_rad_per_s = sm.slip_rad_per_s;
   const PressureOutputs pr = CalculatePressures(pressure_, pin);
 
-  observer_.Record(pr.p1_req_Pa, pr.p2_req_Pa, u);
+  observer_.Record(pr.p1_req_Pa, pr.p2_req_Pa, u, sm.controller_switch);
   saturated_at_nominal_ = sm.controller_switch != ControllerSwitch::kNone && pr.saturated_at_nominal_back_pressure;
 
   out.p1_req_Pa = pr.p1_req_Pa;

@@ -3,15 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-namespace dctsync::sim {
+#include "sim/model/transport_model.hpp"
 
-double ForkModel::Friction(double velocity, double other) const {
-  if (std::abs(velocity) < standstill_speed_m_per_s) {
-    const double sign = other > 0 ? 1.0 : (other < 0 ? -1.0 : 0.0);
-    return -sign * std::min(static_friction_N, std::abs(other));
-  }
-  return velocity > 0 ? -coulomb_friction_N : coulomb_friction_N;
-}
+namespace dctsync::sim {
 
 ForkMotion PredictForkMotion(const ForkModel& m, ForkMotion x, const RingBuffer<PressureRequest>& requests) {
   const double ts = m.sample_time_s;
@@ -51,6 +45,16 @@ Observer::Observer(const PlantParams& nominal, const ControllerParams& params)
   model_.standstill_speed_m_per_s = params.observer.standstill_speed_m_per_s;
   model_.sample_time_s = params.sample_time_s;
   drag_ = FitDragModel(nominal.shafts.drag, params.observer.drag_fit);
+  // Both predictors look T_ad + T_cd ahead: from the request computed now to the force it makes.
+  const double delay_s = nominal.hydraulics.delay_s + params.control_delay_samples * params.sample_time_s;
+  switch (params.transport.feedback) {
+    case TransportFeedback::kSmith: smith_.emplace(TransportModel(nominal), delay_s, params.sample_time_s); break;
+    case TransportFeedback::kKalman:
+      kalman_.emplace(KalmanPredictorModel{model_, nominal.hydraulics.valve_time_constant_s, delay_s,
+                                           params.transport.kalman});
+      break;
+    case TransportFeedback::kMeasured: break;
+  }
 }
 
 ObserverOutputs Observer::Estimate(double y1, double y2, double temperature_C) {
@@ -62,10 +66,16 @@ ObserverOutputs Observer::Estimate(double y1, double y2, double temperature_C) {
 
   const ForkMotion measured{y1, out.velocity_estimate_m_per_s};
   out.prediction = PredictForkMotion(model_, measured, requests_);
-  out.feedback_position_m = params_.observer.prediction_for_feedback ? out.prediction.position_m : y1;
+  // The prediction that feeds the detent estimation when prediction_for_detent: the thesis' by
+  // default, the transport feedback's when that is a predictor.
+  ForkMotion predicted = out.prediction;
+  if (smith_) predicted = {y1 + smith_->Correction(), out.velocity_estimate_m_per_s};
+  if (kalman_) predicted = kalman_->Estimate(y1);
+  const bool predictor = smith_ || kalman_ || params_.observer.prediction_for_feedback;
+  out.feedback_position_m = predictor ? predicted.position_m : y1;
 
   // 4.2.2: detent and static/Coulomb friction at the measured or the predicted fork motion.
-  const ForkMotion& at = params_.observer.prediction_for_detent ? out.prediction : measured;
+  const ForkMotion& at = params_.observer.prediction_for_detent ? predicted : measured;
   out.detent_estimate_N = model_.Detent(at.position_m);
   if (params_.observer.friction_compensation) {
     // Eq. 2.3 at standstill needs F_a,r. With the detent compensated (eq. 4.15) the force left to
@@ -87,11 +97,15 @@ void Observer::Reset() {
   last_y1_ = 0.0;
   has_last_y1_ = false;
   last_controller_force_N_ = 0.0;
+  if (smith_) smith_->Reset();
+  if (kalman_) kalman_->Reset();
 }
 
-void Observer::Record(double p1, double p2, double controller_force_N) {
+void Observer::Record(double p1, double p2, double controller_force_N, ControllerSwitch controller_switch) {
   requests_.Push({p1, p2});
   last_controller_force_N_ = controller_force_N;
+  if (smith_) smith_->Record(controller_switch == ControllerSwitch::kTransport ? controller_force_N : 0.0);
+  if (kalman_) kalman_->Record(model_.area_1_m2 * p1 - model_.area_2_m2 * p2);
 }
 
 }  // namespace dctsync::sim

@@ -22,6 +22,14 @@ void DragFitParams::Check(const config::Checker& c) const {
             "must be > speed_min_rad_per_s (" + FormatNumber(speed_min_rad_per_s) + " rad/s)");
 }
 
+void ControllerParams::Check(const config::Checker& c) const {
+  // Two predictions cannot both be the feedback: the thesis' (observer) or transport.feedback's.
+  c.RequireThat(!(observer.prediction_for_feedback && transport.feedback != TransportFeedback::kMeasured),
+                "observer.prediction_for_feedback",
+                "must be false when controller.transport.feedback is \"smith\" or \"kalman\" (the "
+                "predictor already is the feedback)");
+}
+
 void CheckAgainstPlant(const ControllerParams& controller, const PlantParams& plant, const std::string& path,
                        const config::SourceMap& sources) {
   const double a1 = plant.hydraulics.area_1_m2, a2 = plant.hydraulics.area_2_m2;

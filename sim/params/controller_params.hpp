@@ -30,6 +30,31 @@ struct StatePid {
   }
 };
 
+/// Position the transport PID feeds back (issue 15): y1 as in the thesis, y1 corrected by a Smith
+/// predictor around the PID, or a Kalman predictor's fork position T_ad + T_cd ahead.
+enum class TransportFeedback { kMeasured, kSmith, kKalman };
+
+/// Noise model of the Kalman predictor (sim/control/kalman_predictor.hpp): R = position_noise_m²,
+/// Q from a white force on the fork and a random-walk force bias.
+struct KalmanParams {
+  // The 0.01 mm sensor count (quantization std 2.9 µm) plus the fork–sleeve backlash and spring the
+  // model omits: one count. Smaller values trust the sensor more and pass its steps on.
+  double position_noise_m = 1.0e-5;
+  // Force the model does not know, held over one sample: detent-table and friction errors, the
+  // fork–sleeve spring. 5 N is 1/6 of the detent's 30 N peak.
+  double force_noise_N = 5.0;
+  // Drift rate of the force bias state (it takes up a blocked sleeve, a wrong friction): the
+  // per-sample random-walk step is this·sqrt(T_s), 200 N/√s ≈ 11 N per 3.125 ms sample.
+  double bias_rate_N_per_sqrt_s = 200.0;
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Number("position_noise_m", s.position_noise_m, Rule::Positive(), "m");
+    v.Number("force_noise_N", s.force_noise_N, Rule::NonNegative(), "N");
+    v.Number("bias_rate_N_per_sqrt_s", s.bias_rate_N_per_sqrt_s, Rule::NonNegative(), "N/sqrt(s)");
+  }
+};
+
 /// Transport controller of states ±1, ±3, ±4 and 10 (section 4.3.1).
 struct TransportParams {
   // When true, K, K_i, K_d of every state are computed from the controller's model by the
@@ -40,10 +65,18 @@ struct TransportParams {
   StatePid after_sync{0.3};
   StatePid engaging{0.05};
   StatePid disengaging{0.3};
+  // One feedback for all transport states: the predictors run every sample, whichever state.
+  TransportFeedback feedback = TransportFeedback::kMeasured;
+  KalmanParams kalman;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
     v.Flag("derive_from_model", s.derive_from_model);
+    v.Choice("feedback", s.feedback,
+             config::Choices<TransportFeedback>{{"measured", TransportFeedback::kMeasured},
+                                                {"smith", TransportFeedback::kSmith},
+                                                {"kalman", TransportFeedback::kKalman}});
+    v.Group("kalman", s.kalman);
     v.Group("before_sync", s.before_sync);
     v.Group("after_sync", s.after_sync);
     v.Group("engaging", s.engaging);
@@ -217,6 +250,7 @@ struct ControllerParams {
     v.Group("observer", s.observer);
     v.Group("state_machine", s.state_machine);
   }
+  void Check(const config::Checker& c) const;
 };
 
 /// Checks the controller parameters that depend on the plant the controller believes; throws

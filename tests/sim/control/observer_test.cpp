@@ -72,7 +72,7 @@ TEST(Observer, UsesStoredRequestsAndSwitches) {
   EXPECT_EQ(o.velocity_estimate_m_per_s, 0.0);
   EXPECT_EQ(o.feedback_position_m, 1.0e-3);
   EXPECT_NEAR(o.detent_estimate_N, plant.sleeve.detent.ForceAt(1.0e-3), 1e-12);
-  for (int i = 0; i < 3; ++i) obs.Record(10.0e5, 0.0, 0.0);
+  for (int i = 0; i < 3; ++i) obs.Record(10.0e5, 0.0, 0.0, ControllerSwitch::kNone);
   o = obs.Estimate(1.5e-3, 200.0, 60.0);
   EXPECT_NEAR(o.velocity_estimate_m_per_s, 0.5e-3 / 3.125e-3, 1e-12);
   RingBuffer<PressureRequest> same(3);
@@ -84,7 +84,7 @@ TEST(Observer, UsesStoredRequestsAndSwitches) {
   params.observer.prediction_for_detent = true;
   params.observer.prediction_for_feedback = true;
   Observer pred(plant, params);
-  for (int i = 0; i < 3; ++i) pred.Record(10.0e5, 0.0, 0.0);
+  for (int i = 0; i < 3; ++i) pred.Record(10.0e5, 0.0, 0.0, ControllerSwitch::kNone);
   pred.Estimate(1.0e-3, 200.0, 60.0);
   o = pred.Estimate(1.5e-3, 200.0, 60.0);
   EXPECT_EQ(o.feedback_position_m, o.prediction.position_m);
@@ -111,15 +111,15 @@ TEST(Observer, StaticFrictionOpposesTheControllerForceAndResetForgets) {
   ControllerParams params;
   Observer obs(plant, params);
   obs.Estimate(2.0e-3, 200.0, 60.0);
-  obs.Record(0.0, 0.0, 3.0);
+  obs.Record(0.0, 0.0, 3.0, ControllerSwitch::kNone);
   ObserverOutputs o = obs.Estimate(2.0e-3, 200.0, 60.0);
   ASSERT_LT(o.detent_estimate_N, -3.0);
   EXPECT_NEAR(o.friction_estimate_N, -3.0, 1e-12);
-  obs.Record(0.0, 0.0, -20.0);
+  obs.Record(0.0, 0.0, -20.0, ControllerSwitch::kNone);
   EXPECT_NEAR(obs.Estimate(2.0e-3, 200.0, 60.0).friction_estimate_N, plant.fork.static_friction_N, 1e-12);
 
   const double drag = o.drag_estimate_N_m;
-  obs.Record(10.0e5, 0.0, 50.0);
+  obs.Record(10.0e5, 0.0, 50.0, ControllerSwitch::kNone);
   obs.Reset();
   o = obs.Estimate(2.0e-3, 200.0, 60.0);
   EXPECT_EQ(o.velocity_estimate_m_per_s, 0.0);
