@@ -48,6 +48,15 @@ std::vector<DesignVariable> DefaultDesignVariables(const config::Config& base) {
   out.push_back({"controller.sync.k_s_lo_N_per_s", s.k_s_lo_N_per_s / 4.0, split_k});
   out.push_back({"controller.sync.k_s_hi_N_per_s", split_k, 5.0 * s.k_s_hi_N_per_s});
   out.push_back({"controller.sync.omega_end_rad_per_s", 0.0, std::max(6.0 * s.omega_end_rad_per_s, 30.0)});
+  // With the Kalman predictor as feedback its noise model is tuned too, within a decade of the
+  // defaults either way (they set how far the filter trusts the model over the sensor).
+  if (base.controller.transport.feedback == sim::TransportFeedback::kKalman) {
+    const sim::KalmanParams& k = base.controller.transport.kalman;
+    out.push_back({"controller.transport.kalman.position_noise_m", k.position_noise_m / 10.0, 10.0 * k.position_noise_m});
+    out.push_back({"controller.transport.kalman.force_noise_N", k.force_noise_N / 10.0, 10.0 * k.force_noise_N});
+    out.push_back({"controller.transport.kalman.bias_rate_N_per_sqrt_s", k.bias_rate_N_per_sqrt_s / 10.0,
+                   10.0 * k.bias_rate_N_per_sqrt_s});
+  }
   return out;
 }
 

@@ -19,7 +19,8 @@ double ReachableSyncForceLimit_N(const config::Config& config);
 /// k_s,lo, k_s,hi, Ω_end, with bounds around the values in `base` (the thesis baseline: ZN seed
 /// and section-5 values). The force bounds are split at the midpoints between the baseline forces
 /// so that every point inside them keeps f_0 <= f_ss <= f_max and f_end <= f_ss, and f_max stays
-/// below ReachableSyncForceLimit_N; k_s,lo and k_s,hi are split at their geometric mean.
+/// below ReachableSyncForceLimit_N; k_s,lo and k_s,hi are split at their geometric mean. With
+/// controller.transport.feedback = kalman, also the predictor's three noise parameters (×/÷ 10).
 std::vector<DesignVariable> DefaultDesignVariables(const config::Config& base);
 
 }  // namespace dctsync::optimize

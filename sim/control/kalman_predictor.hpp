@@ -38,6 +38,8 @@ class KalmanPredictor {
   /// Advances the state one sample with the net force request `force_request_N` = A_1 p_1 − A_2 p_2
   /// computed this sample (it reaches the valve `delay_s` later).
   void Record(double force_request_N);
+  /// Sets the force bias estimate to 0 (the blocking force is gone when the synchronization ends).
+  void ClearBias() { x_(3) = 0.0; }
   /// Forgets the state and the stored requests; the next Estimate starts at rest at its y1.
   void Reset();
 

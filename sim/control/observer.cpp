@@ -99,13 +99,18 @@ void Observer::Reset() {
   last_controller_force_N_ = 0.0;
   if (smith_) smith_->Reset();
   if (kalman_) kalman_->Reset();
+  last_switch_ = ControllerSwitch::kNone;
 }
 
 void Observer::Record(double p1, double p2, double controller_force_N, ControllerSwitch controller_switch) {
   requests_.Push({p1, p2});
   last_controller_force_N_ = controller_force_N;
   if (smith_) smith_->Record(controller_switch == ControllerSwitch::kTransport ? controller_force_N : 0.0);
-  if (kalman_) kalman_->Record(model_.area_1_m2 * p1 - model_.area_2_m2 * p2);
+  if (kalman_) {
+    if (last_switch_ == ControllerSwitch::kSynchronization && controller_switch != last_switch_) kalman_->ClearBias();
+    kalman_->Record(model_.area_1_m2 * p1 - model_.area_2_m2 * p2);
+  }
+  last_switch_ = controller_switch;
 }
 
 }  // namespace dctsync::sim

@@ -46,7 +46,9 @@ class Observer {
   /// Returns the estimates for measurements `y1_m`, `y2_rad_per_s` at oil temperature `temperature_C`.
   ObserverOutputs Estimate(double y1_m, double y2_rad_per_s, double temperature_C);
   /// Stores this sample's pressure requests and controller force (after the pressure calculation);
-  /// the Smith predictor's model is driven by the force only while `controller_switch` is transport.
+  /// the Smith predictor's model is driven by the force only while `controller_switch` is transport;
+  /// the Kalman predictor's force bias (the blocking ring's reaction) is cleared when the
+  /// synchronization controller hands over.
   void Record(double p1_req_Pa, double p2_req_Pa, double controller_force_N, ControllerSwitch controller_switch);
   /// Forgets the stored requests and measurements; keeps the fitted drag model (no allocation).
   void Reset();
@@ -63,6 +65,7 @@ class Observer {
   RingBuffer<PressureRequest> requests_;
   std::optional<SmithPredictor> smith_;    // transport.feedback = smith
   std::optional<KalmanPredictor> kalman_;  // transport.feedback = kalman
+  ControllerSwitch last_switch_ = ControllerSwitch::kNone;
   double last_y1_ = 0.0;
   bool has_last_y1_ = false;
   double last_controller_force_N_ = 0.0;

@@ -44,14 +44,16 @@ struct KalmanParams {
   // fork–sleeve spring. 5 N is 1/6 of the detent's 30 N peak.
   double force_noise_N = 5.0;
   // Drift rate of the force bias state (it takes up a blocked sleeve, a wrong friction): the
-  // per-sample random-walk step is this·sqrt(T_s), 200 N/√s ≈ 11 N per 3.125 ms sample.
+  // per-sample random-walk step is this·sqrt(T_s), 200 N/√s ≈ 11 N per 3.125 ms sample. > 0, so
+  // that the position and bias modes are driven by noise and the filter DARE has its stabilizing
+  // solution.
   double bias_rate_N_per_sqrt_s = 200.0;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
     v.Number("position_noise_m", s.position_noise_m, Rule::Positive(), "m");
     v.Number("force_noise_N", s.force_noise_N, Rule::NonNegative(), "N");
-    v.Number("bias_rate_N_per_sqrt_s", s.bias_rate_N_per_sqrt_s, Rule::NonNegative(), "N/sqrt(s)");
+    v.Number("bias_rate_N_per_sqrt_s", s.bias_rate_N_per_sqrt_s, Rule::Positive(), "N/sqrt(s)");
   }
 };
 

@@ -34,6 +34,21 @@ TEST(DefaultDesignVector, HasTheTwelveGainsAndSevenManualParametersAroundTheBase
   EXPECT_NEAR(v.start()[0], 0.3 * 3.74e4, 0.01 * 0.3 * 3.74e4);  // K = 0.3·K̃ (REFERENCE T1)
 }
 
+TEST(DefaultDesignVector, KalmanFeedbackAddsItsNoiseModelWithinADecade) {
+  config::Config base = Baseline();
+  base.controller.transport.feedback = sim::TransportFeedback::kKalman;
+  const auto vars = DefaultDesignVariables(base);
+  ASSERT_EQ(vars.size(), 22u);
+  const DesignVector v(vars, base, "tune.variables");
+  EXPECT_EQ(vars[19].path, "controller.transport.kalman.position_noise_m");
+  EXPECT_DOUBLE_EQ(vars[19].lower, 1.0e-6);
+  EXPECT_DOUBLE_EQ(vars[19].upper, 1.0e-4);
+  EXPECT_EQ(vars[21].path, "controller.transport.kalman.bias_rate_N_per_sqrt_s");
+  EXPECT_DOUBLE_EQ(v.start()[20], base.controller.transport.kalman.force_noise_N);
+  base.controller.transport.feedback = sim::TransportFeedback::kSmith;  // the Smith predictor has no parameters
+  EXPECT_EQ(DefaultDesignVariables(base).size(), 19u);
+}
+
 TEST(DefaultDesignVector, ForceLimitIsTheTighterSideOfTheActuator) {
   const config::Config base;
   const auto& h = base.plant.hydraulics;

@@ -88,6 +88,22 @@ TEST(ConfigErrors, EachRuleIsReportedWithPathValueUnitAndRule) {
   EXPECT_NE(ErrorOf({"controller.sync.omega_end_rad_per_s=-1"}).find("must be >= 0"), std::string::npos);
 }
 
+TEST(ConfigErrors, TransportFeedbackChoiceAndKalmanNoiseAreChecked) {
+  EXPECT_EQ(Resolve({"controller.transport.feedback=kalman"}).config.controller.transport.feedback,
+            sim::TransportFeedback::kKalman);
+  EXPECT_NE(ErrorOf({"controller.transport.feedback=smyth"}).find("controller.transport.feedback"), std::string::npos);
+  EXPECT_EQ(ErrorOf({"controller.transport.kalman.position_noise_m=0"}),
+            "--set controller.transport.kalman.position_noise_m=0: controller.transport.kalman.position_noise_m = 0 m; "
+            "must be > 0");
+  EXPECT_NE(ErrorOf({"controller.transport.kalman.force_noise_N=-1"})
+                .find("controller.transport.kalman.force_noise_N = -1 N; must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf({"controller.transport.kalman.bias_rate_N_per_sqrt_s=0"}).find("must be > 0"), std::string::npos);
+  EXPECT_NE(ErrorOf({"controller.transport.feedback=smith", "controller.observer.prediction_for_feedback=true"})
+                .find("controller.observer.prediction_for_feedback: must be false when controller.transport.feedback"),
+            std::string::npos);
+}
+
 TEST(ConfigErrors, DetentTableMustIncreaseAndBeAntisymmetric) {
   EXPECT_NE(ErrorOf({"plant.sleeve.detent.positions_m=[-1e-3, 1e-3, 0.5e-3]",
                      "plant.sleeve.detent.forces_N=[1, -1, 0]"})
