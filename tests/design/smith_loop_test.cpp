@@ -23,7 +23,7 @@ DiscreteTransferFunction Sampled(double delay_s) {
 
 TEST(SmithLoop, PerfectModelLeavesTheDelayFreeCharacteristicEquation) {
   const DiscreteTransferFunction p = Sampled(kPlant.input_delay_s), p0 = Sampled(0.0);
-  const PidController pid{2.0e4, 50.0, 4.8e-3};
+  const PidController pid{5.0e4, 50.0, 4.8e-3};
   const SmithLoopAnalysis smith = AnalyzeSmithLoop(p, p, p0, pid);
   const GainLimit delay_free = LargestStableGain(Series(DiscretePid(WithGain(pid, 1.0), kTs), p0));
   const GainLimit delayed = LargestStableGain(Series(DiscretePid(WithGain(pid, 1.0), kTs), p));
@@ -37,7 +37,7 @@ TEST(SmithLoop, PerfectModelLeavesTheDelayFreeCharacteristicEquation) {
     for (const auto& q : smith_poles) nearest = std::min(nearest, std::abs(q - root));
     EXPECT_LT(nearest, 1e-6) << root;
   }
-  EXPECT_TRUE(smith.closed_loop_stable);  // K = 2e4 < delay-free k_max, though > the delayed one
+  EXPECT_TRUE(smith.closed_loop_stable);  // K = 5e4 < delay-free k_max, though > the delayed one
   EXPECT_GT(pid.K, *delayed.k_max);
 }
 
