@@ -5,7 +5,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "design/stability.hpp"
 
 namespace dctsync::design {
 
@@ -69,7 +68,11 @@ SmithLoopAnalysis AnalyzeSmithLoop(const DiscreteTransferFunction& plant, const 
   // 1 + K·C0·(P + Δ) (and of the model, which the predictor cannot move).
   const DiscreteTransferFunction c0 = DiscretePid(WithGain(pid, 1.0), ts);
   out.gain_limit = LargestStableGain(Series(c0, Sum(plant, correction)));
-  out.closed_loop_stable = IsClosedLoopStable(out.open_loop);
+  // Stability from that characteristic equation: the model's own poles (an integrator at z = 1
+  // for the transport model) stay in open_loop's closed loop uncancelled only by rounding.
+  const GainLimit& g = out.gain_limit;
+  out.closed_loop_stable = g.status == GainLimitStatus::kUnlimited ||
+                           (g.status == GainLimitStatus::kLimited && g.k_max && pid.K < *g.k_max);
   out.margins = ComputeMargins(out.open_loop, options);
   return out;
 }

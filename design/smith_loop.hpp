@@ -14,7 +14,10 @@ struct SmithLoopAnalysis {
   DiscreteTransferFunction open_loop;   ///< that controller times P (broken at the plant input)
   /// k_max of K: the characteristic equation 1 + K·C0·(P + M0 − M) = 0, C0 the PID at K = 1.
   GainLimit gain_limit;
-  bool closed_loop_stable = false;  ///< at the controller's own K
+  /// At the controller's own K, from the characteristic equation above (0 < K < k_max). The
+  /// model's poles are not moved by the loop: an integrating model leaves a pole at z = 1, so
+  /// a constant load disturbance is not rejected (the Smith predictor's known limitation).
+  bool closed_loop_stable = false;
   Margins margins;                  ///< of open_loop
 };
 

@@ -165,6 +165,12 @@ Json LoopJson(const sim::LoopStudy& loop, const config::Config& config) {
                                {"S_magnitude_dB", a.sensitivities.sensitivity.magnitude_dB},
                                {"T_magnitude_dB", a.sensitivities.complementary.magnitude_dB}};
   out["step_response"] = {{"t_s", a.step.response.time_s}, {"y", a.step.response.output}};
+  if (loop.smith)
+    out["smith"] = {{"model_delay_factor", config.design.smith_model_delay_factor},
+                    {"k_max", OrNull(loop.smith->gain_limit.k_max)},
+                    {"k_max_status", LimitStatus(loop.smith->gain_limit.status)},
+                    {"closed_loop_stable", loop.smith->closed_loop_stable},
+                    {"margins", MarginsJson(loop.smith->margins)}};
   out["root_locus"] = std::visit(
       [&](const auto& l) {
         return RootLocusJson(l, a, std::is_same_v<std::decay_t<decltype(l)>, design::TransferFunction> ? "s" : "z");

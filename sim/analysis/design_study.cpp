@@ -126,6 +126,20 @@ std::vector<SensitivityBand> CompareSensitivities(const LoopStudy& first, const 
   return bands;
 }
 
+namespace {
+// The discrete loop with a Smith predictor whose model is `plant` with its input delay scaled by
+// `model_delay_factor`, plus the loop's control delay, and without any delay.
+design::SmithLoopAnalysis SmithLoop(const design::TransferFunction& plant, const design::DiscreteTransferFunction& path,
+                                    const DesignStudy& s, const design::PidController& pid, double model_delay_factor) {
+  design::TransferFunction model = plant;
+  model.input_delay_s = plant.input_delay_s * model_delay_factor + s.control_delay_samples * s.sample_time_s;
+  design::TransferFunction delay_free = plant;
+  delay_free.input_delay_s = 0.0;
+  return design::AnalyzeSmithLoop(path, design::Discretize(model, s.sample_time_s),
+                                  design::Discretize(delay_free, s.sample_time_s), pid);
+}
+}  // namespace
+
 DesignStudy RunDesignStudy(const config::Config& config) {
   const DesignParams& d = config.design;
   DesignStudy s;
@@ -188,7 +202,8 @@ DesignStudy RunDesignStudy(const config::Config& config) {
     const auto& [name, pid] = controllers[i];
     if (s.domain == DesignDomain::kDiscrete) {
       s.loops.push_back({name, design::AnalyzeLoop(discrete_path, pid, 0, options),
-                         design::ComputeStabilityRegion(discrete_path, pid, region)});
+                         design::ComputeStabilityRegion(discrete_path, pid, region), std::nullopt});
+      if (s.continuous) s.loops.back().smith = SmithLoop(*s.continuous, discrete_path, s, pid, d.smith_model_delay_factor);
     } else {
       const int n = continuous_path.den.Degree(), m = continuous_path.num.Trimmed().Degree();
       if (pid.Kd_s > 0.0 && m == n)
@@ -196,7 +211,7 @@ DesignStudy RunDesignStudy(const config::Config& config) {
                                  " s; a continuous controller with derivative action on a biproper plant (degree(num) "
                                  "= degree(den)) makes an improper loop; use a strictly proper plant or the discrete domain");
       s.loops.push_back({name, design::AnalyzeLoop(continuous_path, pid, options),
-                         design::ComputeStabilityRegion(continuous_path, pid, region)});
+                         design::ComputeStabilityRegion(continuous_path, pid, region), std::nullopt});
     }
   }
   return s;

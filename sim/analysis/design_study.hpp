@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "design/loop_analysis.hpp"
+#include "design/smith_loop.hpp"
 #include "design/stability_region.hpp"
 #include "design/tuning_rules.hpp"
 #include "sim/config/config.hpp"
@@ -29,6 +30,8 @@ struct LoopStudy {
   std::string name;
   design::LoopAnalysis analysis;
   design::StabilityRegion region;
+  // The same PID with a Smith predictor (discrete loops of a plant in s; design.smith_model_delay_factor).
+  std::optional<design::SmithLoopAnalysis> smith;
 };
 
 /// Everything `dctsync design` reports.

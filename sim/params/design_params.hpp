@@ -84,6 +84,9 @@ struct DesignParams {
   double min_gain_margin_dB = 6.0;
   double min_phase_margin_deg = 45.0;
   int region_points = 150;  // initial samples per D-decomposition boundary curve
+  // Each discrete loop of a plant in s is also analysed with a Smith predictor (issue 15) whose
+  // model has this times the plant's input delay (1: a perfect model; the control delay is exact).
+  double smith_model_delay_factor = 1.0;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -99,6 +102,7 @@ struct DesignParams {
     v.Number("min_gain_margin_dB", s.min_gain_margin_dB, Rule::Between(0.0, 60.0), "dB");
     v.Number("min_phase_margin_deg", s.min_phase_margin_deg, Rule::Between(0.0, 89.0), "deg");
     v.Integer("region_points", s.region_points, Rule::Between(8, 20000));
+    v.Number("smith_model_delay_factor", s.smith_model_delay_factor, Rule::Between(0.0, 10.0));
   }
   void Check(const config::Checker& c) const;
 };
