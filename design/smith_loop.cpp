@@ -39,7 +39,8 @@ DiscreteTransferFunction Combine(const DiscreteTransferFunction& a, const Discre
       const int z = std::max(za, zb);
       const Polynomial num = fa.num * Polynomial::Monomial(1.0, z - za) +
                              (sign / ratio) * (fb.num * Polynomial::Monomial(1.0, z - zb));
-      return {num, ca * Polynomial::Monomial(1.0, z), a.sample_time_s, 0};
+      // An exact cancellation leaves no coefficients: the zero function.
+      return {num.Degree() < 0 ? Polynomial{0.0} : num, ca * Polynomial::Monomial(1.0, z), a.sample_time_s, 0};
     }
   }
   return {fa.num * fb.den + sign * (fb.num * fa.den), fa.den * fb.den, a.sample_time_s, 0};

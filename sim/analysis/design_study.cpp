@@ -203,7 +203,9 @@ DesignStudy RunDesignStudy(const config::Config& config) {
     if (s.domain == DesignDomain::kDiscrete) {
       s.loops.push_back({name, design::AnalyzeLoop(discrete_path, pid, 0, options),
                          design::ComputeStabilityRegion(discrete_path, pid, region), std::nullopt});
-      if (s.continuous) s.loops.back().smith = SmithLoop(*s.continuous, discrete_path, s, pid, d.smith_model_delay_factor);
+      // Only a loop with a delay has something for a Smith predictor to remove.
+      if (s.continuous && s.continuous->input_delay_s + s.control_delay_samples * s.sample_time_s > 0.0)
+        s.loops.back().smith = SmithLoop(*s.continuous, discrete_path, s, pid, d.smith_model_delay_factor);
     } else {
       const int n = continuous_path.den.Degree(), m = continuous_path.num.Trimmed().Degree();
       if (pid.Kd_s > 0.0 && m == n)
