@@ -127,6 +127,20 @@ std::vector<SensitivityBand> CompareSensitivities(const LoopStudy& first, const 
   return bands;
 }
 
+namespace {
+// The discrete loop with a Smith predictor whose model is `plant` with its input delay scaled by
+// `model_delay_factor`, plus the loop's control delay, and without any delay.
+design::SmithLoopAnalysis SmithLoop(const design::TransferFunction& plant, const design::DiscreteTransferFunction& path,
+                                    const DesignStudy& s, const design::PidController& pid, double model_delay_factor) {
+  design::TransferFunction model = plant;
+  model.input_delay_s = plant.input_delay_s * model_delay_factor + s.control_delay_samples * s.sample_time_s;
+  design::TransferFunction delay_free = plant;
+  delay_free.input_delay_s = 0.0;
+  return design::AnalyzeSmithLoop(path, design::Discretize(model, s.sample_time_s),
+                                  design::Discretize(delay_free, s.sample_time_s), pid);
+}
+}  // namespace
+
 DesignStudy RunDesignStudy(const config::Config& config) {
   const DesignParams& d = config.design;
   DesignStudy s;
@@ -211,7 +225,11 @@ DesignStudy RunDesignStudy(const config::Config& config) {
     s.loops.push_back({name,
                        s.domain == DesignDomain::kDiscrete ? design::AnalyzeLoop(discrete_path, pid, 0, options)
                                                            : design::AnalyzeLoop(continuous_path, pid, options),
-                       std::move(regions[i])});
+                       std::move(regions[i]), std::nullopt});
+    // Only a loop with a delay has something for a Smith predictor to remove.
+    if (s.domain == DesignDomain::kDiscrete && s.continuous &&
+        s.continuous->input_delay_s + s.control_delay_samples * s.sample_time_s > 0.0)
+      s.loops.back().smith = SmithLoop(*s.continuous, discrete_path, s, pid, d.smith_model_delay_factor);
   }
   return s;
 }

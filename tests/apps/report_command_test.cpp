@@ -24,7 +24,8 @@ std::string TuneOutput(const std::string& name) {
   static const std::string dir = [] {
     const std::string out = MakeTempFolder("report_tune");
     const RunResult r = RunDctsync({"tune", "--out", out, "--max-evals", "6", "--set", "tune.scenarios=[\"normal\"]",
-                                    "--set", "tune.monte_carlo_draws=0", "--set", "tune.line_scan_points=2"});
+                                    "--set", "tune.monte_carlo_draws=0", "--set", "tune.line_scan_points=2",
+                                    "--set", "tune.validation_draws=4"});
     EXPECT_LE(r.status, 1) << r.err;
     return out;
   }();
