@@ -72,9 +72,9 @@ std::string UltimateCycleObstacle(const design::GainLimit& g) {
 std::vector<TuningRow> TuningRows(const DesignStudy& s, const design::GainLimit& p_limit) {
   std::vector<TuningRow> rows = {
       {"ziegler_nichols_step", "Ziegler–Nichols step response (thesis table 4.5)",
-       "Ziegler & Nichols 1942, Trans. ASME 64:759–768; Åström & Hägglund 2006", {}},
-      {"amigo", "AMIGO, integrating process", "Åström & Hägglund 2006, Advanced PID Control, ch. 7", {}},
-      {"simc", "SIMC, integrating process (τc = L)", "Skogestad 2003, J. Process Control 13:291–309", {}}};
+       "Ziegler & Nichols 1942, Trans. ASME 64:759–768; Åström & Hägglund 2006", {}, true, {}},
+      {"amigo", "AMIGO, integrating process", "Åström & Hägglund 2006, Advanced PID Control, ch. 7", {}, true, {}},
+      {"simc", "SIMC, integrating process (τc = L)", "Skogestad 2003, J. Process Control 13:291–309", {}, true, {}}};
   const std::string obstacle = IntegratingRuleObstacle(s);
   for (auto& row : rows) {
     row.applicable = obstacle.empty();
@@ -87,7 +87,7 @@ std::vector<TuningRow> TuningRows(const DesignStudy& s, const design::GainLimit&
     rows[2].setting = design::SimcIntegrating(m);
   }
   TuningRow ultimate{"ziegler_nichols_ultimate", "Ziegler–Nichols ultimate cycle (exact Ku, Tu of the loop)",
-                     "Ziegler & Nichols 1942, Trans. ASME 64:759–768", {}};
+                     "Ziegler & Nichols 1942, Trans. ASME 64:759–768", {}, true, {}};
   if (s.ultimate) {
     ultimate.setting = design::ZieglerNicholsUltimate(*s.ultimate);
   } else {

@@ -86,7 +86,9 @@ void ExpectDiscreteBoundaryConfirmedByPoles(const DiscreteTransferFunction& path
       const double aK = mK - d * dKi / len * sK, aKi = mKi + d * dK / len * sKi;
       const double bK = mK + d * dKi / len * sK, bKi = mKi - d * dK / len * sKi;
       if (aKi < 0.0 || bKi < 0.0 || aK <= 0.0 || bK <= 0.0) {
-        if (piece.kind == "real_root_z_1") EXPECT_LT(MaxPoleRadius(path, mK, std::max(aKi, bKi), r.Kd_s), 1.0) << mK;
+        if (piece.kind == "real_root_z_1") {
+          EXPECT_LT(MaxPoleRadius(path, mK, std::max(aKi, bKi), r.Kd_s), 1.0) << mK;
+        }
         continue;
       }
       const double a = MaxPoleRadius(path, aK, aKi, r.Kd_s), b = MaxPoleRadius(path, bK, bKi, r.Kd_s);
