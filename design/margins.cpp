@@ -104,11 +104,15 @@ std::vector<double> MarginGrid(const FrequencyFunction& loop, const MarginOption
   const double hi = options.high_rad_per_s.value_or(natural_hi);
   const std::vector<double> base = LogGrid(lo, hi, options.grid_points);
   std::vector<double> grid{base.front()};
-  auto gain = [&](double w) { return std::abs(loop.Rational(w)); };
-  const double gate = options.delay_points_min_gain;
+  const bool gated = options.delay_points_min_gain > 0.0 && loop.delay_s > 0.0;
+  auto below_gate = [&](double w) { return gated && std::abs(loop.Rational(w)) <= options.delay_points_min_gain; };
+  bool previous_below = below_gate(base.front());
   for (std::size_t i = 1; i < base.size(); ++i) {
     const double span = base[i] - base[i - 1];
-    if (gate > 0.0 && loop.delay_s > 0.0 && gain(base[i - 1]) <= gate && gain(base[i]) <= gate) {
+    const bool below = below_gate(base[i]);
+    const bool skip = previous_below && below;
+    previous_below = below;
+    if (skip) {
       grid.push_back(base[i]);
       continue;
     }

@@ -218,9 +218,9 @@ std::vector<RegionPiece> Separating(const Traced& t, const Window& w, const std:
     }
     std::size_t end = i;
     while (end + 1 < s.size() && in_window(end + 1) && !t.crossed[end + 1]) ++end;
-    const bool first = test(i), middle = test((i + end) / 2), last = test(end);
-    for (std::size_t j = i; j <= end; ++j)
-      boundary[j] = first == middle && middle == last ? first : test(j);
+    const bool first = test(i);
+    const bool agree = end == i || (test((i + end) / 2) == first && test(end) == first);
+    for (std::size_t j = i; j <= end; ++j) boundary[j] = agree ? first : test(j);
     i = end + 1;
   }
   std::vector<RegionPiece> pieces;

@@ -199,15 +199,15 @@ DesignStudy RunDesignStudy(const config::Config& config) {
   region.curve_points = d.region_points;
   region.min_gain_margin_dB = d.min_gain_margin_dB;
   region.min_phase_margin_deg = d.min_phase_margin_deg;
-  for (std::size_t i = 0; i < controllers.size(); ++i) {
-    const auto& [name, pid] = controllers[i];
-    if (s.domain == DesignDomain::kContinuous) {
-      const int n = continuous_path.den.Degree(), m = continuous_path.num.Trimmed().Degree();
-      if (pid.Kd_s > 0.0 && m == n)
-        throw config::InputError("design.controllers[" + std::to_string(i) + "].Kd_s = " + std::to_string(pid.Kd_s) +
-                                 " s; a continuous controller with derivative action on a biproper plant (degree(num) "
-                                 "= degree(den)) makes an improper loop; use a strictly proper plant or the discrete domain");
-    }
+  // Derivative action on a biproper continuous plant is refused before any loop is analysed.
+  const bool biproper_continuous = s.domain == DesignDomain::kContinuous &&
+                                   continuous_path.num.Trimmed().Degree() == continuous_path.den.Degree();
+  for (std::size_t i = 0; i < controllers.size() && biproper_continuous; ++i) {
+    const double Kd = controllers[i].second.Kd_s;
+    if (Kd > 0.0)
+      throw config::InputError("design.controllers[" + std::to_string(i) + "].Kd_s = " + std::to_string(Kd) +
+                               " s; a continuous controller with derivative action on a biproper plant (degree(num) "
+                               "= degree(den)) makes an improper loop; use a strictly proper plant or the discrete domain");
   }
   // One region per K_d (the default PID and PD share theirs), traced once for all its loops.
   std::map<double, std::vector<std::size_t>> by_Kd;
