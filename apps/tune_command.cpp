@@ -37,25 +37,29 @@ struct TuneFlags {
   }
 };
 
-// Shows the operating point, evaluations, best objective, the best point's worst case (and its
+// Shows the operating point, the solve of the case generation, evaluations, best objective, the best point's worst case (and its
 // first unclean engagement), elapsed time and an estimate of the rest on one stderr line, at most
 // twice a second.
 optimize::TuneProgressCallback StderrProgress(int budget, double time_limit_s) {
   auto last_shown_s = std::make_shared<double>(-1.0);
   return [=](const optimize::TuneProgress& t) {
     const optimize::Progress& p = t.solver;
-    if (p.elapsed_s - *last_shown_s < 0.5 && p.elapsed_s >= *last_shown_s) return true;
-    *last_shown_s = p.elapsed_s;
-    const double rate = p.evaluations / std::max(p.elapsed_s, 1e-9);
-    const double left_s = std::min(time_limit_s - p.elapsed_s, (budget - p.evaluations) / std::max(rate, 1e-9));
+    const double elapsed_s = t.elapsed_before_s + p.elapsed_s;
+    if (elapsed_s - *last_shown_s < 0.5 && elapsed_s >= *last_shown_s) return true;
+    *last_shown_s = elapsed_s;
+    const int evaluations = t.evaluations_before + p.evaluations;
+    const double rate = evaluations / std::max(elapsed_s, 1e-9);
+    const double left_s = std::min(time_limit_s - elapsed_s, (budget - evaluations) / std::max(rate, 1e-9));
     const std::string best = std::isfinite(p.best_objective) ? config::FormatNumber(p.best_objective) : "-";
     const std::string worst = t.worst_case.empty()
                                   ? "-"
                                   : t.worst_case + " " + config::FormatNumber(t.worst_case_objective) +
                                         (t.unclean.empty() ? ", all clean" : ", unclean: " + t.unclean);
-    std::fprintf(stderr, "\rdctsync tune: point %d/%d, %d/%d evaluations, best %s, worst case %s, %.0f s, ~%.0f s left\033[K",
-                 t.point + 1, t.points, p.evaluations, budget, best.c_str(), worst.c_str(), p.elapsed_s,
-                 std::max(0.0, left_s));
+    std::fprintf(stderr,
+                 "\rdctsync tune: point %d/%d, solve %d/%d on %d cases, %d/%d evaluations, best %s, worst case %s, "
+                 "%.0f s, ~%.0f s left\033[K",
+                 t.point + 1, t.points, t.round + 1, t.rounds, t.tuning_cases, evaluations, budget, best.c_str(),
+                 worst.c_str(), elapsed_s, std::max(0.0, left_s));
     return true;
   };
 }

@@ -8,6 +8,7 @@
 
 #include "optimize/parallel/parallel_map.hpp"
 #include "optimize/solver/optimizer.hpp"
+#include "optimize/tuning/case_generation.hpp"
 #include "optimize/tuning/default_design_vector.hpp"
 #include "sim/config/format.hpp"
 #include "sim/config/input_error.hpp"
@@ -178,9 +179,37 @@ std::vector<ParetoPoint> ParetoFront(const config::Config& base, const std::vect
   return front;
 }
 
+// The tuning problem on `cases` with the goal of `tune`, its baseline evaluation, and — with
+// tune.no_worse_than_baseline — the baseline's worst-case metrics on these cases as constraints.
+struct ProblemOnCases {
+  TuningProblem problem;
+  TuningEvaluation baseline;
+};
+
+ProblemOnCases ProblemOn(const config::Config& baseline_config, const std::vector<TuningCase>& cases,
+                         const std::vector<DesignVariable>& variables, const std::vector<double>& baseline_x,
+                         int threads) {
+  TuningGoal goal = GoalOf(baseline_config.tune);
+  const TuningProblem plain(baseline_config, cases, variables, goal, threads);
+  const TuningEvaluation first = plain.Evaluate(baseline_x);
+  if (baseline_config.tune.no_worse_than_baseline && first.valid) goal.no_worse_than = first.aggregate;
+  TuningProblem problem(baseline_config, cases, variables, goal, threads);
+  TuningEvaluation baseline = problem.Reconstrained(first, baseline_x);
+  return {std::move(problem), std::move(baseline)};
+}
+
+// Spends `share` of what is left of the evaluation and wall-time budgets of `full`.
+Options RoundOptions(const Options& full, double share, int evaluations_spent, double seconds_spent) {
+  Options o = full;
+  o.max_evaluations = std::max(1, static_cast<int>(share * (full.max_evaluations - evaluations_spent)));
+  if (std::isfinite(full.max_time_s)) o.max_time_s = std::max(1.0, share * (full.max_time_s - seconds_spent));
+  return o;
+}
+
 TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolver& resolve,
                                    const std::vector<std::string>& point, const TuneProgressCallback& progress,
                                    TuneProgress state, int& evaluations) {
+  const auto started = std::chrono::steady_clock::now();
   TunePointResult r;
   r.operating_point = point;
   r.baseline_config = resolve(std::nullopt, point);
@@ -188,26 +217,62 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
   FreezeTunedGains(r.baseline_config, r.variables);
   r.uncertainty_set = UncertaintySetOf(r.baseline_config);
   std::vector<TuningCase> cases = BuildTuningCases(r.baseline_config, resolve, point);
-  for (auto& c : cases) {
-    FreezeTunedGains(c.config, r.variables);
-    r.case_draws.push_back(c.monte_carlo ? std::optional(c.draw) : std::nullopt);
-  }
+  std::vector<TuningCase> pool = BuildScreeningCases(r.baseline_config, resolve, point);
+  for (auto* set : {&cases, &pool})
+    for (auto& c : *set) FreezeTunedGains(c.config, r.variables);
   const int threads = ResolveThreadCount(base.tune.threads);
-  TuningGoal goal = GoalOf(base.tune);
-  const TuningProblem plain(r.baseline_config, cases, r.variables, goal, threads);
-  r.baseline_x = plain.vector().start();
-  const TuningEvaluation first = plain.Evaluate(r.baseline_x);
-  if (base.tune.no_worse_than_baseline && first.valid) goal.no_worse_than = first.aggregate;
-  const TuningProblem problem(r.baseline_config, cases, r.variables, goal, threads);
-  r.constraint_names = problem.ConstraintNames();
-  r.baseline = problem.Reconstrained(first, r.baseline_x);
-  ++evaluations;
+  const int rounds = pool.empty() ? 0 : r.baseline_config.tune.generation_rounds;
+  const TuningProblem screening(r.baseline_config, pool, r.variables, GoalOf(r.baseline_config.tune), threads);
+  TuningEvaluation pool_baseline;
+  std::vector<bool> in_tuning_set(pool.size(), false);
 
-  Options options = OptimizerOptions(base);
-  r.start_x = MarginFeasibleStart(problem, r.baseline_x, options);
-  r.summary = Solve(problem, r.start_x, options, progress, state);
-  evaluations += r.summary.evaluations;
-  r.tuned_x = r.summary.x.empty() ? r.baseline_x : r.summary.x;
+  const Options full = OptimizerOptions(base);
+  int spent = 0;
+  std::optional<ProblemOnCases> on;
+  std::vector<double> x;
+  state.rounds = rounds + 1;
+  r.baseline_x = screening.vector().start();
+  for (int round = 0; round <= rounds; ++round) {
+    on.emplace(ProblemOn(r.baseline_config, cases, r.variables, r.baseline_x, threads));
+    ++evaluations;
+    if (round == 0) {
+      r.start_x = MarginFeasibleStart(on->problem, r.baseline_x, full);
+      x = r.start_x;
+    }
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    state.round = round;
+    state.tuning_cases = static_cast<int>(cases.size());
+    state.evaluations_before = spent;
+    state.elapsed_before_s = elapsed_s;
+    r.summary = Solve(on->problem, x, RoundOptions(full, RoundBudgetShare(round, rounds), spent, elapsed_s), progress, state);
+    spent += r.summary.evaluations;
+    if (!r.summary.x.empty()) x = r.summary.x;
+    GenerationRound g{static_cast<int>(cases.size()), r.summary.evaluations, std::string(ToString(r.summary.status)),
+                      r.summary.objective, 0, {}, {}};
+    const bool budget_left = spent < full.max_evaluations && (!std::isfinite(full.max_time_s) || elapsed_s < full.max_time_s);
+    if (round < rounds && budget_left) {
+      if (!pool_baseline.valid) pool_baseline = screening.Evaluate(r.baseline_x);
+      const TuningEvaluation pool_tuned = screening.Evaluate(x);
+      evaluations += 1;
+      g.screened = static_cast<int>(pool.size());
+      const auto losses = RankRegressions(pool_baseline, pool_tuned, in_tuning_set);
+      for (std::size_t k = 0; k < losses.size(); ++k) {
+        g.regressions.push_back(pool[losses[k]].name);
+        if (static_cast<int>(k) >= r.baseline_config.tune.cases_added_per_round) continue;
+        g.added.push_back(pool[losses[k]].name);
+        in_tuning_set[losses[k]] = true;
+        cases.push_back(pool[losses[k]]);
+      }
+    }
+    r.generation.push_back(g);
+    if (g.added.empty()) break;
+  }
+  evaluations += spent;
+  const TuningProblem& problem = on->problem;
+  for (const auto& c : cases) r.case_draws.push_back(c.monte_carlo ? std::optional(c.draw) : std::nullopt);
+  r.constraint_names = problem.ConstraintNames();
+  r.baseline = on->baseline;
+  r.tuned_x = r.summary.x.empty() ? r.baseline_x : x;
   r.tuned = problem.Evaluate(r.tuned_x);
   ++evaluations;
   r.tuned_config = r.tuned.valid ? problem.ConfigAt(r.tuned_x) : r.baseline_config;
@@ -216,9 +281,9 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
   r.line_scan = LineScan(problem, r.baseline_x, r.tuned_x, base.tune.line_scan_points);
   evaluations += base.tune.line_scan_points;
   if (base.tune.pareto_points > 0)
-    r.pareto = ParetoFront(r.baseline_config, cases, r.variables, goal, r.tuned_x, options, threads, evaluations);
+    r.pareto = ParetoFront(r.baseline_config, cases, r.variables, problem.goal(), r.tuned_x, full, threads, evaluations);
   r.validation = RunValidation(BuildValidationCases(r.baseline_config, resolve, point), problem.vector(),
-                               r.tuned.valid ? r.tuned_x : r.baseline_x, goal.weights, r.baseline.margins,
+                               r.tuned.valid ? r.tuned_x : r.baseline_x, problem.goal().weights, r.baseline.margins,
                                r.tuned.valid ? r.tuned.margins : r.baseline.margins, threads);
   return r;
 }

@@ -9,6 +9,7 @@
 
 #include "optimize/solver/options.hpp"
 #include "optimize/solver/summary.hpp"
+#include "optimize/tuning/case_generation.hpp"
 #include "optimize/tuning/tuning_problem.hpp"
 #include "optimize/tuning/validation.hpp"
 
@@ -50,15 +51,17 @@ struct TunePointResult {
   config::Config tuned_config;                // the same with the tuned design vector applied
   std::vector<DesignVariable> variables;
   std::vector<UncertainParameter> uncertainty_set;
-  // Per case of the tuning set, in order: the values of a Monte Carlo draw, nullopt for a scenario.
+  // Per case of the final tuning set (the generated cases last), in order: the values of a Monte
+  // Carlo draw, nullopt for a scenario.
   std::vector<std::optional<UncertaintyDraw>> case_draws;
   std::vector<std::string> constraint_names;
   std::vector<double> baseline_x, tuned_x;
   // Where the search began: baseline_x, or — when the baseline gains break a margin constraint —
   // the closest point (scaled distance) that keeps them all, found without simulating.
   std::vector<double> start_x;
-  TuningEvaluation baseline, tuned;
-  Summary summary;
+  TuningEvaluation baseline, tuned;  // on the final tuning set
+  Summary summary;                   // the last solve's
+  std::vector<GenerationRound> generation;  // one per solve, in order
   bool tuned_usable = false;  // usable stop, feasible, every gear engaged
   std::vector<SyncTimeBound> sync_time_bounds;  // tuned run's engagements
   std::vector<LineScanPoint> line_scan;
@@ -79,6 +82,10 @@ struct TuneResult {
 struct TuneProgress {
   Progress solver;             // the solver's own progress (evaluations, best objective, elapsed)
   int point = 0, points = 1;   // operating point index and count
+  int round = 0, rounds = 1;   // solve of the case generation, and the most there may be
+  int tuning_cases = 0;        // the tuning set's size in this solve
+  int evaluations_before = 0;  // spent by this point's earlier solves
+  double elapsed_before_s = 0.0;  // since this point's first solve began
   // At the best feasible point so far: the case with the highest objective, and its objective.
   std::string worst_case;
   double worst_case_objective = 0.0;

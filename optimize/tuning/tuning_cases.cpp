@@ -9,10 +9,10 @@ std::vector<UncertainParameter> UncertaintySetOf(const config::Config& config) {
 }
 
 std::vector<TuningCase> DrawnCases(const config::Config& nominal, DrawStream stream, int count,
-                                   const std::string& prefix) {
+                                   const std::string& prefix, int first) {
   const auto set = UncertaintySetOf(nominal);
   std::vector<TuningCase> cases;
-  for (int k = 0; k < count; ++k) {
+  for (int k = first; k < first + count; ++k) {
     TuningCase c{prefix + std::to_string(k + 1), nominal, true, Draw(set, nominal.seed, stream, k)};
     ApplyDraw(set, c.draw, c.config);
     c.config.scenario.name = c.name;
@@ -30,6 +30,12 @@ std::vector<TuningCase> BuildTuningCases(const config::Config& base, const CaseR
                             "monte_carlo_"))
     cases.push_back(std::move(c));
   return cases;
+}
+
+std::vector<TuningCase> BuildScreeningCases(const config::Config& base, const CaseResolver& resolve,
+                                            const std::vector<std::string>& extra_sets) {
+  return DrawnCases(resolve(std::nullopt, extra_sets), DrawStream::kTuning, base.tune.screening_draws, "monte_carlo_",
+                    base.tune.monte_carlo_draws);
 }
 
 std::vector<TuningCase> BuildValidationCases(const config::Config& base, const CaseResolver& resolve,

@@ -29,15 +29,21 @@ struct TuningCase {
 /// Returns the uncertainty set of `config` (its nominal plant, tune.monte_carlo_factor_low/high).
 std::vector<UncertainParameter> UncertaintySetOf(const config::Config& config);
 
-/// Returns `count` draws of `stream` on `nominal` (its scenario), named "<prefix><k>", k from 1.
+/// Returns draws `first` … `first` + `count` − 1 of `stream` on `nominal` (its scenario), draw k
+/// named "<prefix><k + 1>".
 std::vector<TuningCase> DrawnCases(const config::Config& nominal, DrawStream stream, int count,
-                                   const std::string& prefix);
+                                   const std::string& prefix, int first = 0);
 
 /// Returns the tuning set of `tune`: each of tune.scenarios, then tune.monte_carlo_draws draws of
 /// the tuning stream on the base scenario. Throws config::InputError (from `resolve`) for an
 /// unknown scenario name.
 std::vector<TuningCase> BuildTuningCases(const config::Config& base, const CaseResolver& resolve,
                                          const std::vector<std::string>& extra_sets);
+
+/// Returns the screening pool of the case generation: tune.screening_draws further draws of the
+/// tuning stream, after the tuning set's own (never the validation stream).
+std::vector<TuningCase> BuildScreeningCases(const config::Config& base, const CaseResolver& resolve,
+                                            const std::vector<std::string>& extra_sets);
 
 /// Returns the validation set: every built-in scenario with its own settings, then
 /// tune.validation_draws draws of the validation stream on the base scenario.

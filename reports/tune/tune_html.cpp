@@ -190,6 +190,27 @@ void AddPareto(HtmlPage& page, const Json& point) {
              rows);
 }
 
+// The solves of the case generation: how the tuning set grew and why.
+void AddGeneration(HtmlPage& page, const Json& point) {
+  if (!point.contains("generation") || point.at("generation").size() < 2) return;
+  page.Paragraph("Case generation: after each solve the tuned point was screened on further draws of the tuning "
+                 "stream (never the validation draws); the draws where it did worse than the baseline — a gear lost, "
+                 "an engagement no longer clean, a higher objective — joined the tuning set.");
+  std::vector<std::vector<Cell>> rows;
+  int solve = 0;
+  for (const auto& g : point.at("generation")) {
+    std::string added;
+    for (const auto& name : g.at("added")) added += (added.empty() ? "" : ", ") + name.get<std::string>();
+    rows.push_back({Cell(std::to_string(++solve), "num"), ValueCell("", g.at("tuning_cases")),
+                    ValueCell("", g.at("evaluations")), ValueCell("", g.at("status")), ValueCell("", g.at("objective")),
+                    ValueCell("", g.at("screened")), Cell(std::to_string(g.at("regressions").size()), "num"),
+                    Cell(added.empty() ? "—" : added)});
+  }
+  page.Table({"solve", "tuning cases", "evaluations", "status", "best objective", "screened", "worse than baseline",
+              "added"},
+             rows);
+}
+
 void AddSyncTimeBounds(HtmlPage& page, const Json& point) {
   std::vector<std::vector<Cell>> rows;
   for (const auto& b : point.at("sync_time_bounds"))
@@ -212,6 +233,7 @@ void AddTuneSections(HtmlPage& page, const Json& tune, int level) {
   for (const auto& point : tune.at("operating_points")) {
     page.Heading("Tuning at " + PointHeading(point), level);
     AddRun(page, point);
+    AddGeneration(page, point);
     AddAggregates(page, point);
     AddConstraints(page, point);
     AddConvergence(page, point);

@@ -205,6 +205,19 @@ Json LineScanJson(const std::vector<optimize::LineScanPoint>& scan) {
   return out;
 }
 
+Json GenerationJson(const std::vector<optimize::GenerationRound>& rounds) {
+  Json out = Json::array();
+  for (const auto& g : rounds)
+    out.push_back({{"tuning_cases", g.tuning_cases},
+                   {"evaluations", g.evaluations},
+                   {"status", g.status},
+                   {"objective", NumberOrNull(g.objective)},
+                   {"screened", g.screened},
+                   {"regressions", g.regressions},
+                   {"added", g.added}});
+  return out;
+}
+
 Json ParetoJson(const TunePointResult& p) {
   Json out = Json::array();
   for (const auto& q : p.pareto) {
@@ -269,6 +282,7 @@ Json PointJson(const TunePointResult& p, const config::Config& base) {
           {"message", p.summary.message},
           {"tuned_usable", p.tuned_usable},
           {"summary", SummaryJson(p.summary)},
+          {"generation", GenerationJson(p.generation)},
           {"variables", VariablesJson(p)},
           {"constraints", ConstraintsJson(p)},
           {"baseline", EvaluationJson(p.baseline, p)},

@@ -90,6 +90,13 @@ struct TuneParams {
   double monte_carlo_factor_high = 1.5;  // the physical ranges of REFERENCE.md
   // Held-out draws (an independent stream of `seed`), run after the solve with every built-in scenario.
   int validation_draws = 200;
+  // Case generation (optimize/tuning/case_generation.hpp): after each solve the tuned point is
+  // screened on `screening_draws` further draws of the tuning stream; up to `cases_added_per_round`
+  // on which it loses to the baseline join the tuning set and the solve resumes, at most
+  // `generation_rounds` times. The budget (max_evaluations, max_time_s) is shared by the solves.
+  int generation_rounds = 2;
+  int screening_draws = 40;
+  int cases_added_per_round = 3;
   Aggregation aggregation = Aggregation::kMean;
   double cvar_level = 0.8;             // CVaR: mean of the worst (1 − level) share
   // Worst-case constraints over the tuning set: every gear engages, and the slip at lock, the
@@ -128,6 +135,9 @@ struct TuneParams {
     v.Number("monte_carlo_factor_low", s.monte_carlo_factor_low, Rule::Positive());
     v.Number("monte_carlo_factor_high", s.monte_carlo_factor_high, Rule::Positive());
     v.Integer("validation_draws", s.validation_draws, Rule::Between(0, 100000));
+    v.Integer("generation_rounds", s.generation_rounds, Rule::Between(0, 20));
+    v.Integer("screening_draws", s.screening_draws, Rule::Between(0, 100000));
+    v.Integer("cases_added_per_round", s.cases_added_per_round, Rule::Between(1, 100));
     v.Choice("aggregation", s.aggregation,
              config::Choices<Aggregation>{{"mean", Aggregation::kMean}, {"worst", Aggregation::kWorst},
                                           {"cvar", Aggregation::kCvar}});

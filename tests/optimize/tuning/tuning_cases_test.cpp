@@ -113,6 +113,23 @@ TEST(TuningCases, ScenariosThenDrawsOnTheBaseScenario) {
   EXPECT_THROW(BuildTuningCases(base, Resolve, {}), config::InputError);
 }
 
+TEST(TuningCases, TheScreeningPoolContinuesTheTuningStream) {
+  config::Config base = Resolve(std::nullopt, {});
+  base.tune.monte_carlo_draws = 2;
+  base.tune.screening_draws = 3;
+  const auto pool = BuildScreeningCases(base, Resolve, {});
+  ASSERT_EQ(pool.size(), 3u);
+  EXPECT_EQ(pool.front().name, "monte_carlo_3");  // after the tuning set's own two draws
+  EXPECT_EQ(pool.back().name, "monte_carlo_5");
+  // The same draws a larger tuning set would hold, none of the validation stream's.
+  base.tune.monte_carlo_draws = 5;
+  const auto tuning = BuildTuningCases(base, Resolve, {});
+  EXPECT_EQ(pool.back().draw.values, tuning.back().draw.values);
+  const auto set = UncertaintySetOf(base);
+  for (int k = 0; k < 10; ++k)
+    for (const auto& c : pool) EXPECT_NE(c.draw.values, Draw(set, base.seed, DrawStream::kValidation, k).values);
+}
+
 TEST(TuningCases, ValidationIsEveryBuiltinScenarioThenIndependentDraws) {
   config::Config base = Resolve(std::nullopt, {});
   base.tune.validation_draws = 2;

@@ -1,0 +1,39 @@
+#pragma once
+// Case generation for the robust tune. A tuning set of a few draws does not hold the corners of
+// the uncertainty set where a candidate fails: tuned on 3 scenarios and 4 draws, the controller
+// lost 44 of 211 held-out cases that the thesis controller engages (2026-12-16; a strong detent
+// and fork friction leave the sleeve creeping near neutral with little integral action). So
+// after each solve the tuned point is screened on a pool of further draws of the tuning stream —
+// never the validation stream, which stays held out — and the pool cases where it does worse than
+// the baseline join the tuning set before the solve resumes from the tuned point.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "optimize/tuning/tuning_problem.hpp"
+
+namespace dctsync::optimize {
+
+/// One solve of the generation and the screening after it.
+struct GenerationRound {
+  int tuning_cases = 0;               // size of the tuning set during this round's solve
+  int evaluations = 0;                // of this round's solve
+  std::string status;                 // the solver's stop
+  double objective = 0.0;             // the round's best, over its own tuning set
+  int screened = 0;                   // pool cases simulated after the solve (0: none left, or the last round)
+  std::vector<std::string> regressions;  // pool cases where the tuned point does worse than the baseline, worst first
+  std::vector<std::string> added;     // the first of those, which joined the tuning set
+};
+
+/// Returns the indices of the cases where `tuned` does worse than `baseline` (the same cases, in
+/// order), worst first: first by EngagementGrade lost (a gear no longer engaged, an engagement no
+/// longer clean), then by how much the case objective rose. Cases `skip[i]` are left out.
+std::vector<std::size_t> RankRegressions(const TuningEvaluation& baseline, const TuningEvaluation& tuned,
+                                         const std::vector<bool>& skip);
+
+/// Returns the share of the remaining budget that solve `round` of `rounds` + 1 may spend: the
+/// first solve weighs twice a later one (it starts from the baseline, the later ones from its result).
+double RoundBudgetShare(int round, int rounds);
+
+}  // namespace dctsync::optimize
