@@ -21,6 +21,7 @@ struct GenerationRound {
   int evaluations = 0;                // of this round's solve
   std::string status;                 // the solver's stop
   double objective = 0.0;             // the round's best, over its own tuning set
+  bool accepted = false;              // its point carried on (a later solve's only when feasible)
   int screened = 0;                   // pool cases simulated after the solve (0: none left, or the last round)
   std::vector<std::string> regressions;  // pool cases where the tuned point does worse than the baseline, worst first
   std::vector<std::string> added;     // the first of those, which joined the tuning set

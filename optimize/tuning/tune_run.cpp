@@ -244,16 +244,24 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
     state.tuning_cases = static_cast<int>(cases.size());
     state.evaluations_before = spent;
     state.elapsed_before_s = elapsed_s;
-    r.summary = Solve(on->problem, x, RoundOptions(full, RoundBudgetShare(round, rounds), spent, elapsed_s), progress, state);
+    Options options = RoundOptions(full, RoundBudgetShare(round, rounds), spent, elapsed_s);
+    if (round > 0) options.algorithm = base.tune.refine_solver;
+    r.summary = Solve(on->problem, x, options, progress, state);
     spent += r.summary.evaluations;
-    if (!r.summary.x.empty()) x = r.summary.x;
+    // A repair that found no feasible point keeps the point it started from.
+    const bool accepted = !r.summary.x.empty() && (round == 0 || r.summary.feasible);
+    if (accepted) x = r.summary.x;
     GenerationRound g{static_cast<int>(cases.size()), r.summary.evaluations, std::string(ToString(r.summary.status)),
-                      r.summary.objective, 0, {}, {}};
-    const bool budget_left = spent < full.max_evaluations && (!std::isfinite(full.max_time_s) || elapsed_s < full.max_time_s);
+                      r.summary.objective, accepted, 0, {}, {}};
+    const double after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const bool budget_left = spent < full.max_evaluations && (!std::isfinite(full.max_time_s) || after_s < full.max_time_s);
     if (round < rounds && budget_left) {
-      if (!pool_baseline.valid) pool_baseline = screening.Evaluate(r.baseline_x);
+      if (!pool_baseline.valid) {
+        pool_baseline = screening.Evaluate(r.baseline_x);
+        ++evaluations;
+      }
       const TuningEvaluation pool_tuned = screening.Evaluate(x);
-      evaluations += 1;
+      ++evaluations;
       g.screened = static_cast<int>(pool.size());
       const auto losses = RankRegressions(pool_baseline, pool_tuned, in_tuning_set);
       for (std::size_t k = 0; k < losses.size(); ++k) {
@@ -272,11 +280,12 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
   for (const auto& c : cases) r.case_draws.push_back(c.monte_carlo ? std::optional(c.draw) : std::nullopt);
   r.constraint_names = problem.ConstraintNames();
   r.baseline = on->baseline;
-  r.tuned_x = r.summary.x.empty() ? r.baseline_x : x;
+  r.tuned_x = x;
   r.tuned = problem.Evaluate(r.tuned_x);
   ++evaluations;
   r.tuned_config = r.tuned.valid ? problem.ConfigAt(r.tuned_x) : r.baseline_config;
-  r.tuned_usable = IsUsable(r.summary.status) && r.summary.feasible && r.tuned.aggregate.all_engaged;
+  r.tuned_usable = IsUsable(r.summary.status) && r.tuned.valid &&
+                   MaxViolation(r.tuned.constraints) <= full.constraint_tolerance && r.tuned.aggregate.all_engaged;
   r.sync_time_bounds = SyncTimeBounds(r.tuned, cases);
   r.line_scan = LineScan(problem, r.baseline_x, r.tuned_x, base.tune.line_scan_points);
   evaluations += base.tune.line_scan_points;
@@ -334,6 +343,11 @@ void CheckTuneInput(const config::Config& base) {
     MakeOptimizer(base.tune.solver);
   } catch (const std::invalid_argument& e) {
     throw InputError("tune.solver = \"" + base.tune.solver + "\"; " + e.what());
+  }
+  try {
+    MakeOptimizer(base.tune.refine_solver);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("tune.refine_solver = \"" + base.tune.refine_solver + "\"; " + e.what());
   }
   try {
     ValidateOptions(OptimizerOptions(base));

@@ -203,11 +203,11 @@ void AddGeneration(HtmlPage& page, const Json& point) {
     for (const auto& name : g.at("added")) added += (added.empty() ? "" : ", ") + name.get<std::string>();
     rows.push_back({Cell(std::to_string(++solve), "num"), ValueCell("", g.at("tuning_cases")),
                     ValueCell("", g.at("evaluations")), ValueCell("", g.at("status")), ValueCell("", g.at("objective")),
-                    ValueCell("", g.at("screened")), Cell(std::to_string(g.at("regressions").size()), "num"),
+                    Cell(CellText(g.at("accepted"))), ValueCell("", g.at("screened")), Cell(std::to_string(g.at("regressions").size()), "num"),
                     Cell(added.empty() ? "—" : added)});
   }
-  page.Table({"solve", "tuning cases", "evaluations", "status", "best objective", "screened", "worse than baseline",
-              "added"},
+  page.Table({"solve", "tuning cases", "evaluations", "status", "best objective", "kept", "screened",
+              "worse than baseline", "added"},
              rows);
 }
 

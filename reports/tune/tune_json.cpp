@@ -212,6 +212,7 @@ Json GenerationJson(const std::vector<optimize::GenerationRound>& rounds) {
                    {"evaluations", g.evaluations},
                    {"status", g.status},
                    {"objective", NumberOrNull(g.objective)},
+                   {"accepted", g.accepted},
                    {"screened", g.screened},
                    {"regressions", g.regressions},
                    {"added", g.added}});

@@ -94,11 +94,20 @@ struct TuneParams {
   // screened on `screening_draws` further draws of the tuning stream; up to `cases_added_per_round`
   // on which it loses to the baseline join the tuning set and the solve resumes, at most
   // `generation_rounds` times. The budget (max_evaluations, max_time_s) is shared by the solves.
+  // The solves after the first repair and refine its result with the local `refine_solver`: a
+  // new CRS2 population would spend most of its share on random points far from it (2026-12-16:
+  // its last solve, 373 evaluations, ended worse than its start).
   int generation_rounds = 2;
+  std::string refine_solver = "nlopt:LN_COBYLA";
   int screening_draws = 40;
   int cases_added_per_round = 3;
-  Aggregation aggregation = Aggregation::kMean;
-  double cvar_level = 0.8;             // CVaR: mean of the worst (1 − level) share
+  // CVaR of the case objectives, the mean of the worse half, is the default: the mean let the
+  // tuner trade a hard case for easy ones (2026-12-16: −22 % on 7 tuning cases, −0.5 % on the 211
+  // held-out ones, 44 of them lost); the worst case follows one case, the others stop mattering,
+  // and a draw no controller in the box engages would freeze it. The tail the CVaR weighs is
+  // where the generated cases land.
+  Aggregation aggregation = Aggregation::kCvar;
+  double cvar_level = 0.5;             // CVaR: mean of the worst (1 − level) share
   // Worst-case constraints over the tuning set: every gear engages, and the slip at lock, the
   // throw-back speed and the second force peak stay within simulation.clean_engagement — with
   // no_worse_than_baseline, within the larger of the tolerance and the baseline's worst value
@@ -136,6 +145,7 @@ struct TuneParams {
     v.Number("monte_carlo_factor_high", s.monte_carlo_factor_high, Rule::Positive());
     v.Integer("validation_draws", s.validation_draws, Rule::Between(0, 100000));
     v.Integer("generation_rounds", s.generation_rounds, Rule::Between(0, 20));
+    v.Text("refine_solver", s.refine_solver);
     v.Integer("screening_draws", s.screening_draws, Rule::Between(0, 100000));
     v.Integer("cases_added_per_round", s.cases_added_per_round, Rule::Between(1, 100));
     v.Choice("aggregation", s.aggregation,

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -13,10 +14,11 @@
 namespace dctsync::testing {
 namespace {
 
-// A small, fast tuning set: the normal scenario and one Monte Carlo draw; 3 validation draws.
+// A small, fast tuning set: the normal scenario and one Monte Carlo draw, a screening pool of 4
+// draws; 3 validation draws.
 std::vector<std::string> Small(std::vector<std::string> args) {
-  for (const char* s : {"tune.scenarios=[\"normal\"]", "tune.monte_carlo_draws=1", "tune.line_scan_points=3",
-                        "tune.validation_draws=3"}) {
+  for (const char* s : {"tune.scenarios=[\"normal\"]", "tune.monte_carlo_draws=1", "tune.screening_draws=4",
+                        "tune.line_scan_points=3", "tune.validation_draws=3"}) {
     args.push_back("--set");
     args.push_back(s);
   }
@@ -124,6 +126,41 @@ TEST(TuneCommand, TunedConfigSetsOnlyTheTunedLeavesAndKeepsEachScenariosSettings
     metrics.push_back(m["engagements"]);
   }
   EXPECT_NE(metrics[0], metrics[1]);
+}
+
+// The tuning set grows by the screened draws that joined it, each a tuning-stream draw after the
+// tuning set's own, named among the round's regressions, and the final evaluation runs them all.
+TEST(TuneCommand, CaseGenerationAddsScreenedTuningDrawsToTheTuningSet) {
+  const std::string out = MakeTempFolder("dctsync_tune_generation");
+  const auto run = RunDctsync(Small({"tune", "--max-evals", "60", "--set", "tune.cases_added_per_round=2", "--out", out}));
+  ASSERT_TRUE(run.status == 0 || run.status == 1) << run.err;
+  const auto tune = nlohmann::json::parse(ReadText(out + "/tune.json"));
+  const auto& point = tune["operating_points"][0];
+  const auto& rounds = point["generation"];
+  ASSERT_GE(rounds.size(), 1u);
+  ASSERT_LE(rounds.size(), 3u);  // tune.generation_rounds = 2 after the first solve
+  EXPECT_EQ(rounds[0]["tuning_cases"], 2);
+  std::set<std::string> added;
+  for (std::size_t k = 0; k < rounds.size(); ++k) {
+    const auto& g = rounds[k];
+    EXPECT_LE(g["added"].size(), 2u);
+    const auto& regressions = g["regressions"];
+    for (const auto& name : g["added"]) {
+      EXPECT_NE(std::find(regressions.begin(), regressions.end(), name), regressions.end()) << name;
+      const std::string text = name.get<std::string>();
+      ASSERT_EQ(text.rfind("monte_carlo_", 0), 0u) << text;
+      const int index = std::stoi(text.substr(12));
+      EXPECT_GE(index, 2);  // draw 1 is the tuning set's own
+      EXPECT_LE(index, 5);  // tune.screening_draws = 4 after it
+      EXPECT_TRUE(added.insert(text).second) << text << " added twice";
+    }
+    if (k + 1 < rounds.size()) EXPECT_EQ(rounds[k + 1]["tuning_cases"], g["tuning_cases"].get<int>() + g["added"].size());
+    else EXPECT_TRUE(g["added"].empty());
+  }
+  std::set<std::string> final_cases;
+  for (const auto& c : point["tuned"]["cases"]) final_cases.insert(c["name"].get<std::string>());
+  EXPECT_EQ(final_cases.size(), 2 + added.size());
+  for (const auto& name : added) EXPECT_TRUE(final_cases.count(name)) << name;
 }
 
 TEST(TuneCommand, SameSeedSameResultOnOneAndTwoThreads) {
