@@ -50,6 +50,17 @@ void BM_ClosedLoopNormalRunRk4FreeMotion(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosedLoopNormalRunRk4FreeMotion)->Unit(benchmark::kMillisecond);
 
+// Construction alone (plant and control software; what depends only on the configuration, such
+// as the drag fit, comes from sim::Memo after the first iteration, as in a tuner's evaluations).
+void BM_ClosedLoopNormalBuild(benchmark::State& state) {
+  const config::Config config = NormalConfig();
+  for (auto _ : state) {
+    sim::closed_loop::ClosedLoop loop(config);
+    benchmark::DoNotOptimize(loop.sample());
+  }
+}
+BENCHMARK(BM_ClosedLoopNormalBuild)->Unit(benchmark::kMillisecond);
+
 // Construction (drag fit, gain derivation) plus one run.
 void BM_ClosedLoopNormalBuildAndRun(benchmark::State& state) {
   const config::Config config = NormalConfig();

@@ -14,17 +14,15 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDegPerRad = 180.0 / kPi;
 
-// Returns the argument of the peak of f over the grid, refined between the neighbours.
-std::pair<double, double> Peak(const std::function<double(double)>& f, const std::vector<double>& grid) {
-  std::size_t best = 0;
-  std::vector<double> v(grid.size());
-  for (std::size_t i = 0; i < grid.size(); ++i) {
-    v[i] = f(grid[i]);
-    if (v[i] > v[best]) best = i;
-  }
-  if (best == 0 || best + 1 == grid.size()) return {grid[best], v[best]};
+// Returns the argument of the peak of f over the grid (values[i] = f(grid[i])), refined between the neighbours.
+std::pair<double, double> Peak(const std::function<double(double)>& f, const std::vector<double>& grid,
+                               const std::vector<double>& values) {
+  const std::size_t best =
+      static_cast<std::size_t>(std::max_element(values.begin(), values.end()) - values.begin());
+  if (best == 0 || best + 1 == grid.size()) return {grid[best], values[best]};
   const double w = MaximizeGolden(f, grid[best - 1], grid[best + 1]);
-  return f(w) > v[best] ? std::pair{w, f(w)} : std::pair{grid[best], v[best]};
+  const double at_w = f(w);
+  return at_w > values[best] ? std::pair{w, at_w} : std::pair{grid[best], values[best]};
 }
 
 // p(−x): the coefficient of x^i times (−1)^i.
@@ -128,11 +126,19 @@ Margins ComputeMargins(const FrequencyFunction& loop, const MarginOptions& optio
   Margins m;
   auto log_gain = [&](double w) { return std::log(std::abs(loop.Rational(w))); };
   auto imag = [&](double w) { return loop(w).imag(); };
+  // L on the grid, evaluated once (as loop(w) computes it): the brackets and the peaks read it.
+  std::vector<std::complex<double>> values(grid.size());
+  std::vector<char> above_one(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const std::complex<double> rational = loop.Rational(grid[i]);
+    above_one[i] = std::abs(rational) > 1.0;  // log|L| > 0
+    values[i] = rational * std::polar(1.0, -grid[i] * loop.delay_s);
+  }
   std::vector<double> gain_w, phase_w;
   for (std::size_t i = 1; i < grid.size(); ++i) {
     const double a = grid[i - 1], b = grid[i];
-    if ((log_gain(a) > 0) != (log_gain(b) > 0)) gain_w.push_back(FindRootBrent(log_gain, a, b));
-    if ((imag(a) > 0) != (imag(b) > 0)) phase_w.push_back(FindRootBrent(imag, a, b));
+    if (above_one[i - 1] != above_one[i]) gain_w.push_back(FindRootBrent(log_gain, a, b));
+    if ((values[i - 1].imag() > 0) != (values[i].imag() > 0)) phase_w.push_back(FindRootBrent(imag, a, b));
   }
   // The same crossings as roots of polynomials, wherever they lie: |L| = 1 for any loop, and
   // Im L = 0 when the delay is a whole number of samples (folded into den) or absent.
@@ -175,10 +181,16 @@ Margins ComputeMargins(const FrequencyFunction& loop, const MarginOptions& optio
   }
   if (m.delay_margin_s && loop.IsDiscrete()) m.delay_margin_samples = *m.delay_margin_s / loop.sample_time_s;
   if (!options.peaks) return m;
-  std::tie(m.ms_frequency_rad_per_s, m.ms) = Peak([&](double w) { return 1.0 / std::abs(1.0 + loop(w)); }, grid);
-  std::tie(m.mt_frequency_rad_per_s, m.mt) = Peak([&](double w) { return std::abs(loop(w) / (1.0 + loop(w))); }, grid);
+  auto peak = [&](auto&& of_l) {
+    std::vector<double> on_grid(grid.size());
+    for (std::size_t i = 0; i < grid.size(); ++i) on_grid[i] = of_l(values[i]);
+    return Peak([&](double w) { return of_l(loop(w)); }, grid, on_grid);
+  };
+  std::tie(m.ms_frequency_rad_per_s, m.ms) = peak([](std::complex<double> l) { return 1.0 / std::abs(1.0 + l); });
+  std::tie(m.mt_frequency_rad_per_s, m.mt) = peak([](std::complex<double> l) { return std::abs(l / (1.0 + l)); });
   // S − 1/2 = (1 − L)/(2(1 + L)); its peak sets the symmetric disk margin.
-  const auto [disk_w, disk_peak] = Peak([&](double w) { return std::abs((1.0 - loop(w)) / (2.0 * (1.0 + loop(w)))); }, grid);
+  const auto [disk_w, disk_peak] =
+      peak([](std::complex<double> l) { return std::abs((1.0 - l) / (2.0 * (1.0 + l))); });
   m.disk = DiskMarginFromAlpha(1.0 / disk_peak, disk_w);
   return m;
 }

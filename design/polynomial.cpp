@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Eigenvalues>
 #include <unsupported/Eigen/Polynomials>
 
 namespace dctsync::design {
@@ -123,8 +125,20 @@ std::vector<std::complex<double>> Polynomial::Roots() const {
   } else if (rest > 1) {
     Eigen::VectorXd c(rest + 1);
     for (int i = 0; i <= rest; ++i) c(i) = p.Coefficient(zeros + i);
-    Eigen::PolynomialSolver<double, Eigen::Dynamic> solver(c);
-    for (const auto& r : solver.roots()) roots.push_back(r);
+    // What Eigen::PolynomialSolver does (balanced companion matrix, eigenvalues, real roots cleaned
+    // of imaginary noise), without the eigenvectors and Schur vectors it computes and drops: the
+    // same eigenvalues, bit for bit, in about half the time.
+    Eigen::internal::companion<double, Eigen::Dynamic> companion(c);
+    companion.balance();
+    const Eigen::EigenSolver<Eigen::MatrixXd> solver(companion.denseMatrix(), /*computeEigenvectors=*/false);
+    const double coarse = std::pow(4.0, static_cast<double>(rest + 2)) * std::numeric_limits<double>::epsilon();
+    for (std::complex<double> r : solver.eigenvalues()) {
+      if (std::abs(r.imag()) <= std::abs(r.real()) * coarse) {
+        const std::complex<double> real_root(r.real());
+        if (std::abs(Eigen::poly_eval(c, real_root)) <= std::abs(Eigen::poly_eval(c, r))) r = real_root;
+      }
+      roots.push_back(r);
+    }
   }
   return roots;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "design/discrete_transfer_function.hpp"
 #include "sim/params/controller_params.hpp"
 #include "sim/params/plant_params.hpp"
 
@@ -30,6 +31,11 @@ struct TransportMarginOptions {
 /// Returns the loop margins of each transport state with its integral part enabled (the
 /// controller's gains as resolved in `controller`, on the nominal `plant`).
 std::vector<StateLoopMargins> TransportLoopMargins(const PlantParams& plant, const ControllerParams& controller,
+                                                   const TransportMarginOptions& options = {});
+/// The same on a given loop plant (TransportLoopPlant of the nominal plant, the controller's sample
+/// time and control delay).
+std::vector<StateLoopMargins> TransportLoopMargins(const design::DiscreteTransferFunction& loop_plant,
+                                                   const ControllerParams& controller,
                                                    const TransportMarginOptions& options = {});
 
 }  // namespace dctsync::sim

@@ -6,9 +6,15 @@
 
 #include <Eigen/Dense>
 
+#include "sim/params/memo.hpp"
+
 namespace dctsync::sim {
 
 namespace {
+// Distinct (plant drag, fit grid) pairs whose fits are kept: every case of a tuning set or a sweep
+// over non-drag parameters shares one.
+constexpr std::size_t kKeptDragFits = 64;
+
 double Horner(const std::array<double, 5>& c, double x) {
   double y = 0.0;
   for (int j = 4; j >= 0; --j) y = y * x + c[static_cast<std::size_t>(j)];
@@ -96,7 +102,11 @@ DragModel FitDragModel(const std::function<double(double, double)>& truth, const
 }
 
 DragModel FitDragModel(const DragParams& drag, const DragFitParams& grid) {
-  return FitDragModel([&drag](double w, double tau) { return drag.TorqueAt(w, tau); }, grid);
+  // A fit depends on these two parameter sets alone: computed once per distinct pair.
+  static Memo<std::pair<DragParams, DragFitParams>, DragModel> fits(kKeptDragFits);
+  return *fits.Get({drag, grid}, [](const std::pair<DragParams, DragFitParams>& key) {
+    return FitDragModel([&key](double w, double tau) { return key.first.TorqueAt(w, tau); }, key.second);
+  });
 }
 
 }  // namespace dctsync::sim

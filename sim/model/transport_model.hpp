@@ -1,6 +1,7 @@
 #pragma once
 // The linear transport model G_t(s) of chapter 3 and its integrating approximation (eq. 4.9).
 
+#include "design/discrete_transfer_function.hpp"
 #include "design/transfer_function.hpp"
 #include "sim/params/plant_params.hpp"
 
@@ -10,6 +11,12 @@ namespace dctsync::sim {
 /// fork position (m), with A_t = αβ − γ² (appendix A.4): α = m_f s² + (μ_a,vf + c_fs) s + k_fs,
 /// β = m_s s² + (c_fs + μ_s,df) s + k_fs, γ = c_fs s + k_fs.
 design::TransferFunction TransportModel(const PlantParams& plant);
+
+/// Returns the loop plant of the transport PID: the ZOH discretisation of G_t(s) at `sample_time_s`
+/// followed by `control_delay_samples` samples of control delay; computed once per distinct
+/// G_t(s), sample time and delay (every state's loop, every evaluation of a tuning share it).
+design::DiscreteTransferFunction TransportLoopPlant(const PlantParams& plant, double sample_time_s,
+                                                   int control_delay_samples);
 
 /// The integrating approximation G_t ≈ b/s·e^{−sL} of eq. 4.9.
 struct IntegratingApproximation {

@@ -158,6 +158,8 @@ struct DragFitParams {
     v.Integer("speed_points", s.speed_points, Rule::Between(2, 10000));
   }
   void Check(const config::Checker& c) const;
+  /// Compares every field exactly (the key of the memoised drag fit).
+  bool operator==(const DragFitParams&) const = default;
 };
 
 /// Observer options (section 4.2).

@@ -271,6 +271,8 @@ struct DragParams {
   DragCoefficients CoefficientsAt(double temperature_C) const;
   /// Returns the drag torque in N m on the input shaft at speed `speed_rad_per_s` and `temperature_C`.
   double TorqueAt(double speed_rad_per_s, double temperature_C) const;
+  /// Compares every field exactly (the key of the memoised drag fit).
+  bool operator==(const DragParams&) const = default;
 };
 
 /// Input and output shafts (section 2.3).

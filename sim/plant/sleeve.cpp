@@ -15,23 +15,31 @@ Sleeve::Sleeve(const SleeveParams& params, const DetentTable& detent)
       end_stop_m_(params.end_stop_m),
       end_stop_stiffness_N_per_m_(params.end_stop_stiffness_N_per_m),
       min_blocking_slip_rad_per_s_(params.min_blocking_slip_rad_per_s) {
-  // Unit-speed impact on the one-sided contact, RK4 at 1/4000 of 1/ω_n (error far below 1e-9).
-  const double k = params.end_stop_stiffness_N_per_m / mass_kg_;
-  const double c = params.end_stop_damping_N_s_per_m / mass_kg_;
-  const double h = 0.25e-3 / std::sqrt(k);
-  auto accel = [&](double x, double v) { return -k * x - c * v; };
-  double x = 0.0, v = 1.0, peak = 0.0;
-  for (int i = 0; i < 10'000'000 && x >= 0.0 && k * x + c * v >= 0.0; ++i) {
-    const double a1 = accel(x, v), x1 = v;
-    const double a2 = accel(x + 0.5 * h * x1, v + 0.5 * h * a1), x2 = v + 0.5 * h * a1;
-    const double a3 = accel(x + 0.5 * h * x2, v + 0.5 * h * a2), x3 = v + 0.5 * h * a2;
-    const double a4 = accel(x + h * x3, v + h * a3), x4 = v + h * a3;
-    x += h / 6.0 * (x1 + 2.0 * x2 + 2.0 * x3 + x4);
-    v += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
-    peak = std::max(peak, x);
+  // Unit-speed impact on the one-sided contact, ẍ = −ω_n²·x − 2σ·ẋ from x = 0, ẋ = 1, until the
+  // contact force ω_n²·x + 2σ·ẋ reaches zero (it would pull next; before x returns to 0 when σ > 0).
+  const double wn = std::sqrt(params.end_stop_stiffness_N_per_m / mass_kg_);
+  const double sigma = 0.5 * params.end_stop_damping_N_s_per_m / mass_kg_;
+  if (sigma < wn) {
+    // x = e^(−σt)·sin(ω_d t)/ω_d: the peak at tan(ω_d t) = ω_d/σ, where sin(ω_d t) = ω_d/ω_n; the end at
+    // (ω_n² − 2σ²)·sin(ω_d t) + 2σω_d·cos(ω_d t) = 0 (at ω_d t = π without damping).
+    const double wd = std::sqrt((wn - sigma) * (wn + sigma));
+    const double peak_angle = std::atan2(wd, sigma);
+    const double end_angle = std::atan2(2.0 * sigma * wd, -(wn * wn - 2.0 * sigma * sigma));
+    penetration_per_speed_s_ = std::exp(-sigma * peak_angle / wd) / wn;
+    restitution_ = -std::exp(-sigma * end_angle / wd) * (std::cos(end_angle) - sigma / wd * std::sin(end_angle));
+  } else if (sigma > wn) {
+    // x = (e^(−λ₁t) − e^(−λ₂t))/(λ₂ − λ₁): the peak at e^((λ₂−λ₁)t) = λ₂/λ₁, the end at twice that time.
+    const double root = std::sqrt((sigma - wn) * (sigma + wn));
+    const double fast = sigma + root, slow = wn * wn / fast;
+    const double peak_s = std::log1p(2.0 * root / slow) / (2.0 * root);
+    penetration_per_speed_s_ = std::exp(-slow * peak_s) / fast;
+    restitution_ = slow / fast * std::exp(-2.0 * slow * peak_s);
+  } else {
+    // Critical damping: x = t·e^(−σt), the peak at 1/σ, the end at 2/σ.
+    penetration_per_speed_s_ = std::exp(-1.0) / sigma;
+    restitution_ = std::exp(-2.0);
   }
-  penetration_per_speed_s_ = peak;
-  restitution_ = std::max(0.0, -v);
+  restitution_ = std::max(0.0, restitution_);
 }
 
 }  // namespace dctsync::sim::plant

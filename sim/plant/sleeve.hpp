@@ -5,9 +5,9 @@
 // End stops are one-sided spring–dampers that never pull. Their contact lasts ≈ π/ω_n ≈ 0.15 ms
 // (ω_n = √(k/m_s)), far below the fork–sleeve period (≈ 8 ms), so the plant resolves an impact
 // in closed form instead of integrating through it: the contact ODE m_s·ẍ = −k·x − c·ẋ, ended
-// when k·x + c·ẋ reaches zero (the contact would start to pull), is solved once for a unit
-// impact speed; being linear, it gives the coefficient of restitution and the peak penetration
-// per m/s for every impact. A rebound slower than `contact_rest_speed_m_per_s` rests.
+// when k·x + c·ẋ reaches zero (the contact would start to pull), is solved in closed form for a
+// unit impact speed; being linear, it gives the coefficient of restitution and the peak
+// penetration per m/s for every impact. A rebound slower than `contact_rest_speed_m_per_s` rests.
 
 #include "sim/params/plant_params.hpp"
 
