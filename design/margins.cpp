@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Eigenvalues>
+
 #include "design/frequency_response.hpp"
 #include "design/scalar_solvers.hpp"
 
@@ -47,22 +49,11 @@ Polynomial Difference(const Polynomial& a, const Polynomial& b, const Polynomial
   return Polynomial::FromAscending(std::move(v));
 }
 
-// Frequencies in (0, top] where the boundary values of `q` vanish: roots s = jω of q(s)
-// (continuous) or z = e^{jωT} of q(z) (discrete), each refined on f (a real function of ω that
-// changes sign there) or kept when f is already ~0 there.
-std::vector<double> BoundaryRoots(const Polynomial& q, const FrequencyFunction& loop, double top,
-                                  const std::function<double(double)>& f) {
+// Keeps the candidate frequencies in (0, top] where f (a real function of ω) changes sign within a
+// relative 1e-6, refined there by Brent, or is already ~0.
+std::vector<double> Refined(const std::vector<double>& candidates, double top, const std::function<double(double)>& f) {
   std::vector<double> out;
-  if (q.Degree() < 1 || q.IsZero()) return out;
-  for (const auto& r : q.Roots()) {
-    double w = 0.0;
-    if (loop.IsDiscrete()) {
-      if (std::abs(std::abs(r) - 1.0) > 1e-6 || r.imag() < 0.0) continue;
-      w = std::abs(std::arg(r)) / loop.sample_time_s;
-    } else {
-      if (std::abs(r.real()) > 1e-6 * std::abs(r) || r.imag() <= 0.0) continue;
-      w = r.imag();
-    }
+  for (double w : candidates) {
     if (!(w > 0.0) || w > top * (1 + 1e-12)) continue;
     w = std::min(w, top);
     const double a = w * (1 - 1e-6), b = std::min(w * (1 + 1e-6), top);
@@ -72,6 +63,86 @@ std::vector<double> BoundaryRoots(const Polynomial& q, const FrequencyFunction& 
       out.push_back(w);
     }
   }
+  return out;
+}
+
+// The frequencies ω of the roots s = jω of q(s).
+std::vector<double> ImaginaryAxisRoots(const Polynomial& q) {
+  std::vector<double> out;
+  if (q.Degree() < 1 || q.IsZero()) return out;
+  for (const auto& r : q.Roots())
+    if (std::abs(r.real()) <= 1e-6 * std::abs(r) && r.imag() > 0.0) out.push_back(r.imag());
+  return out;
+}
+
+// Σ_i a_i·b_{i+k} and Σ_i |a_i·b_{i+k}| for the lags k = 0 … size(b) − 1.
+struct Correlation {
+  std::vector<double> value, size;
+};
+Correlation Correlate(const std::vector<double>& a, const std::vector<double>& b) {
+  Correlation c{std::vector<double>(b.size(), 0.0), std::vector<double>(b.size(), 0.0)};
+  for (std::size_t k = 0; k < b.size(); ++k)
+    for (std::size_t i = 0; i < a.size() && i + k < b.size(); ++i) {
+      c.value[k] += a[i] * b[i + k];
+      c.size[k] += std::abs(a[i] * b[i + k]);
+    }
+  return c;
+}
+
+// The real roots x in [−1, 1] of Σ a_k·T_k(x) (`first_kind`) or Σ a_k·U_k(x) (Chebyshev polynomials of
+// the first or second kind): the eigenvalues of the colleague matrix, which x·T_0 = T_1, x·U_0 = U_1/2
+// and x·φ_k = (φ_{k+1} + φ_{k−1})/2 give, the top coefficients that cancelled to rounding
+// (|a_k| <= 1e-12·size_k, the magnitudes that met in a_k) dropped first.
+std::vector<double> ChebyshevRoots(std::vector<double> a, const std::vector<double>& size, bool first_kind) {
+  while (a.size() > 1 && std::abs(a.back()) <= 1e-12 * size[a.size() - 1]) a.pop_back();
+  std::vector<double> out;
+  if (a.size() < 2) return out;
+  const int m = static_cast<int>(a.size()) - 1;
+  const double first_step = first_kind ? 1.0 : 0.5;  // x·φ_0 = first_step·φ_1
+  Eigen::MatrixXd colleague = Eigen::MatrixXd::Zero(m, m);
+  for (int k = 0; k + 1 < m; ++k) {
+    colleague(k, k + 1) = k == 0 ? first_step : 0.5;
+    colleague(k + 1, k) = 0.5;
+  }
+  // x·φ_{m−1} = step·φ_m + ½·φ_{m−2}, with φ_m = −Σ_{j<m} (a_j/a_m)·φ_j at a root.
+  const double step = m == 1 ? first_step : 0.5;
+  for (int j = 0; j < m; ++j) colleague(m - 1, j) -= step * a[static_cast<std::size_t>(j)] / a.back();
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(colleague, /*computeEigenvectors=*/false);
+  for (const std::complex<double>& x : solver.eigenvalues())
+    if (std::abs(x.imag()) <= 1e-6 && std::abs(x.real()) <= 1.0 + 1e-6) out.push_back(std::clamp(x.real(), -1.0, 1.0));
+  return out;
+}
+
+// The frequencies in [0, π/T] where |N/D| = 1 (`gain`) or Im(N/D) = 0 on the unit circle z = e^{jωT},
+// with θ = ωT: |N|² − |D|² = r_0 + 2·Σ r_k·cos kθ (r_k the lag-k autocorrelation of num less den's) and
+// Im(N·D̄) = sin θ·Σ_{k≥1} (c_k − c_{−k})·U_{k−1}(cos θ) (c_k = Σ num_{i+k}·den_i), series of half the
+// degree of the polynomials in z whose unit-circle roots they are (θ = 0 and π, the zeros of sin θ,
+// are not crossovers here: ω > 0 is required and the Nyquist frequency is treated on its own).
+std::vector<double> UnitCircleRoots(const Polynomial& num, const Polynomial& den, double sample_time_s, bool gain) {
+  const std::vector<double>&a = num.Ascending(), &b = den.Ascending();
+  std::vector<double> coefficients, size;
+  bool first_kind = gain;
+  if (gain) {
+    const Correlation nn = Correlate(a, a), dd = Correlate(b, b);
+    const std::size_t lags = std::max(nn.value.size(), dd.value.size());
+    for (std::size_t k = 0; k < lags; ++k) {
+      const double factor = k == 0 ? 1.0 : 2.0;
+      const double v = (k < nn.value.size() ? nn.value[k] : 0.0) - (k < dd.value.size() ? dd.value[k] : 0.0);
+      const double z = (k < nn.size.size() ? nn.size[k] : 0.0) + (k < dd.size.size() ? dd.size[k] : 0.0);
+      coefficients.push_back(factor * v);
+      size.push_back(factor * z);
+    }
+  } else {
+    const Correlation ahead = Correlate(b, a), behind = Correlate(a, b);  // c_k and c_{−k}
+    const std::size_t lags = std::max(ahead.value.size(), behind.value.size());
+    for (std::size_t k = 1; k < lags; ++k) {
+      coefficients.push_back((k < ahead.value.size() ? ahead.value[k] : 0.0) -
+                             (k < behind.value.size() ? behind.value[k] : 0.0));
+      size.push_back((k < ahead.size.size() ? ahead.size[k] : 0.0) + (k < behind.size.size() ? behind.size[k] : 0.0));
+    }
+  }
+  std::vector<double> out;
+  for (double x : ChebyshevRoots(std::move(coefficients), size, first_kind)) out.push_back(std::acos(x) / sample_time_s);
   return out;
 }
 
@@ -146,13 +217,15 @@ Margins ComputeMargins(const FrequencyFunction& loop, const MarginOptions& optio
   const bool discrete = loop.IsDiscrete();
   const int folded = discrete ? static_cast<int>(std::lround(loop.delay_s / loop.sample_time_s)) : 0;
   const Polynomial den = discrete ? loop.den * Polynomial::Monomial(1.0, folded) : loop.den;
-  const int n = std::max(den.Degree(), loop.num.Degree());
-  auto reflect = [&](const Polynomial& p) { return discrete ? p.Reciprocal(n) : Mirrored(p); };
-  const Polynomial nr = reflect(loop.num), dr = reflect(den);
-  if (options.crossover_roots)
-    for (double w : BoundaryRoots(Difference(loop.num, nr, den, dr), loop, top, log_gain)) gain_w.push_back(w);
-  if (options.crossover_roots && (discrete || loop.delay_s == 0.0))
-    for (double w : BoundaryRoots(Difference(loop.num, dr, nr, den), loop, top, imag)) phase_w.push_back(w);
+  if (options.crossover_roots && discrete) {
+    for (double w : Refined(UnitCircleRoots(loop.num, den, loop.sample_time_s, true), top, log_gain)) gain_w.push_back(w);
+    for (double w : Refined(UnitCircleRoots(loop.num, den, loop.sample_time_s, false), top, imag)) phase_w.push_back(w);
+  } else if (options.crossover_roots) {
+    const Polynomial nr = Mirrored(loop.num), dr = Mirrored(den);
+    for (double w : Refined(ImaginaryAxisRoots(Difference(loop.num, nr, den, dr)), top, log_gain)) gain_w.push_back(w);
+    if (loop.delay_s == 0.0)
+      for (double w : Refined(ImaginaryAxisRoots(Difference(loop.num, dr, nr, den)), top, imag)) phase_w.push_back(w);
+  }
   for (double w : Unique(gain_w)) {
     const double pm = std::remainder(std::arg(loop(w)) * kDegPerRad + 180.0, 360.0);
     m.gain_crossovers.push_back({w, pm == -180.0 ? 180.0 : pm});

@@ -95,5 +95,29 @@ TEST(Margins, MissingMarginsAreNullopt) {
   EXPECT_FALSE(m.delay_margin_samples);
 }
 
+// Analytic: L(z) = k/((z − a)·z^d) on z = e^{jθ}, θ = ωT: |L| = 1 where cos θ = (1 + a² − k²)/(2a),
+// whatever the delay d; the phase −dθ − arg(e^{jθ} − a) falls monotonically from 0 to −(d + 2)π, so it
+// crosses each odd multiple of −π below (d + 2)π once. With d = 200 the crossover series has degree
+// about 200 (the unit-circle polynomial about 400).
+TEST(Margins, DiscreteFirstOrderLagWithLongDelayHasEveryCrossover) {
+  const double k = 0.8, a = 0.5, T = 0.01;
+  const double theta_c = std::acos((1.0 + a * a - k * k) / (2.0 * a));
+  for (int d : {1, 200}) {
+    const DiscreteTransferFunction l{{k}, {1.0, -a}, T, d};
+    const Margins m = ComputeMargins(l);
+    ASSERT_EQ(m.gain_crossovers.size(), 1u) << "d = " << d;
+    EXPECT_NEAR(m.gain_crossovers[0].frequency_rad_per_s, theta_c / T, 1e-9 * theta_c / T);
+    const double pm = 180.0 - (d * theta_c + std::atan2(std::sin(theta_c), std::cos(theta_c) - a)) * 180.0 / kPi;
+    EXPECT_NEAR(m.gain_crossovers[0].value, std::remainder(pm, 360.0), 1e-7);
+    ASSERT_EQ(m.phase_crossovers.size(), static_cast<std::size_t>(d / 2 + 1)) << "d = " << d;
+    const FrequencyFunction f = ToFrequencyFunction(l);
+    for (const Crossing& c : m.phase_crossovers) {
+      EXPECT_LT(std::abs(f(c.frequency_rad_per_s).imag()), 1e-9 * std::abs(f(c.frequency_rad_per_s)));
+      EXPECT_LT(f(c.frequency_rad_per_s).real(), 0.0);
+      EXPECT_NEAR(c.value, 1.0 / std::abs(f(c.frequency_rad_per_s)), 1e-12 * c.value);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dctsync::design
