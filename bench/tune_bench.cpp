@@ -8,6 +8,7 @@
 #include "optimize/tuning/default_design_vector.hpp"
 #include "optimize/tuning/tuning_problem.hpp"
 #include "optimize/tuning/validation.hpp"
+#include "sim/closed_loop/closed_loop.hpp"
 #include "sim/config/config_loader.hpp"
 #include "sim/scenarios/builtin_scenarios.hpp"
 
@@ -38,6 +39,19 @@ void BM_TuningEvaluation(benchmark::State& state) {
   state.counters["cases"] = static_cast<double>(problem.cases().size());
 }
 BENCHMARK(BM_TuningEvaluation)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One task of the evaluation's fan-out alone: the closed-loop run of case `range(0)` at the start
+// point (the per-task times show how evenly the cases can be spread over two threads).
+void BM_TuningCase(benchmark::State& state) {
+  const auto problem = DefaultProblem(1);
+  const auto& c = problem.cases()[static_cast<std::size_t>(state.range(0))];
+  const config::Config at = problem.ConfigAt(problem.vector().start());
+  config::Config config = c.config;
+  config.controller = at.controller;
+  for (auto _ : state) benchmark::DoNotOptimize(sim::closed_loop::RunClosedLoop(config).engagements);
+  state.counters["simulated_s"] = config.scenario.duration_s;
+}
+BENCHMARK(BM_TuningCase)->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
 
 void BM_TransportMarginConstraints(benchmark::State& state) {
   const auto problem = DefaultProblem(1);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 #include "optimize/parallel/parallel_map.hpp"
 #include "optimize/tuning/default_design_vector.hpp"
@@ -141,23 +140,15 @@ TuningEvaluation TuningProblem::Evaluate(const std::vector<double>& x) const {
     e.error = error.what();
     return e;
   }
-  // Task k < n simulates the case order[k], the longest simulated durations first so that the
-  // threads finish together; task n, short, computes the loop margins. Each result goes to its
-  // case's slot whichever thread runs it, so nothing depends on the thread count.
-  std::vector<std::size_t> order(cases_.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [this](std::size_t a, std::size_t b) {
-    return cases_[a].config.scenario.duration_s > cases_[b].config.scenario.duration_s;
-  });
+  // Task i < n simulates case i; task n computes the loop margins (a quarter of the work).
   e.cases.resize(cases_.size());
   ParallelFor(
       cases_.size() + 1,
-      [&](std::size_t task) {
-        if (task == cases_.size()) {
+      [&](std::size_t i) {
+        if (i == cases_.size()) {
           e.margins = sim::TransportLoopMargins(at.plant, at.controller);
           return;
         }
-        const std::size_t i = order[task];
         CaseOutcome& o = e.cases[i];
         o.name = cases_[i].name;
         try {

@@ -153,7 +153,10 @@ class Plant {
   // `x1` but rises and falls inside it has reached zero (a double crossing the ends do not show); dt if none.
   double HiddenCrossing(const PlantState& s, const Evaluation& k1, const GuardValues& g0, double dt,
                         const Kinematics& x1, const Evaluation& e1, const GuardValues& g1) const;
-  double Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo, double g_hi) const;
+  // A step length at which a guard has fired, with the state, forces and guards there.
+  struct Located;
+  // Locates where `guard` (g_lo at the start, g_hi at dt) fires inside the step of length dt from `s`.
+  Located Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo, double g_hi) const;
   void Transition(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
   void Redraw(PlantState& s, int side) const;
   // Sets ω_i to `input_speed_rad_per_s` in one impact, booking J_i·Δω_i as impact impulse.

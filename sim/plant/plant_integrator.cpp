@@ -178,13 +178,15 @@ double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const Gu
   return shortest;
 }
 
-double Plant::Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo,
-                     double g_hi) const {
-  // Illinois regula falsi on the step length; returns a length at which the guard has fired. A
-  // guard starting at zero (a contact left exactly at its boundary) fires only once it is positive:
-  // a length too short to move the state would otherwise count and repeat the last event forever.
+Plant::Located Plant::Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo,
+                             double g_hi) const {
+  // Illinois regula falsi on the step length; returns a length at which the guard has fired, with
+  // the state there (kept from the trial, so the caller need not step there again). A guard
+  // starting at zero (a contact left exactly at its boundary) fires only once it is positive: a
+  // length too short to move the state would otherwise count and repeat the last event forever.
   const double g_start = g_lo;
   IllinoisBracket b{0.0, dt, g_lo, g_hi};
+  Located at;
   Kinematics x;
   Evaluation e;
   GuardValues g;
@@ -192,9 +194,17 @@ double Plant::Locate(const PlantState& s, const Evaluation& k1, double dt, int g
     const double tau = b.Next();
     Step(s, k1, tau, x, e);
     Guards(s, x, e, g);
-    b.Update(tau, g[guard], Fires(g_start, g[guard]));
+    const bool fired = Fires(g_start, g[guard]);
+    b.Update(tau, g[guard], fired);
+    if (fired) {
+      at.inside = true;
+      at.x = x;
+      at.e = e;
+      at.g = g;
+    }
   }
-  return b.hi;
+  at.dt = b.hi;
+  return at;
 }
 
 bool Plant::Healthy(const Kinematics& x) const {
@@ -241,18 +251,21 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     }
     double tau = dt;
     int first = -1;  // the guard that fires first
+    Located earliest;
     for (int i = 0; i < kGuardCount; ++i)
       if (Fires(g0[i], g1[i])) {
-        const double tau_i = Locate(s, k1, dt, i, g0[i], g1[i]);
-        if (first < 0 || tau_i < tau) {
-          tau = tau_i;
+        Located at = Locate(s, k1, dt, i, g0[i], g1[i]);
+        if (first < 0 || at.dt < tau) {
+          tau = at.dt;
           first = i;
+          earliest = at;
         }
       }
     const bool fired = first >= 0;
     if (fired && tau < dt) {
-      Step(s, k1, tau, x1, e1);
-      Guards(s, x1, e1, g1);
+      x1 = earliest.x;
+      e1 = earliest.e;
+      g1 = earliest.g;
     }
     if (!fired || tau == dt) x1.t_s = t_next;  // land exactly on the end or the valve switch
     if (s.mode.sleeve == SleeveMode::kDogging)

@@ -93,6 +93,14 @@ struct Plant::Evaluation {
   std::array<double, 6> rate{};
 };
 
+struct Plant::Located {
+  double dt = 0.0;       // the step length (the full step's when the guard fires only at its end)
+  bool inside = false;   // dt is shorter than the full step, and x, e, g hold the state there
+  Kinematics x;
+  Evaluation e;
+  GuardValues g{};
+};
+
 enum Plant::Guard : int {
   kForkStop,
   kForkBreakaway,
