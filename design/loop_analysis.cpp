@@ -8,11 +8,8 @@
 
 namespace dctsync::design {
 
-namespace {
-
-// The log grid of the reported responses joined by the loop's own frequencies (every crossover
-// and the peaks of |S|, |T| and the disk margin), so the curves pass through them exactly.
-std::vector<double> FollowingGrid(const FrequencyFunction& f, const Margins& m, int points) {
+// The curves pass through the loop's own frequencies exactly.
+std::vector<double> ResponseGrid(const FrequencyFunction& f, const Margins& m, int points) {
   std::vector<double> grid = DefaultGrid(f, points);
   const double lo = grid.front(), hi = grid.back();
   auto add = [&](double w) { if (w > lo && w < hi) grid.push_back(w); };
@@ -23,6 +20,8 @@ std::vector<double> FollowingGrid(const FrequencyFunction& f, const Margins& m, 
   grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
   return grid;
 }
+
+namespace {
 
 // Fills the parts common to both domains from the loop at K and the shape at K = 1.
 template <typename Model>
@@ -38,7 +37,7 @@ LoopAnalysis Analyze(const PidController& controller, const Model& c, const Mode
   if (!a.closed_loop_stable) a.margins.disk = DiskMarginFromAlpha(0.0, 0.0);  // no robustness to lose
   a.step = ClosedLoopStep(loop, o.step);
   const FrequencyFunction f = ToFrequencyFunction(loop);
-  const std::vector<double> grid = FollowingGrid(f, a.margins, o.frequency_points);
+  const std::vector<double> grid = ResponseGrid(f, a.margins, o.frequency_points);
   a.open_loop_response = ComputeFrequencyResponse(f, grid);
   a.sensitivities = ComputeSensitivities(f, grid);
   return a;

@@ -33,6 +33,10 @@ struct LoopAnalysis {
   SensitivityResponses sensitivities;  ///< S and T on the same grid
 };
 
+/// Returns the log grid of the reported responses of loop `f` joined by its own frequencies
+/// (every crossover and the peaks of |S|, |T| and the disk margin in `m`).
+std::vector<double> ResponseGrid(const FrequencyFunction& f, const Margins& m, int points);
+
 /// Analyses the continuous loop C(s)·P(s) (plant input delay included); throws
 /// std::invalid_argument for an invalid plant (ValidatePlant) or controller (Validate).
 LoopAnalysis AnalyzeLoop(const TransferFunction& plant, const PidController& controller,

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "design/stability.hpp"
 
 namespace dctsync::design {
 
@@ -58,7 +59,7 @@ DiscreteTransferFunction Difference(const DiscreteTransferFunction& a, const Dis
 
 SmithLoopAnalysis AnalyzeSmithLoop(const DiscreteTransferFunction& plant, const DiscreteTransferFunction& model,
                                    const DiscreteTransferFunction& model_delay_free, const PidController& pid,
-                                   const MarginOptions& options) {
+                                   const LoopAnalysisOptions& options) {
   Validate(pid);
   const double ts = plant.sample_time_s;
   const DiscreteTransferFunction correction = Difference(model_delay_free, model);
@@ -68,13 +69,15 @@ SmithLoopAnalysis AnalyzeSmithLoop(const DiscreteTransferFunction& plant, const 
   // 1 + C/(1 + CΔ)·P = (1 + C(Δ + P))/(1 + CΔ): the closed loop's poles are those of
   // 1 + K·C0·(P + Δ) (and of the model, which the predictor cannot move).
   const DiscreteTransferFunction c0 = DiscretePid(WithGain(pid, 1.0), ts);
-  out.gain_limit = LargestStableGain(Series(c0, Sum(plant, correction)));
+  const DiscreteTransferFunction characteristic = Sum(plant, correction);
+  out.gain_limit = LargestStableGain(Series(c0, characteristic));
   // Stability from that characteristic equation: the model's own poles (an integrator at z = 1
   // for the transport model) stay in open_loop's closed loop uncancelled only by rounding.
+  out.closed_loop_poles = ClosedLoopPoles(Series(DiscretePid(pid, ts), characteristic));
   const GainLimit& g = out.gain_limit;
   out.closed_loop_stable = g.status == GainLimitStatus::kUnlimited ||
                            (g.status == GainLimitStatus::kLimited && g.k_max && pid.K < *g.k_max);
-  out.margins = ComputeMargins(out.open_loop, options);
+  AddMarginsAndSensitivities(out, options);
   return out;
 }
 

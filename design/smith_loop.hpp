@@ -2,24 +2,16 @@
 // The discrete loop of a Smith predictor around a PID: u = C·(r − y − (M0 − M)·u), y = P·u.
 
 #include "design/discrete_transfer_function.hpp"
-#include "design/margins.hpp"
-#include "design/pid.hpp"
-#include "design/root_locus.hpp"
+#include "design/predictor_loop.hpp"
 
 namespace dctsync::design {
 
-/// Margins, k_max and stability of a Smith-predictor loop (all at one sample time).
-struct SmithLoopAnalysis {
-  DiscreteTransferFunction controller;  ///< C/(1 + C·(M0 − M)): what the plant input sees
-  DiscreteTransferFunction open_loop;   ///< that controller times P (broken at the plant input)
-  /// k_max of K: the characteristic equation 1 + K·C0·(P + M0 − M) = 0, C0 the PID at K = 1.
-  GainLimit gain_limit;
-  /// At the controller's own K, from the characteristic equation above (0 < K < k_max). The
-  /// model's poles are not moved by the loop: an integrating model leaves a pole at z = 1, so
-  /// a constant load disturbance is not rejected (the Smith predictor's known limitation).
-  bool closed_loop_stable = false;
-  Margins margins;                  ///< of open_loop
-};
+/// Margins, k_max, stability and S/T of a Smith-predictor loop (all at one sample time):
+/// `controller` is C/(1 + C·(M0 − M)), `gain_limit` and `closed_loop_poles` those of
+/// 1 + K·C0·(P + M0 − M) = 0. The model's poles are not moved by the loop (they are not among
+/// closed_loop_poles): an integrating model leaves a pole at z = 1, so a constant load
+/// disturbance is not rejected (the Smith predictor's known limitation).
+using SmithLoopAnalysis = PredictorLoopAnalysis;
 
 /// Returns G_a + G_b with the delays folded in; throws like Difference.
 DiscreteTransferFunction Sum(const DiscreteTransferFunction& a, const DiscreteTransferFunction& b);
@@ -33,6 +25,6 @@ DiscreteTransferFunction Difference(const DiscreteTransferFunction& a, const Dis
 /// std::invalid_argument like Feedback and Validate(pid).
 SmithLoopAnalysis AnalyzeSmithLoop(const DiscreteTransferFunction& plant, const DiscreteTransferFunction& model,
                                    const DiscreteTransferFunction& model_delay_free, const PidController& pid,
-                                   const MarginOptions& options = {});
+                                   const LoopAnalysisOptions& options = {});
 
 }  // namespace dctsync::design

@@ -368,9 +368,43 @@ std::optional<TunedPoint> TunedPointOf(const Json& tune) {
   return TunedPoint{*K, *Ki, p.contains(prefix + "Kd_s") ? OptionalNumber(p.at(prefix + "Kd_s")) : std::nullopt};
 }
 
+// Each loop with measured, Smith and Kalman feedback: a table, and S and T of the first loop.
+void AddPredictorSection(html::HtmlPage& page, const Json& d, int level) {
+  const Json& loops = d.at("loops");
+  if (loops.empty() || !(loops.begin()->contains("smith") || loops.begin()->contains("kalman"))) return;
+  page.Heading("Delay-compensating feedback (Smith, Kalman)", level);
+  std::vector<std::vector<html::Cell>> rows;
+  auto num = [](std::optional<double> v, int digits = 4) { return html::Cell(FormatValue(v, digits), "num"); };
+  for (const auto& [name, l] : loops.items())
+    for (const char* kind : {"measured", "smith", "kalman"}) {
+      const Json* p = std::string(kind) == "measured" ? &l : (l.contains(kind) ? &l.at(kind) : nullptr);
+      if (!p) continue;
+      const Json& m = p->at("margins");
+      rows.push_back({name, kind, p->at("closed_loop_stable").get<bool>() ? "yes" : "no",
+                      num(OptionalNumber(p->at("k_max"))), num(OptionalNumber(m.at("gain_margin_dB")), 3),
+                      num(OptionalNumber(m.at("phase_margin_deg")), 3), num(Scaled(m.at("delay_margin_s"), 1e3), 3),
+                      num(OptionalNumber(m.at("Ms")), 3), num(OptionalNumber(m.at("Mt")), 3)});
+    }
+  page.Table({"loop", "feedback", "stable", "k_max", "GM [dB]", "PM [deg]", "delay margin [ms]", "Ms", "Mt"}, rows);
+  page.Paragraph(kPredictorNote);
+  const auto& [first, l] = *loops.items().begin();
+  Json curves = Json::object();
+  curves[first + " measured"] = l;
+  for (const char* kind : {"smith", "kalman"})
+    if (l.contains(kind)) curves[first + " " + kind] = l.at(kind);
+  html::Plot s = FrequencyPlot(curves, "S_magnitude_dB", "Sensitivity |S(jω)| of " + first + " by feedback", "|S| [dB]");
+  s.horizontal_lines = {{0.0, "0 dB"}, {20.0 * std::log10(2.0), "Ms = 2"}};
+  page.Figure(html::RenderSvg(s), "S = 1/(1 + L) with L broken at the plant input.");
+  html::Plot t = FrequencyPlot(curves, "T_magnitude_dB", "Complementary sensitivity |T(jω)| of " + first + " by feedback",
+                               "|T| [dB]");
+  t.horizontal_lines = {{0.0, "0 dB"}};
+  page.Figure(html::RenderSvg(t), "T = L/(1 + L) = 1 − S at the plant input.");
+}
+
 void AddDesignSections(html::HtmlPage& page, const Json& design, int level, const std::optional<TunedPoint>& tuned) {
   AddTables(page, design, level);
   AddPlots(page, design, level);
+  AddPredictorSection(page, design, level);
   AddRegionPlots(page, design, level, tuned);
 }
 

@@ -7,6 +7,7 @@
 #include <utility>
 #include <variant>
 
+#include "design/frequency_response.hpp"
 #include "reports/io/envelope.hpp"
 #include "sim/control/manual_sync_controller.hpp"
 #include "sim/model/force_lag.hpp"
@@ -139,6 +140,26 @@ Json RegionJson(const design::StabilityRegion& r, const config::Config& config) 
           {"loop_meets_margins", r.loop_meets_margins}};
 }
 
+Json FrequencyJson(const design::FrequencyResponse& open_loop, const design::SensitivityResponses& st) {
+  return {{"frequency_rad_per_s", open_loop.frequency_rad_per_s},
+          {"L_magnitude_dB", open_loop.magnitude_dB},
+          {"L_phase_deg", open_loop.phase_deg},
+          {"S_magnitude_dB", st.sensitivity.magnitude_dB},
+          {"T_magnitude_dB", st.complementary.magnitude_dB}};
+}
+
+// A loop with a predictor in it, broken at the plant input: k_max, stability, margins, L, S, T.
+Json PredictorJson(const design::PredictorLoopAnalysis& p, double model_delay_factor) {
+  const auto open_loop = design::ComputeFrequencyResponse(p.open_loop, p.sensitivities.sensitivity.frequency_rad_per_s);
+  return {{"model_delay_factor", model_delay_factor},
+          {"k_max", OrNull(p.gain_limit.k_max)},
+          {"k_max_status", LimitStatus(p.gain_limit.status)},
+          {"closed_loop_stable", p.closed_loop_stable},
+          {"closed_loop_poles", PointsJson(p.closed_loop_poles)},
+          {"margins", MarginsJson(p.margins)},
+          {"frequency_response", FrequencyJson(open_loop, p.sensitivities)}};
+}
+
 Json LoopJson(const sim::LoopStudy& loop, const config::Config& config) {
   const auto& a = loop.analysis;
   const auto& info = a.step.info;
@@ -159,18 +180,10 @@ Json LoopJson(const sim::LoopStudy& loop, const config::Config& config) {
                 {"settling_time_s", OrNull(info.settling_time_s)},
                 {"final_value", OrNull(info.final_value)},
                 {"peak_value", OrNull(info.peak_value)}}}};
-  out["frequency_response"] = {{"frequency_rad_per_s", a.open_loop_response.frequency_rad_per_s},
-                               {"L_magnitude_dB", a.open_loop_response.magnitude_dB},
-                               {"L_phase_deg", a.open_loop_response.phase_deg},
-                               {"S_magnitude_dB", a.sensitivities.sensitivity.magnitude_dB},
-                               {"T_magnitude_dB", a.sensitivities.complementary.magnitude_dB}};
+  out["frequency_response"] = FrequencyJson(a.open_loop_response, a.sensitivities);
   out["step_response"] = {{"t_s", a.step.response.time_s}, {"y", a.step.response.output}};
-  if (loop.smith)
-    out["smith"] = {{"model_delay_factor", config.design.smith_model_delay_factor},
-                    {"k_max", OrNull(loop.smith->gain_limit.k_max)},
-                    {"k_max_status", LimitStatus(loop.smith->gain_limit.status)},
-                    {"closed_loop_stable", loop.smith->closed_loop_stable},
-                    {"margins", MarginsJson(loop.smith->margins)}};
+  if (loop.smith) out["smith"] = PredictorJson(*loop.smith, config.design.smith_model_delay_factor);
+  if (loop.kalman) out["kalman"] = PredictorJson(*loop.kalman, config.design.kalman_model_delay_factor);
   out["root_locus"] = std::visit(
       [&](const auto& l) {
         return RootLocusJson(l, a, std::is_same_v<std::decay_t<decltype(l)>, design::TransferFunction> ? "s" : "z");
@@ -187,6 +200,13 @@ const char* const kKmaxNote =
     "k_max is the largest K (controller zeros fixed) for which the closed loop is stable, found from the exact "
     "stability-boundary crossings (unit circle / imaginary axis), not by scanning. — marks a margin that does not "
     "exist.";
+
+const char* const kPredictorNote =
+    "The same PID acting on a predicted position (controller.transport.feedback): the Smith predictor y + (M0 − M)·u "
+    "with the plant's own model (design.smith_model_delay_factor × its input delay), and the Kalman predictor of "
+    "controller.transport.kalman on the controller's fork model without spring, detent and friction "
+    "(design.kalman_model_delay_factor × T_ad). Each loop is broken at the plant input, where the delay is: L = "
+    "C·H_y/(1 + C·H_u)·P for the prediction p = H_y·y + H_u·u; k_max is that of 1 + K·C0·(H_u + H_y·P) = 0.";
 
 const char* const kDiskRegionNote =
     "Disk margin (symmetric disk, skew 0): the loop stays stable for every simultaneous gain and phase "
@@ -314,6 +334,23 @@ std::string DesignMarkdown(const sim::DesignStudy& s) {
   }
   md << loops.Render() << "\n";
   md << kKmaxNote << "\n\n";
+  if (!s.loops.empty() && (s.loops[0].smith || s.loops[0].kalman)) {
+    md << "## Delay-compensating feedback\n\n";
+    MarkdownTable predictors({"loop", "feedback", "stable", "k_max", "GM [dB]", "PM [deg]", "delay margin [ms]", "Ms", "Mt"});
+    auto row = [&](const std::string& loop, const char* kind, bool stable, const design::GainLimit& g,
+                   const design::Margins& m) {
+      predictors.Row({loop, kind, stable ? "yes" : "no", Num(g.k_max), Num(m.gain_margin_dB, 3), Num(m.phase_margin_deg, 3),
+                      Num(ms(m.delay_margin_s), 3), FormatSignificant(m.ms, 3), FormatSignificant(m.mt, 3)});
+    };
+    for (const auto& loop : s.loops) {
+      const auto& a = loop.analysis;
+      row(loop.name, "measured", a.closed_loop_stable, a.gain_limit, a.margins);
+      if (loop.smith) row(loop.name, "smith", loop.smith->closed_loop_stable, loop.smith->gain_limit, loop.smith->margins);
+      if (loop.kalman)
+        row(loop.name, "kalman", loop.kalman->closed_loop_stable, loop.kalman->gain_limit, loop.kalman->margins);
+    }
+    md << predictors.Render() << "\n" << kPredictorNote << "\n\n";
+  }
   md << "## Disk margins and stabilizing regions\n\n";
   MarkdownTable robust({"loop", "disk α", "disk gain interval", "disk phase [deg]", "K extent of the region",
                         "max K_i [1/s]", "K meeting margins", "max K_i meeting margins [1/s]", "loop inside / meets"});

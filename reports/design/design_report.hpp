@@ -27,6 +27,9 @@ std::string LoopVerdict(const LoopVerdictInputs& loop);
 /// The explanation of k_max and of "—" under the loops table.
 extern const char* const kKmaxNote;
 
+/// The explanation of the loops with a predictor under their table.
+extern const char* const kPredictorNote;
+
 /// The explanation of disk margins and stabilizing regions under their table.
 extern const char* const kDiskRegionNote;
 

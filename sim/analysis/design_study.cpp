@@ -7,6 +7,7 @@
 
 #include "design/zoh.hpp"
 #include "sim/config/input_error.hpp"
+#include "sim/control/kalman_predictor.hpp"
 #include "sim/model/transport_model.hpp"
 
 namespace dctsync::sim {
@@ -131,13 +132,28 @@ namespace {
 // The discrete loop with a Smith predictor whose model is `plant` with its input delay scaled by
 // `model_delay_factor`, plus the loop's control delay, and without any delay.
 design::SmithLoopAnalysis SmithLoop(const design::TransferFunction& plant, const design::DiscreteTransferFunction& path,
-                                    const DesignStudy& s, const design::PidController& pid, double model_delay_factor) {
+                                    const DesignStudy& s, const design::PidController& pid, double model_delay_factor,
+                                    const design::LoopAnalysisOptions& options) {
   design::TransferFunction model = plant;
   model.input_delay_s = plant.input_delay_s * model_delay_factor + s.control_delay_samples * s.sample_time_s;
   design::TransferFunction delay_free = plant;
   delay_free.input_delay_s = 0.0;
   return design::AnalyzeSmithLoop(path, design::Discretize(model, s.sample_time_s),
-                                  design::Discretize(delay_free, s.sample_time_s), pid);
+                                  design::Discretize(delay_free, s.sample_time_s), pid, options);
+}
+
+// The discrete loop with the controller's Kalman predictor (its fork model, valve lag and noise;
+// T_ad scaled by design.kalman_model_delay_factor) at the design's sample time and control delay.
+design::PredictorLoopAnalysis KalmanLoop(const config::Config& config, const design::DiscreteTransferFunction& path,
+                                         const DesignStudy& s, const design::PidController& pid,
+                                         const design::LoopAnalysisOptions& options) {
+  ControllerParams controller = config.controller;
+  controller.sample_time_s = s.sample_time_s;
+  controller.control_delay_samples = s.control_delay_samples;
+  const double actuator_delay_s = config.plant.hydraulics.delay_s * config.design.kalman_model_delay_factor;
+  const KalmanPredictor predictor(
+      MakeKalmanPredictorModel(MakeForkModel(config.plant, controller), config.plant, controller, actuator_delay_s));
+  return design::AnalyzePredictorLoop(path, predictor.Linearized(), pid, options);
 }
 }  // namespace
 
@@ -229,7 +245,9 @@ DesignStudy RunDesignStudy(const config::Config& config) {
     // Only a loop with a delay has something for a Smith predictor to remove.
     if (s.domain == DesignDomain::kDiscrete && s.continuous &&
         s.continuous->input_delay_s + s.control_delay_samples * s.sample_time_s > 0.0)
-      s.loops.back().smith = SmithLoop(*s.continuous, discrete_path, s, pid, d.smith_model_delay_factor);
+      s.loops.back().smith = SmithLoop(*s.continuous, discrete_path, s, pid, d.smith_model_delay_factor, options);
+    if (s.domain == DesignDomain::kDiscrete && s.transport_model)
+      s.loops.back().kalman = KalmanLoop(config, discrete_path, s, pid, options);
   }
   return s;
 }

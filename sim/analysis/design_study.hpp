@@ -32,6 +32,9 @@ struct LoopStudy {
   design::StabilityRegion region;
   // The same PID with a Smith predictor (discrete loops of a plant in s; design.smith_model_delay_factor).
   std::optional<design::SmithLoopAnalysis> smith;
+  // The same PID on the Kalman predictor's position (discrete loops of the transport model;
+  // controller.transport.kalman, design.kalman_model_delay_factor).
+  std::optional<design::PredictorLoopAnalysis> kalman;
 };
 
 /// Everything `dctsync design` reports.

@@ -3,6 +3,7 @@
 
 #include <optional>
 
+#include "sim/params/controller_params.hpp"
 #include "sim/params/plant_params.hpp"
 
 namespace dctsync::sim {
@@ -24,6 +25,10 @@ struct ForkModel {
   /// Returns F_a,sc of eq. 2.3 at fork speed `velocity` with `other_forces_N` (F_a,r) acting.
   double Friction(double velocity_m_per_s, double other_forces_N) const;
 };
+
+/// Returns the fork model the observer builds from the nominal plant and the controller settings
+/// (the detent table chosen by observer.detent_compensation, m_f + m_s, μ_a,vf + μ_s,df, T_s).
+ForkModel MakeForkModel(const PlantParams& nominal, const ControllerParams& params);
 
 /// Fork position and velocity.
 struct ForkMotion {

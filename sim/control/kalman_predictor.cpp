@@ -133,10 +133,52 @@ void KalmanPredictor::Record(double force_request_N) {
   x_ = StepSample(x_, requests_.Newest(d), requests_.Newest(d + 1));
 }
 
+design::LinearPredictor KalmanPredictor::Linearized() const {
+  // State ξ = [x̂_k|k−1 (4); s_0 … s_d] with s_i = F_req of sample k − 1 − i (Newest(i) before Record).
+  const int d = delay_samples_, n = 4, m = d + 1, size = n + m;
+  const Matrix correct = Matrix::Identity() - gain_ * Eigen::RowVector4d::UnitX();  // x̂_k|k = correct·x̂ + K·y1
+  // The prediction as a linear function of [ξ; y1], row by row of the fork state.
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(n, size + 1);
+  t.leftCols(n) = correct;
+  t.col(size) = gain_;
+  for (int j = 0; j < d; ++j) {
+    t = phi_ * t;
+    t.col(n + d - 1 - j) += gamma_current_;
+    t.col(n + d - j) += gamma_previous_;
+  }
+  t = phi_fraction_ * t;
+  t.col(n) += gamma_fraction_;
+
+  design::LinearPredictor p;
+  p.sample_time_s = model_.fork.sample_time_s;
+  p.A = Eigen::MatrixXd::Zero(size, size);
+  p.B_output = Eigen::VectorXd::Zero(size);
+  p.B_input = Eigen::VectorXd::Zero(size);
+  // x̂_k+1|k = Φ x̂_k|k + Γ_current F_req(k − d) + Γ_previous F_req(k − d − 1).
+  p.A.topLeftCorner(n, n) = phi_ * correct;
+  p.B_output.head(n) = phi_ * gain_;
+  if (d == 0) p.B_input.head(n) = gamma_current_;
+  else p.A.block(0, n + d - 1, n, 1) += gamma_current_;
+  p.A.block(0, n + d, n, 1) += gamma_previous_;
+  // The stored requests shift by one; the newest is this sample's.
+  p.B_input(n) = 1.0;
+  for (int i = 1; i < m; ++i) p.A(n + i, n + i - 1) = 1.0;
+  p.C = t.row(0).head(size);
+  p.D_output = t(0, size);
+  return p;
+}
+
 void KalmanPredictor::Reset() {
   requests_.Fill(0.0);
   x_.setZero();
   started_ = false;
+}
+
+KalmanPredictorModel MakeKalmanPredictorModel(const ForkModel& fork, const PlantParams& nominal,
+                                              const ControllerParams& params, double actuator_delay_s) {
+  // T_ad + T_cd: from the request computed now to the force it makes.
+  return {fork, nominal.hydraulics.valve_time_constant_s,
+          actuator_delay_s + params.control_delay_samples * params.sample_time_s, params.transport.kalman};
 }
 
 }  // namespace dctsync::sim

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include "design/predictor_loop.hpp"
 #include "sim/control/fork_model.hpp"
 #include "sim/control/ring_buffer.hpp"
 #include "sim/params/controller_params.hpp"
@@ -54,6 +55,11 @@ class KalmanPredictor {
   double measurement_noise() const { return r_; }
   /// Riccati iterations the steady state took.
   int riccati_iterations() const { return riccati_iterations_; }
+  /// Returns the predictor without its known forces (detent, friction) as a linear system from
+  /// y1 and the force request to the predicted position, state [x̂_k|k−1, F_req of k−1 … k−d−1]
+  /// (design/predictor_loop.hpp); Estimate and Record follow it exactly when the fork model has
+  /// no detent table and no friction.
+  design::LinearPredictor Linearized() const;
 
  private:
   // Known force at state x (detent at l plus friction of eq. 2.3 at v), N.
@@ -80,5 +86,10 @@ class KalmanPredictor {
   Vector x_ = Vector::Zero();    // x̂_k|k−1 before Estimate, x̂_k|k after it
   bool started_ = false;
 };
+
+/// Returns the model the observer's Kalman predictor believes: the fork model `fork`, the nominal
+/// valve lag, the delay T_ad + T_cd with T_ad = `actuator_delay_s` and the noise of `params`.
+KalmanPredictorModel MakeKalmanPredictorModel(const ForkModel& fork, const PlantParams& nominal,
+                                              const ControllerParams& params, double actuator_delay_s);
 
 }  // namespace dctsync::sim

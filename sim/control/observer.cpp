@@ -30,28 +30,14 @@ std::size_t HorizonSamples(const PlantParams& nominal, const ControllerParams& p
 }  // namespace
 
 Observer::Observer(const PlantParams& nominal, const ControllerParams& params)
-    : params_(params), requests_(HorizonSamples(nominal, params)) {
-  switch (params.observer.detent_compensation) {
-    case DetentCompensation::kModel: model_.detent = nominal.sleeve.detent; break;
-    case DetentCompensation::kTable: model_.detent = params.observer.detent_table; break;
-    case DetentCompensation::kNone: break;
-  }
-  model_.mass_kg = nominal.fork.mass_kg + nominal.sleeve.mass_kg;
-  model_.viscous_N_s_per_m = nominal.fork.viscous_friction_N_s_per_m + nominal.sleeve.dynamic_friction_N_s_per_m;
-  model_.static_friction_N = nominal.fork.static_friction_N;
-  model_.coulomb_friction_N = nominal.fork.coulomb_friction_N;
-  model_.area_1_m2 = nominal.hydraulics.area_1_m2;
-  model_.area_2_m2 = nominal.hydraulics.area_2_m2;
-  model_.standstill_speed_m_per_s = params.observer.standstill_speed_m_per_s;
-  model_.sample_time_s = params.sample_time_s;
+    : params_(params), model_(MakeForkModel(nominal, params)), requests_(HorizonSamples(nominal, params)) {
   drag_ = FitDragModel(nominal.shafts.drag, params.observer.drag_fit);
   // Both predictors look T_ad + T_cd ahead: from the request computed now to the force it makes.
   const double delay_s = nominal.hydraulics.delay_s + params.control_delay_samples * params.sample_time_s;
   switch (params.transport.feedback) {
     case TransportFeedback::kSmith: smith_.emplace(TransportModel(nominal), delay_s, params.sample_time_s); break;
     case TransportFeedback::kKalman:
-      kalman_.emplace(KalmanPredictorModel{model_, nominal.hydraulics.valve_time_constant_s, delay_s,
-                                           params.transport.kalman});
+      kalman_.emplace(MakeKalmanPredictorModel(model_, nominal, params, nominal.hydraulics.delay_s));
       break;
     case TransportFeedback::kMeasured: break;
   }

@@ -87,6 +87,10 @@ struct DesignParams {
   // Each discrete loop of a plant in s is also analysed with a Smith predictor (issue 15) whose
   // model has this times the plant's input delay (1: a perfect model; the control delay is exact).
   double smith_model_delay_factor = 1.0;
+  // Each discrete loop of the transport model is also analysed with the Kalman predictor of
+  // controller.transport.kalman (issue 15) whose model has this times the plant's T_ad (1: the
+  // nominal delay; T_cd is exact). Its fork model omits the spring and backlash whatever this is.
+  double kalman_model_delay_factor = 1.0;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -103,6 +107,7 @@ struct DesignParams {
     v.Number("min_phase_margin_deg", s.min_phase_margin_deg, Rule::Between(0.0, 89.0), "deg");
     v.Integer("region_points", s.region_points, Rule::Between(8, 20000));
     v.Number("smith_model_delay_factor", s.smith_model_delay_factor, Rule::Between(0.0, 10.0));
+    v.Number("kalman_model_delay_factor", s.kalman_model_delay_factor, Rule::Between(0.0, 10.0));
   }
   void Check(const config::Checker& c) const;
 };
