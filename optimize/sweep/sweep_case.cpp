@@ -90,7 +90,9 @@ void AddMarginCells(const std::vector<sim::StateLoopMargins>& margins, Cells& ce
 }
 
 std::vector<sim::StateLoopMargins> CaseMargins(const config::Config& c) {
-  return sim::TransportLoopMargins(sim::plant::TruePlantParams(c), c.controller, {.gain_limits = true});
+  // The true plant in the loop; the predictors keep the controller's model (the nominal plant).
+  return sim::TransportLoopMargins(sim::plant::TruePlantParams(c), c.controller,
+                                   {.gain_limits = true, .predictor_model = &c.plant});
 }
 
 // The case's configuration of one scenario: its base with every axis value set like --set.

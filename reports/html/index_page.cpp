@@ -27,7 +27,7 @@ struct ResultKind {
 };
 
 // Companions of the result files (the same content in other formats) and our own outputs.
-constexpr const char* kCompanions[] = {"design.md", "design.html", "reproduction.md", "gain_table.csv",
+constexpr const char* kCompanions[] = {"design.md", "design.html", "reproduction.md", "reproduction.html", "gain_table.csv",
                                        "gain_table.md", "tune.html", "index.html", "sweep.html",
                                        "sweep_run.json"};
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/analysis/delay_compensation.hpp"
 #include "sim/analysis/reproduction.hpp"
 #include "sim/config/config.hpp"
 
@@ -14,5 +15,8 @@ config::Json ReproductionJson(const std::vector<sim::ReproductionRow>& rows, con
 
 /// Returns reproduction.md: the rows as a table with a pass/fail count.
 std::string ReproductionMarkdown(const std::vector<sim::ReproductionRow>& rows);
+
+/// Returns reproduction.html: the rows as a table and the delay-compensation section.
+std::string ReproductionHtml(const std::vector<sim::ReproductionRow>& rows, const std::vector<sim::FeedbackStudy>& studies);
 
 }  // namespace dctsync::reports

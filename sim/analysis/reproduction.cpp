@@ -186,15 +186,21 @@ void FailWithUnengaged(ReproductionRow& row, const std::vector<std::string>& sce
 
 }  // namespace
 
+const std::vector<std::string>& ChapterFiveScenarios() {
+  static const std::vector<std::string> names = {
+      "normal",          "cold_positive_slip", "cold_negative_slip", "sample_time_half",
+      "sample_time_double", "detent_none",     "detent_wrong",       "param_variation_1",
+      "param_variation_2", "param_variation_3", "prediction"};
+  return names;
+}
+
 std::vector<ReproductionRow> RunReproduction(const config::Config& base, const ScenarioResolver& resolve) {
   std::vector<ReproductionRow> rows;
   DesignRows(base, rows);
 
   std::map<std::string, ClosedLoopResult> runs;
   std::map<std::string, config::Config> configs;
-  for (const char* name : {"normal", "cold_positive_slip", "cold_negative_slip", "sample_time_half",
-                           "sample_time_double", "detent_none", "detent_wrong", "param_variation_1",
-                           "param_variation_2", "param_variation_3", "prediction"}) {
+  for (const std::string& name : ChapterFiveScenarios()) {
     configs[name] = resolve(name);
     closed_loop::ClosedLoopOptions options;
     options.record_trace = true;

@@ -27,6 +27,9 @@ struct ReproductionRow {
 /// Returns the configuration of a named scenario (with the user's --config/--set applied).
 using ScenarioResolver = std::function<config::Config(const std::string& scenario)>;
 
+/// Returns the names of the chapter-5 scenarios the reproduction runs, in its order.
+const std::vector<std::string>& ChapterFiveScenarios();
+
 /// Runs the design analysis on `base` and every chapter-5 scenario through `resolve`, and
 /// returns the rows T1–T7, S1–S6, C1, C2, D1, D2, V1, P1, G1, E1, Q1 in that order; a row
 /// that reads a scenario in which a gear did not engage fails with it.

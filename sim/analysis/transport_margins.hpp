@@ -20,15 +20,21 @@ struct StateLoopMargins {
   std::optional<double> phase_margin_deg;
   std::optional<double> delay_margin_s;
   std::optional<double> k_max;  // largest stable K (zeros fixed); only with TransportMarginOptions::gain_limits
+  TransportFeedback feedback = TransportFeedback::kMeasured;  // the loop analysed: the PID on y1 or on a prediction
 };
 
 /// What TransportLoopMargins computes beyond gain, phase and delay margins.
 struct TransportMarginOptions {
   bool gain_limits = false;  // also k_max per state (the exact root search of design::LargestStableGain)
+  // The plant the Smith and Kalman predictors believe (the controller's nominal plant) when it
+  // differs from the analysed `plant` (a sweep's true plant); null: `plant` itself.
+  const PlantParams* predictor_model = nullptr;
 };
 
 /// Returns the loop margins of each transport state with its integral part enabled (the
-/// controller's gains as resolved in `controller`, on the nominal `plant`).
+/// controller's gains as resolved in `controller`, on the nominal `plant`). A state whose
+/// feedback is smith or kalman is analysed with that predictor in the loop, broken at the plant
+/// input (design/smith_loop.hpp, design/predictor_loop.hpp).
 std::vector<StateLoopMargins> TransportLoopMargins(const PlantParams& plant, const ControllerParams& controller,
                                                    const TransportMarginOptions& options = {});
 

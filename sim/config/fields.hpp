@@ -145,6 +145,18 @@ class JsonReader {
       Fail(name, "unknown value '" + given + "'; expected one of " + List(names) + DidYouMean(given, names), *j);
     }
   }
+  template <class E>
+  void Choice(const char* name, std::optional<E>& x, const Choices<E>& choices) {
+    if (const Json* j = Take(name)) {
+      if (j->is_null()) { x.reset(); return; }
+      // The same rule as a plain choice, read from a one-key object.
+      const Json single = {{name, *j}};
+      JsonReader one(single, path_, source_, sources_);
+      E value = choices.front().second;
+      one.Choice(name, value, choices);
+      x = value;
+    }
+  }
   void Numbers(const char* name, std::vector<double>& x, const Rule& = {}, const char* unit = "") {
     if (const Json* j = Take(name)) {
       if (!j->is_array()) Fail(name, "expected an array of numbers" + Unit(unit), *j);
@@ -248,6 +260,11 @@ class JsonWriter {
     for (const auto& [text, value] : choices)
       if (value == x) out_[name] = text;
   }
+  template <class E>
+  void Choice(const char* name, const std::optional<E>& x, const Choices<E>& choices) {
+    if (x) Choice(name, *x, choices);
+    else out_[name] = nullptr;
+  }
   void Numbers(const char* name, const std::vector<double>& x, const Rule& = {}, const char* = "") { out_[name] = x; }
   void Strings(const char* name, const std::vector<std::string>& x) { out_[name] = x; }
   template <class S>
@@ -285,6 +302,8 @@ class Validator {
   void Text(const char*, const std::string&) {}
   template <class E>
   void Choice(const char*, const E&, const Choices<E>&) {}
+  template <class E>
+  void Choice(const char*, const std::optional<E>&, const Choices<E>&) {}
   void Numbers(const char* name, const std::vector<double>& x, const Rule& rule = {}, const char* unit = "") {
     for (std::size_t i = 0; i < x.size(); ++i)
       Test(JoinPath(path_, name) + "[" + std::to_string(i) + "]", x[i], rule, unit);

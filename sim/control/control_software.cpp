@@ -39,7 +39,8 @@ ControlOutputs ControlSoftware::Step(const ControlInputs& in) {
   smi.saturated_at_nominal_back_pressure = saturated_at_nominal_;
   const StateMachineOutputs sm = state_machine_.Step(smi);
 
-  const double u = controller_.Step(sm, obs.feedback_position_m, in.y2_rad_per_s);
+  const double feedback_m = obs.FeedbackPosition(sm.feedback);
+  const double u = controller_.Step(sm, feedback_m, in.y2_rad_per_s);
 
   PressureInputs pin;
   pin.controller_force_N = u;
@@ -66,7 +67,7 @@ ControlOutputs ControlSoftware::Step(const ControlInputs& in) {
   out.rot_speed_reference_rad_per_s = sm.rot_speed_reference_rad_per_s;
   out.slip_rad_per_s = sm.slip_rad_per_s;
   out.controller_force_N = u;
-  out.position_feedback_m = obs.feedback_position_m;
+  out.position_feedback_m = feedback_m;
   out.position_prediction_m = obs.prediction.position_m;
   out.velocity_estimate_m_per_s = obs.velocity_estimate_m_per_s;
   out.detent_estimate_N = obs.detent_estimate_N;

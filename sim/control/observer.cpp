@@ -34,13 +34,10 @@ Observer::Observer(const PlantParams& nominal, const ControllerParams& params)
   drag_ = FitDragModel(nominal.shafts.drag, params.observer.drag_fit);
   // Both predictors look T_ad + T_cd ahead: from the request computed now to the force it makes.
   const double delay_s = nominal.hydraulics.delay_s + params.control_delay_samples * params.sample_time_s;
-  switch (params.transport.feedback) {
-    case TransportFeedback::kSmith: smith_.emplace(TransportModel(nominal), delay_s, params.sample_time_s); break;
-    case TransportFeedback::kKalman:
-      kalman_.emplace(MakeKalmanPredictorModel(model_, nominal, params, nominal.hydraulics.delay_s));
-      break;
-    case TransportFeedback::kMeasured: break;
-  }
+  if (params.transport.Uses(TransportFeedback::kSmith))
+    smith_.emplace(TransportModel(nominal), delay_s, params.sample_time_s);
+  if (params.transport.Uses(TransportFeedback::kKalman))
+    kalman_.emplace(MakeKalmanPredictorModel(model_, nominal, params, nominal.hydraulics.delay_s));
 }
 
 ObserverOutputs Observer::Estimate(double y1, double y2, double temperature_C) {
@@ -52,13 +49,16 @@ ObserverOutputs Observer::Estimate(double y1, double y2, double temperature_C) {
 
   const ForkMotion measured{y1, out.velocity_estimate_m_per_s};
   out.prediction = PredictForkMotion(model_, measured, requests_);
+  out.measured_feedback_m = params_.observer.prediction_for_feedback ? out.prediction.position_m : y1;
+  const ForkMotion smith = smith_ ? ForkMotion{y1 + smith_->Correction(), out.velocity_estimate_m_per_s} : measured;
+  const ForkMotion kalman = kalman_ ? kalman_->Estimate(y1) : measured;
+  out.smith_position_m = smith.position_m;
+  out.kalman_position_m = kalman.position_m;
   // The prediction that feeds the detent estimation when prediction_for_detent: the thesis' by
-  // default, the transport feedback's when that is a predictor.
-  ForkMotion predicted = out.prediction;
-  if (smith_) predicted = {y1 + smith_->Correction(), out.velocity_estimate_m_per_s};
-  if (kalman_) predicted = kalman_->Estimate(y1);
-  const bool predictor = smith_ || kalman_ || params_.observer.prediction_for_feedback;
-  out.feedback_position_m = predictor ? predicted.position_m : y1;
+  // default, transport.feedback's when that is a predictor.
+  const TransportFeedback main = params_.transport.feedback;
+  const ForkMotion predicted =
+      main == TransportFeedback::kSmith ? smith : (main == TransportFeedback::kKalman ? kalman : out.prediction);
 
   // 4.2.2: detent and static/Coulomb friction at the measured or the predicted fork motion.
   const ForkMotion& at = params_.observer.prediction_for_detent ? predicted : measured;

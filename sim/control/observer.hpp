@@ -30,11 +30,25 @@ ForkMotion PredictForkMotion(const ForkModel& model, ForkMotion start, const Rin
 struct ObserverOutputs {
   double velocity_estimate_m_per_s = 0.0;  // eq. 4.5
   ForkMotion prediction;                   // at k + (T_ad + T_cd)/T_s (eqs. 4.2–4.4)
-  double feedback_position_m = 0.0;        // y1, the prediction if prediction_for_feedback, or
-                                           // transport.feedback's Smith / Kalman prediction
+  // The position each transport feedback gives the PID: y1 (the thesis prediction with
+  // prediction_for_feedback), y1 with the Smith correction, the Kalman prediction; a predictor no
+  // state uses is not built and gives y1.
+  double measured_feedback_m = 0.0;
+  double smith_position_m = 0.0;
+  double kalman_position_m = 0.0;
   double detent_estimate_N = 0.0;
   double friction_estimate_N = 0.0;
   double drag_estimate_N_m = 0.0;
+
+  /// Returns the position the transport PID feeds back with `feedback`.
+  double FeedbackPosition(TransportFeedback feedback) const {
+    switch (feedback) {
+      case TransportFeedback::kSmith: return smith_position_m;
+      case TransportFeedback::kKalman: return kalman_position_m;
+      case TransportFeedback::kMeasured: break;
+    }
+    return measured_feedback_m;
+  }
 };
 
 /// The observer, built from the nominal plant (its beliefs) and the controller parameters.
@@ -63,8 +77,8 @@ class Observer {
   ForkModel model_;
   DragModel drag_;
   RingBuffer<PressureRequest> requests_;
-  std::optional<SmithPredictor> smith_;    // transport.feedback = smith
-  std::optional<KalmanPredictor> kalman_;  // transport.feedback = kalman
+  std::optional<SmithPredictor> smith_;    // some state feeds back smith
+  std::optional<KalmanPredictor> kalman_;  // some state feeds back kalman
   ControllerSwitch last_switch_ = ControllerSwitch::kNone;
   double last_y1_ = 0.0;
   bool has_last_y1_ = false;

@@ -31,6 +31,10 @@ StateMachine::StateMachine(const StateMachineGeometry& geometry, const Controlle
   delay_engaging_ = params.transport.engaging.integral_delay_s;
   delay_disengaging_ = params.transport.disengaging.integral_delay_s;
   delay_sync_ = params.sync.pid.integral_delay_s;
+  feedback_before_sync_ = params.transport.FeedbackOf(&FeedbackByState::before_sync);
+  feedback_after_sync_ = params.transport.FeedbackOf(&FeedbackByState::after_sync);
+  feedback_engaging_ = params.transport.FeedbackOf(&FeedbackByState::engaging);
+  feedback_disengaging_ = params.transport.FeedbackOf(&FeedbackByState::disengaging);
   sync_pid_mode_ = params.sync.mode == SyncMode::kPid;
   settle_samples_ = std::max(1, static_cast<int>(std::ceil(sm_.settle_time_s / ts_ - 1e-9)));
 }
@@ -167,12 +171,28 @@ StateMachineOutputs StateMachine::Step(const StateMachineInputs& in) {
       out.gains = sync_pid_;
       delay = delay_sync_;
       break;
-    case 1: out.controller_switch = ControllerSwitch::kTransport; out.gains = before_sync_; delay = delay_before_sync_; break;
-    case 3: out.controller_switch = ControllerSwitch::kTransport; out.gains = after_sync_; delay = delay_after_sync_; break;
-    case 4: out.controller_switch = ControllerSwitch::kTransport; out.gains = engaging_; delay = delay_engaging_; break;
+    case 1:
+      out.controller_switch = ControllerSwitch::kTransport;
+      out.gains = before_sync_;
+      out.feedback = feedback_before_sync_;
+      delay = delay_before_sync_;
+      break;
+    case 3:
+      out.controller_switch = ControllerSwitch::kTransport;
+      out.gains = after_sync_;
+      out.feedback = feedback_after_sync_;
+      delay = delay_after_sync_;
+      break;
+    case 4:
+      out.controller_switch = ControllerSwitch::kTransport;
+      out.gains = engaging_;
+      out.feedback = feedback_engaging_;
+      delay = delay_engaging_;
+      break;
     case 10:
       out.controller_switch = ControllerSwitch::kTransport;
       out.gains = disengaging_;
+      out.feedback = feedback_disengaging_;
       delay = delay_disengaging_;
       break;
     default: break;

@@ -60,6 +60,7 @@ struct StateMachineOutputs {
   bool transport_enable = false;     // ControllerTenable
   bool sync_first_sample = false;    // first sample with ControllerSenable
   PidGains gains;                    // ControllerParams (K, K_i, K_d) of the state
+  TransportFeedback feedback = TransportFeedback::kMeasured;  // what the state's transport PID feeds back
   bool integral_enabled = false;
   double back_pressure_Pa = 0.0;
   bool state_shift = false;
@@ -97,6 +98,7 @@ class StateMachine {
   double ts_;
   PidGains before_sync_, after_sync_, engaging_, disengaging_, sync_pid_;
   double delay_before_sync_, delay_after_sync_, delay_engaging_, delay_disengaging_, delay_sync_;
+  TransportFeedback feedback_before_sync_, feedback_after_sync_, feedback_engaging_, feedback_disengaging_;
   bool sync_pid_mode_;
   int settle_samples_;
 

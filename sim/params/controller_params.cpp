@@ -24,10 +24,10 @@ void DragFitParams::Check(const config::Checker& c) const {
 
 void ControllerParams::Check(const config::Checker& c) const {
   // Two predictions cannot both be the feedback: the thesis' (observer) or transport.feedback's.
-  c.RequireThat(!(observer.prediction_for_feedback && transport.feedback != TransportFeedback::kMeasured),
-                "observer.prediction_for_feedback",
-                "must be false when controller.transport.feedback is \"smith\" or \"kalman\" (the "
-                "predictor already is the feedback)");
+  const bool predictor = transport.Uses(TransportFeedback::kSmith) || transport.Uses(TransportFeedback::kKalman);
+  c.RequireThat(!(observer.prediction_for_feedback && predictor), "observer.prediction_for_feedback",
+                "must be false when controller.transport.feedback or one of controller.transport.feedback_per_state "
+                "is \"smith\" or \"kalman\" (the predictor already is the feedback)");
 }
 
 void CheckAgainstPlant(const ControllerParams& controller, const PlantParams& plant, const std::string& path,

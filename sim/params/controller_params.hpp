@@ -57,6 +57,27 @@ struct KalmanParams {
   }
 };
 
+/// The names of TransportFeedback in JSON.
+inline const config::Choices<TransportFeedback>& TransportFeedbackChoices() {
+  static const config::Choices<TransportFeedback> choices{{"measured", TransportFeedback::kMeasured},
+                                                          {"smith", TransportFeedback::kSmith},
+                                                          {"kalman", TransportFeedback::kKalman}};
+  return choices;
+}
+
+/// Per-state choice of the transport feedback; a state left null follows transport.feedback.
+struct FeedbackByState {
+  std::optional<TransportFeedback> before_sync, after_sync, engaging, disengaging;
+
+  template <class Self, class V>
+  static void Fields(Self& s, V& v) {
+    v.Choice("before_sync", s.before_sync, TransportFeedbackChoices());
+    v.Choice("after_sync", s.after_sync, TransportFeedbackChoices());
+    v.Choice("engaging", s.engaging, TransportFeedbackChoices());
+    v.Choice("disengaging", s.disengaging, TransportFeedbackChoices());
+  }
+};
+
 /// Transport controller of states ±1, ±3, ±4 and 10 (section 4.3.1).
 struct TransportParams {
   // When true, K, K_i, K_d of every state are computed from the controller's model by the
@@ -67,17 +88,31 @@ struct TransportParams {
   StatePid after_sync{0.3};
   StatePid engaging{0.05};
   StatePid disengaging{0.3};
-  // One feedback for all transport states: the predictors run every sample, whichever state.
+  // The feedback of every transport state (the single string of the first version, still the
+  // way to set all four), and the predictor that feeds the detent estimation with
+  // observer.prediction_for_detent. A state's entry in feedback_per_state, when not null,
+  // overrides it for that state's PID. A predictor used by any state runs every sample.
   TransportFeedback feedback = TransportFeedback::kMeasured;
+  FeedbackByState feedback_per_state;
   KalmanParams kalman;
+
+  /// Returns the feedback of the PID in `state` ("before_sync", "after_sync", "engaging",
+  /// "disengaging" as the members of FeedbackByState).
+  TransportFeedback FeedbackOf(const std::optional<TransportFeedback> FeedbackByState::*state) const {
+    return (feedback_per_state.*state).value_or(feedback);
+  }
+  /// Returns true when `kind` is the feedback of some state or transport.feedback itself.
+  bool Uses(TransportFeedback kind) const {
+    return feedback == kind || FeedbackOf(&FeedbackByState::before_sync) == kind ||
+           FeedbackOf(&FeedbackByState::after_sync) == kind || FeedbackOf(&FeedbackByState::engaging) == kind ||
+           FeedbackOf(&FeedbackByState::disengaging) == kind;
+  }
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
     v.Flag("derive_from_model", s.derive_from_model);
-    v.Choice("feedback", s.feedback,
-             config::Choices<TransportFeedback>{{"measured", TransportFeedback::kMeasured},
-                                                {"smith", TransportFeedback::kSmith},
-                                                {"kalman", TransportFeedback::kKalman}});
+    v.Choice("feedback", s.feedback, TransportFeedbackChoices());
+    v.Group("feedback_per_state", s.feedback_per_state);
     v.Group("kalman", s.kalman);
     v.Group("before_sync", s.before_sync);
     v.Group("after_sync", s.after_sync);

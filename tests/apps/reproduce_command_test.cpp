@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -38,6 +39,30 @@ TEST(ReproduceCommand, WritesEveryReferenceRowInOrder) {
     if (row["pass"].get<bool>()) passing.insert(row["id"].get<std::string>());
   EXPECT_EQ(passing, kPassingRows);
   EXPECT_NE(ReadText(out + "/reproduction.md").find("| T4 |"), std::string::npos);
+
+  // The delay-compensation section: every option over the same scenarios; its measured normal
+  // case is what `dctsync simulate` measures.
+  const auto& dc = j["delay_compensation"];
+  for (const char* option : {"measured", "smith", "kalman"}) {
+    ASSERT_TRUE(dc.contains(option)) << option;
+    EXPECT_EQ(dc[option]["cases"].size(), 11u) << option;
+    EXPECT_EQ(dc[option]["requested"], dc["measured"]["requested"]) << option;
+    EXPECT_LE(dc[option]["engaged_cleanly"].get<int>(), dc[option]["engaged"].get<int>()) << option;
+  }
+  const std::string sim_out = MakeTempFolder("dctsync_reproduce_normal") + "/out";
+  ASSERT_EQ(RunDctsync({"simulate", "--scenario", "normal", "--out", sim_out}).status, 0);
+  const auto metrics = nlohmann::json::parse(ReadText(sim_out + "/metrics.json"));
+  const auto& normal = dc["measured"]["cases"][0];
+  ASSERT_EQ(normal["scenario"], "normal");
+  ASSERT_EQ(normal["engagements"].size(), metrics["engagements"].size());
+  for (std::size_t i = 0; i < metrics["engagements"].size(); ++i) {
+    const auto& e = metrics["engagements"][i];
+    EXPECT_DOUBLE_EQ(normal["engagements"][i]["engagement_time_s"].get<double>(), e["engagement_time_s"].get<double>());
+    EXPECT_DOUBLE_EQ(normal["engagements"][i]["sleeve_speed_at_end_stop_m_per_s"].get<double>(),
+                     std::abs(e["sleeve_speed_at_end_stop_m_per_s"].get<double>()));
+  }
+  EXPECT_NE(ReadText(out + "/reproduction.html").find("Delay-compensating feedback"), std::string::npos);
+  EXPECT_NE(ReadText(out + "/reproduction.md").find("| kalman |"), std::string::npos);
 }
 
 }  // namespace

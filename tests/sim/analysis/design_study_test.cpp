@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "sim/config/config_loader.hpp"
+#include "sim/scenarios/builtin_scenarios.hpp"
 
 namespace dctsync::sim {
 namespace {
@@ -100,6 +101,35 @@ TEST(DesignStudyUserPlant, OctaveMarginReferences) {
     EXPECT_EQ(row.reason.empty(), row.applicable) << row.id;
   }
   EXPECT_NEAR(discrete.ultimate->Ku, 1.412, 0.005 * 1.412);
+}
+
+// The Kalman loop of `dctsync design` (issue 15) on the defaults: present for each loop of the
+// transport model, stable, its S and T at the plant input add to one; the model's delay error
+// (design.kalman_model_delay_factor) changes it and a user plant has none.
+TEST(DesignStudyPredictors, KalmanLoopOfTheTransportModelAndItsDelayError) {
+  auto study_with = [](std::vector<std::string> sets) {
+    return RunDesignStudy(config::ResolveConfig({std::nullopt, std::nullopt, std::move(sets)}, BuiltinScenarioPatch).config);
+  };
+  const DesignStudy nominal = study_with({});
+  for (const char* name : {"PID", "PD"}) {
+    const LoopStudy& loop = Loop(nominal, name);
+    ASSERT_TRUE(loop.kalman && loop.smith) << name;
+    EXPECT_TRUE(loop.kalman->closed_loop_stable) << name;
+    const auto& st = loop.kalman->sensitivities;
+    ASSERT_FALSE(st.sensitivity.value.empty());
+    for (std::size_t i = 0; i < st.sensitivity.value.size(); ++i)
+      EXPECT_LT(std::abs(st.sensitivity.value[i] + st.complementary.value[i] - 1.0), 1e-9);
+    EXPECT_EQ(loop.smith->sensitivities.sensitivity.value.size(), loop.smith->sensitivities.complementary.value.size());
+  }
+  const DesignStudy late = study_with({"design.kalman_model_delay_factor=1.5"});
+  const auto& a = Loop(nominal, "PID").kalman->margins;
+  const auto& b = Loop(late, "PID").kalman->margins;
+  ASSERT_TRUE(a.phase_margin_deg && b.phase_margin_deg);
+  EXPECT_NE(*a.phase_margin_deg, *b.phase_margin_deg);
+  // The Smith loop ignores the Kalman factor.
+  EXPECT_EQ(*Loop(nominal, "PID").smith->margins.phase_margin_deg, *Loop(late, "PID").smith->margins.phase_margin_deg);
+  const DesignStudy user = RunDesignStudy(UserLoops("discrete"));
+  for (const auto& loop : user.loops) EXPECT_FALSE(loop.kalman) << loop.name;
 }
 
 }  // namespace

@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include "design/pid.hpp"
+#include "design/root_locus.hpp"
+#include "design/zoh.hpp"
 #include "sim/analysis/design_study.hpp"
 #include "sim/config/config_loader.hpp"
+#include "sim/model/transport_model.hpp"
 #include "sim/scenarios/builtin_scenarios.hpp"
 
 namespace dctsync::sim {
@@ -39,6 +43,42 @@ TEST(TransportMargins, AGainAboveKmaxIsUnstableWithNegativeGainMargin) {
   EXPECT_FALSE(margins[1].stable);
   ASSERT_TRUE(margins[1].gain_margin_dB.has_value());
   EXPECT_LT(*margins[1].gain_margin_dB, 0.0);
+}
+
+// With a predictor the tuner constrains the loop the predictor is in: the Smith loop on the
+// nominal plant (a perfect model) has the delay-free loop's k_max, and the Kalman state's
+// margins are the design study's Kalman loop at the same gains; a measured state is unchanged.
+TEST(TransportMargins, PredictorStatesAnalyseTheLoopWithThePredictor) {
+  const auto measured = TransportLoopMargins(Resolved().plant, Resolved().controller, {.gain_limits = true});
+  const auto config = Resolved({"controller.transport.feedback=smith", "controller.transport.feedback_per_state.after_sync=kalman",
+                                "controller.transport.feedback_per_state.engaging=measured"});
+  const auto margins = TransportLoopMargins(config.plant, config.controller, {.gain_limits = true});
+  ASSERT_EQ(margins.size(), 4u);
+  EXPECT_EQ(margins[0].feedback, TransportFeedback::kSmith);
+  EXPECT_EQ(margins[1].feedback, TransportFeedback::kKalman);
+  EXPECT_EQ(margins[2].feedback, TransportFeedback::kMeasured);
+
+  const double ts = config.controller.sample_time_s;
+  design::TransferFunction g0 = TransportModel(config.plant);
+  g0.input_delay_s = 0.0;
+  const auto delay_free = design::LargestStableGain(
+      design::Series(design::DiscretePid({1.0, margins[0].Ki_per_s, margins[0].Kd_s}, ts), design::Discretize(g0, ts)));
+  ASSERT_TRUE(margins[0].k_max && delay_free.k_max && measured[0].k_max);
+  EXPECT_NEAR(*margins[0].k_max, *delay_free.k_max, 1e-6 * *delay_free.k_max);
+  EXPECT_GT(*margins[0].k_max, 2.0 * *measured[0].k_max);
+  EXPECT_TRUE(margins[0].stable);
+
+  const auto study = RunDesignStudy(config);  // its PID loop has the after_sync gains (0.3·K̃)
+  ASSERT_TRUE(study.loops[0].kalman);
+  const auto& kalman = *study.loops[0].kalman;
+  EXPECT_NEAR(margins[1].K_N_per_m, study.loops[0].analysis.controller.K, 1e-9 * margins[1].K_N_per_m);
+  EXPECT_EQ(margins[1].stable, kalman.closed_loop_stable);
+  EXPECT_NEAR(*margins[1].phase_margin_deg, *kalman.margins.phase_margin_deg, 1e-9);
+  EXPECT_NEAR(*margins[1].k_max, *kalman.gain_limit.k_max, 1e-9 * *kalman.gain_limit.k_max);
+  EXPECT_NE(*margins[1].phase_margin_deg, *measured[1].phase_margin_deg);
+
+  EXPECT_EQ(*margins[2].gain_margin_dB, *measured[2].gain_margin_dB);  // engaging: measured, as before
+  EXPECT_EQ(*margins[2].k_max, *measured[2].k_max);
 }
 
 }  // namespace

@@ -26,10 +26,13 @@ config::Config ScenarioConfig(const std::string& name, const std::vector<std::st
 struct PredictionErrors {
   double feedback_rms_m = 0.0;  // position_feedback_m(t_k) − fork position(t_k + D)
   double measured_rms_m = 0.0;  // measured_position_m(t_k) − fork position(t_k + D)
+  double feedback_max_m = 0.0;  // largest |feedback − fork position(t_k + D)|
 };
 
 // RMS over the samples with the transport PID active; the future fork position is interpolated
-// linearly between trace rows (one per controller sample).
+// linearly between trace rows (one per controller sample). A row's control outputs were computed
+// from the measurement of the row before (the trace records them after the sample's step), so
+// row i's feedback is compared with row i − 1's measurement, both from t_{i−1}.
 PredictionErrors ErrorsAhead(const plant::TraceRecorder& trace, double delay_s) {
   const auto column = [&trace](const char* name) {
     std::vector<double> v(trace.rows());
@@ -42,18 +45,20 @@ PredictionErrors ErrorsAhead(const plant::TraceRecorder& trace, double delay_s) 
   double sf = 0.0, sm = 0.0;
   int n = 0;
   std::size_t j = 1;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const double ahead = t[i] + delay_s;
+  double worst = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double ahead = t[i - 1] + delay_s;
     while (j < t.size() && t[j] < ahead) ++j;
     if (j >= t.size()) break;
     if (sw[i] != 1.0) continue;
     const double a = (ahead - t[j - 1]) / (t[j] - t[j - 1]);
     const double future = fork[j - 1] + a * (fork[j] - fork[j - 1]);
     sf += std::pow(feedback[i] - future, 2);
-    sm += std::pow(measured[i] - future, 2);
+    sm += std::pow(measured[i - 1] - future, 2);
+    worst = std::max(worst, std::abs(feedback[i] - future));
     ++n;
   }
-  return {std::sqrt(sf / n), std::sqrt(sm / n)};
+  return {std::sqrt(sf / n), std::sqrt(sm / n), worst};
 }
 
 TEST(TransportFeedback, EveryOptionEngagesBothGearsOfTheNormalCase) {
@@ -76,6 +81,65 @@ TEST(TransportFeedback, KalmanFeedbackIsNearerTheFuturePositionThanTheMeasuremen
     const PredictionErrors e = ErrorsAhead(*r.trace, delay);
     EXPECT_LT(e.feedback_rms_m, e.measured_rms_m) << scenario;
   }
+}
+
+// With the sensor's noise and the 0.2 mm backlash of section 5.5 (which the filter's model does
+// not have, nor the end stops) the Kalman prediction stays bounded and both gears engage: it is
+// no farther from the future position than twice the measurement itself in RMS (README: 1.34
+// against 1.08 mm with backlash alone), and never farther than the model can move in T_ad + T_cd
+// beyond the true fork — at the fastest sleeve speed of the run plus the speed F_max/c the
+// largest force request (A_1·p_max) gives the model — plus the backlash: a diverging filter would not.
+TEST(TransportFeedback, KalmanStaysBoundedAndEngagesWithSensorNoiseAndBacklash) {
+  ClosedLoopOptions options;
+  options.record_trace = true;
+  for (const char* seed : {"seed=1", "seed=2", "seed=3"}) {
+    const config::Config config = ScenarioConfig(
+        "normal", {"controller.transport.feedback=kalman", "plant.sensor.backlash_m=2e-4",
+                   "plant.sensor.position_noise_m=2e-5", seed});
+    const ClosedLoopResult r = RunClosedLoop(config, options);
+    EXPECT_TRUE(r.AllEngaged()) << seed;
+    ASSERT_TRUE(r.trace);
+    double fastest = 0.0;
+    for (std::size_t i = 0; i < r.trace->rows(); ++i) {
+      ASSERT_TRUE(std::isfinite(r.trace->Value(i, "position_feedback_m"))) << seed << " row " << i;
+      fastest = std::max(fastest, std::abs(r.trace->Value(i, "sleeve_velocity_m_per_s")));
+    }
+    const auto& p = config.plant;
+    const double delay = p.hydraulics.delay_s + config.controller.control_delay_samples * config.controller.sample_time_s;
+    const double model_speed = p.hydraulics.area_1_m2 * p.hydraulics.max_pressure_Pa /
+                               (p.fork.viscous_friction_N_s_per_m + p.sleeve.dynamic_friction_N_s_per_m);
+    const PredictionErrors e = ErrorsAhead(*r.trace, delay);
+    EXPECT_LT(e.feedback_rms_m, 2.0 * e.measured_rms_m) << seed;
+    EXPECT_LT(e.feedback_max_m, (fastest + model_speed) * delay + p.sensor.backlash_m) << seed;
+  }
+}
+
+// Per-state feedback: measured everywhere but the engaging states, which feed back the Kalman
+// prediction; the feedback column is y1 exactly in the other transport states.
+TEST(TransportFeedback, PerStateFeedbackActsOnlyInItsState) {
+  ClosedLoopOptions options;
+  options.record_trace = true;
+  const ClosedLoopResult r = RunClosedLoop(
+      ScenarioConfig("normal", {"controller.transport.feedback_per_state.engaging=kalman"}), options);
+  EXPECT_TRUE(r.AllEngaged());
+  ASSERT_TRUE(r.trace);
+  int engaging = 0, differing = 0, others = 0;
+  for (std::size_t i = 1; i < r.trace->rows(); ++i) {
+    if (r.trace->Value(i, "controller_switch") != 1.0) continue;
+    const double state = std::abs(r.trace->Value(i, "state"));
+    // Row i's outputs come from row i − 1's measurement (see ErrorsAhead).
+    const double feedback = r.trace->Value(i, "position_feedback_m"), y1 = r.trace->Value(i - 1, "measured_position_m");
+    if (state == 4.0) {
+      ++engaging;
+      differing += feedback != y1;
+    } else {
+      ++others;
+      EXPECT_EQ(feedback, y1) << "row " << i << " state " << state;
+    }
+  }
+  EXPECT_GT(others, 0);
+  EXPECT_GT(engaging, 0);
+  EXPECT_GT(differing, engaging / 2);  // the prediction, not y1, in the engaging states
 }
 
 }  // namespace

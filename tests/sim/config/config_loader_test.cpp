@@ -104,6 +104,43 @@ TEST(ConfigErrors, TransportFeedbackChoiceAndKalmanNoiseAreChecked) {
             std::string::npos);
 }
 
+TEST(ConfigErrors, FeedbackPerStateOverridesTheSingleFeedbackAndIsChecked) {
+  const sim::TransportParams all = Resolve({"controller.transport.feedback=kalman"}).config.controller.transport;
+  for (auto state : {&sim::FeedbackByState::before_sync, &sim::FeedbackByState::after_sync,
+                     &sim::FeedbackByState::engaging, &sim::FeedbackByState::disengaging})
+    EXPECT_EQ(all.FeedbackOf(state), sim::TransportFeedback::kKalman);
+  const sim::TransportParams mixed =
+      Resolve({"controller.transport.feedback=kalman", "controller.transport.feedback_per_state.engaging=measured"})
+          .config.controller.transport;
+  EXPECT_EQ(mixed.FeedbackOf(&sim::FeedbackByState::engaging), sim::TransportFeedback::kMeasured);
+  EXPECT_EQ(mixed.FeedbackOf(&sim::FeedbackByState::after_sync), sim::TransportFeedback::kKalman);
+  EXPECT_TRUE(mixed.Uses(sim::TransportFeedback::kMeasured));
+  EXPECT_FALSE(mixed.Uses(sim::TransportFeedback::kSmith));
+  // null gives the state back to controller.transport.feedback.
+  const sim::TransportParams reset = Resolve({"controller.transport.feedback_per_state.engaging=smith",
+                                              "controller.transport.feedback_per_state.engaging=null"})
+                                         .config.controller.transport;
+  EXPECT_FALSE(reset.feedback_per_state.engaging.has_value());
+  EXPECT_EQ(ErrorOf({"controller.transport.feedback_per_state.engaging=smyth"}),
+            "--set controller.transport.feedback_per_state.engaging=smyth: "
+            "controller.transport.feedback_per_state.engaging = \"smyth\" (string); unknown value 'smyth'; expected one "
+            "of 'measured', 'smith', 'kalman' (did you mean 'smith'?)");
+  EXPECT_NE(ErrorOf({"controller.transport.feedback_per_state.engaging=3"}).find("expected one of 'measured'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf({"controller.transport.feedback_per_state.engagin=smith"}).find("did you mean 'engaging'"),
+            std::string::npos);
+  // A predictor in one state and the thesis prediction as feedback cannot both be the feedback.
+  EXPECT_NE(ErrorOf({"controller.transport.feedback_per_state.after_sync=kalman",
+                     "controller.observer.prediction_for_feedback=true"})
+                .find("controller.observer.prediction_for_feedback: must be false when"),
+            std::string::npos);
+  // The dump names every state, null where it follows the single feedback, and loads back.
+  const Json dumped = WriteJson(Resolve({"controller.transport.feedback_per_state.before_sync=smith"}).config);
+  const Json& per_state = dumped.at("controller").at("transport").at("feedback_per_state");
+  EXPECT_EQ(per_state.at("before_sync"), "smith");
+  EXPECT_TRUE(per_state.at("engaging").is_null());
+}
+
 TEST(ConfigErrors, DetentTableMustIncreaseAndBeAntisymmetric) {
   EXPECT_NE(ErrorOf({"plant.sleeve.detent.positions_m=[-1e-3, 1e-3, 0.5e-3]",
                      "plant.sleeve.detent.forces_N=[1, -1, 0]"})

@@ -70,7 +70,7 @@ TEST(Observer, UsesStoredRequestsAndSwitches) {
   EXPECT_EQ(obs.horizon_samples(), 3);
   ObserverOutputs o = obs.Estimate(1.0e-3, 200.0, 60.0);
   EXPECT_EQ(o.velocity_estimate_m_per_s, 0.0);
-  EXPECT_EQ(o.feedback_position_m, 1.0e-3);
+  EXPECT_EQ(o.measured_feedback_m, 1.0e-3);
   EXPECT_NEAR(o.detent_estimate_N, plant.sleeve.detent.ForceAt(1.0e-3), 1e-12);
   for (int i = 0; i < 3; ++i) obs.Record(10.0e5, 0.0, 0.0, ControllerSwitch::kNone);
   o = obs.Estimate(1.5e-3, 200.0, 60.0);
@@ -87,7 +87,7 @@ TEST(Observer, UsesStoredRequestsAndSwitches) {
   for (int i = 0; i < 3; ++i) pred.Record(10.0e5, 0.0, 0.0, ControllerSwitch::kNone);
   pred.Estimate(1.0e-3, 200.0, 60.0);
   o = pred.Estimate(1.5e-3, 200.0, 60.0);
-  EXPECT_EQ(o.feedback_position_m, o.prediction.position_m);
+  EXPECT_EQ(o.measured_feedback_m, o.prediction.position_m);
   EXPECT_NEAR(o.detent_estimate_N, plant.sleeve.detent.ForceAt(o.prediction.position_m), 1e-12);
 
   params.observer.prediction_for_detent = false;
