@@ -163,6 +163,12 @@ StateMachineOutputs StateMachine::Step(const StateMachineInputs& in) {
 
   // Controller switch and CalcControlParams().
   double delay = 0.0;
+  auto transport = [&](const PidGains& gains, double integral_delay_s, TransportFeedback feedback) {
+    out.controller_switch = ControllerSwitch::kTransport;
+    out.gains = gains;
+    out.feedback = feedback;
+    delay = integral_delay_s;
+  };
   switch (now) {
     case 0:
     case 5: out.controller_switch = ControllerSwitch::kNone; break;
@@ -171,30 +177,10 @@ StateMachineOutputs StateMachine::Step(const StateMachineInputs& in) {
       out.gains = sync_pid_;
       delay = delay_sync_;
       break;
-    case 1:
-      out.controller_switch = ControllerSwitch::kTransport;
-      out.gains = before_sync_;
-      out.feedback = feedback_before_sync_;
-      delay = delay_before_sync_;
-      break;
-    case 3:
-      out.controller_switch = ControllerSwitch::kTransport;
-      out.gains = after_sync_;
-      out.feedback = feedback_after_sync_;
-      delay = delay_after_sync_;
-      break;
-    case 4:
-      out.controller_switch = ControllerSwitch::kTransport;
-      out.gains = engaging_;
-      out.feedback = feedback_engaging_;
-      delay = delay_engaging_;
-      break;
-    case 10:
-      out.controller_switch = ControllerSwitch::kTransport;
-      out.gains = disengaging_;
-      out.feedback = feedback_disengaging_;
-      delay = delay_disengaging_;
-      break;
+    case 1: transport(before_sync_, delay_before_sync_, feedback_before_sync_); break;
+    case 3: transport(after_sync_, delay_after_sync_, feedback_after_sync_); break;
+    case 4: transport(engaging_, delay_engaging_, feedback_engaging_); break;
+    case 10: transport(disengaging_, delay_disengaging_, feedback_disengaging_); break;
     default: break;
   }
   out.transport_enable = out.controller_switch == ControllerSwitch::kTransport;

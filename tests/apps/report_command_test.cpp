@@ -102,8 +102,10 @@ TEST(ReportCommand, DesignOutputsThenReport) {
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string html = ReadText(dir + "/index.html");
   EXPECT_NE(html.find("Design: stability margins (design.json)"), std::string::npos);
-  // Bode magnitude and phase, S, T, steps, a root locus and a stabilizing-region plot per loop.
-  EXPECT_EQ(Count(html, "<svg xmlns"), 9);
+  // Bode magnitude and phase, S, T, steps, a root locus and a stabilizing-region plot per loop,
+  // and S and T of the PID loop with each transport feedback (measured, smith, kalman).
+  EXPECT_EQ(Count(html, "<svg xmlns"), 11);
+  EXPECT_NE(html.find("Delay-compensating feedback (Smith, Kalman)"), std::string::npos);
   EXPECT_NE(html.find("Stabilizing (K, K_i) of PID"), std::string::npos);
   EXPECT_EQ(html.find("not reported"), std::string::npos);  // design.md and design.html are companions
   fs::remove_all(dir);

@@ -44,12 +44,14 @@ config::Json* DesignHtmlTest::json_ = nullptr;
 std::string* DesignHtmlTest::html_ = nullptr;
 
 TEST_F(DesignHtmlTest, OneSvgPerPlot) {
-  // |L|, arg L, |S|, |T|, steps, and a root locus and a stabilizing region per loop.
+  // |L|, arg L, |S|, |T|, steps, a root locus and a stabilizing region per loop, and |S|, |T| of
+  // the first loop with each transport feedback.
   ASSERT_EQ(study_->loops.size(), 2u);
-  EXPECT_EQ(Count(*html_, "<svg xmlns"), 5 + 2 + 2);
+  EXPECT_EQ(Count(*html_, "<svg xmlns"), 5 + 2 + 2 + 2);
   for (const char* title : {"Open loop |L(jω)|", "Open loop arg L(jω)", "Sensitivity |S(jω)|",
                             "Complementary sensitivity |T(jω)|", "Closed-loop unit-step response",
-                            "Root locus of PID (z-plane)", "Root locus of PD (z-plane)"})
+                            "Root locus of PID (z-plane)", "Root locus of PD (z-plane)",
+                            "Sensitivity |S(jω)| of PID by feedback", "Complementary sensitivity |T(jω)| of PID by feedback"})
     EXPECT_NE(html_->find(std::string("<title>") + title + "</title>"), std::string::npos) << title;
   for (const char* loop : {"PID", "PD"})
     EXPECT_NE(html_->find(std::string("<title>Stabilizing (K, K_i) of ") + loop + " at K_d = "), std::string::npos);
