@@ -50,7 +50,7 @@ std::vector<DesignVariable> DefaultDesignVariables(const config::Config& base) {
   out.push_back({"controller.sync.omega_end_rad_per_s", 0.0, std::max(6.0 * s.omega_end_rad_per_s, 30.0)});
   // With the Kalman predictor as feedback its noise model is tuned too, within a decade of the
   // defaults either way (they set how far the filter trusts the model over the sensor).
-  if (base.controller.transport.feedback == sim::TransportFeedback::kKalman) {
+  if (base.controller.transport.Uses(sim::TransportFeedback::kKalman)) {
     const sim::KalmanParams& k = base.controller.transport.kalman;
     out.push_back({"controller.transport.kalman.position_noise_m", k.position_noise_m / 10.0, 10.0 * k.position_noise_m});
     out.push_back({"controller.transport.kalman.force_noise_N", k.force_noise_N / 10.0, 10.0 * k.force_noise_N});
