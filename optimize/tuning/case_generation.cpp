@@ -29,6 +29,33 @@ std::vector<std::size_t> RankRegressions(const TuningEvaluation& baseline, const
   return out;
 }
 
+ScreeningPool::ScreeningPool(const config::Config& base, std::vector<TuningCase> pool,
+                             std::vector<DesignVariable> variables, int threads)
+    : problem_(base, std::move(pool), std::move(variables), GoalOf(base.tune), threads),
+      taken_(problem_.cases().size(), false) {}
+
+int ScreeningPool::Grow(const std::vector<double>& baseline_x, const std::vector<double>& x, int max_added,
+                        std::vector<TuningCase>& cases, GenerationRound& round) {
+  int evaluations = 0;
+  if (!baseline_.valid) {
+    baseline_ = problem_.Evaluate(baseline_x);
+    ++evaluations;
+  }
+  const TuningEvaluation tuned = problem_.Evaluate(x);
+  ++evaluations;
+  round.screened = static_cast<int>(std::count(taken_.begin(), taken_.end(), false));
+  const auto losses = RankRegressions(baseline_, tuned, taken_);
+  for (std::size_t k = 0; k < losses.size(); ++k) {
+    const TuningCase& c = problem_.cases()[losses[k]];
+    round.regressions.push_back(c.name);
+    if (static_cast<int>(k) >= max_added) continue;
+    round.added.push_back(c.name);
+    taken_[losses[k]] = true;
+    cases.push_back(c);
+  }
+  return evaluations;
+}
+
 double RoundBudgetShare(int round, int rounds) {
   const auto weight = [](int r) { return r == 0 ? 2.0 : 1.0; };
   double left = 0.0;

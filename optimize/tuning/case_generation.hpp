@@ -33,6 +33,25 @@ struct GenerationRound {
 std::vector<std::size_t> RankRegressions(const TuningEvaluation& baseline, const TuningEvaluation& tuned,
                                          const std::vector<bool>& skip);
 
+/// The screening pool: cases the tuning set may grow by, with the baseline's outcome on them.
+class ScreeningPool {
+ public:
+  /// Keeps `pool` (tuning-stream draws, tuned gains frozen) for the design vector `variables` on `base`.
+  ScreeningPool(const config::Config& base, std::vector<TuningCase> pool, std::vector<DesignVariable> variables,
+                int threads);
+  /// Simulates the baseline `baseline_x` (once) and `x` on the cases not yet taken, records in `round`
+  /// those where `x` does worse (worst first), and appends the first `max_added` of them to `cases`.
+  /// Returns the number of evaluations of the pool it ran (1 or 2).
+  int Grow(const std::vector<double>& baseline_x, const std::vector<double>& x, int max_added,
+           std::vector<TuningCase>& cases, GenerationRound& round);
+  bool empty() const { return problem_.cases().empty(); }
+
+ private:
+  TuningProblem problem_;
+  TuningEvaluation baseline_;
+  std::vector<bool> taken_;
+};
+
 /// Returns the share of the remaining budget that solve `round` of `rounds` + 1 may spend: the
 /// first solve weighs twice a later one (it starts from the baseline, the later ones from its result).
 double RoundBudgetShare(int round, int rounds);

@@ -221,17 +221,15 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
   for (auto* set : {&cases, &pool})
     for (auto& c : *set) FreezeTunedGains(c.config, r.variables);
   const int threads = ResolveThreadCount(base.tune.threads);
-  const int rounds = pool.empty() ? 0 : r.baseline_config.tune.generation_rounds;
-  const TuningProblem screening(r.baseline_config, pool, r.variables, GoalOf(r.baseline_config.tune), threads);
-  TuningEvaluation pool_baseline;
-  std::vector<bool> in_tuning_set(pool.size(), false);
+  ScreeningPool screening(r.baseline_config, std::move(pool), r.variables, threads);
+  const int rounds = screening.empty() ? 0 : r.baseline_config.tune.generation_rounds;
 
   const Options full = OptimizerOptions(base);
   int spent = 0;
   std::optional<ProblemOnCases> on;
   std::vector<double> x;
   state.rounds = rounds + 1;
-  r.baseline_x = screening.vector().start();
+  r.baseline_x = DesignVector(r.variables, r.baseline_config, "tune.variables").start();
   for (int round = 0; round <= rounds; ++round) {
     on.emplace(ProblemOn(r.baseline_config, cases, r.variables, r.baseline_x, threads));
     ++evaluations;
@@ -255,23 +253,8 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
                       r.summary.objective, accepted, 0, {}, {}};
     const double after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const bool budget_left = spent < full.max_evaluations && (!std::isfinite(full.max_time_s) || after_s < full.max_time_s);
-    if (round < rounds && budget_left) {
-      if (!pool_baseline.valid) {
-        pool_baseline = screening.Evaluate(r.baseline_x);
-        ++evaluations;
-      }
-      const TuningEvaluation pool_tuned = screening.Evaluate(x);
-      ++evaluations;
-      g.screened = static_cast<int>(pool.size());
-      const auto losses = RankRegressions(pool_baseline, pool_tuned, in_tuning_set);
-      for (std::size_t k = 0; k < losses.size(); ++k) {
-        g.regressions.push_back(pool[losses[k]].name);
-        if (static_cast<int>(k) >= r.baseline_config.tune.cases_added_per_round) continue;
-        g.added.push_back(pool[losses[k]].name);
-        in_tuning_set[losses[k]] = true;
-        cases.push_back(pool[losses[k]]);
-      }
-    }
+    if (round < rounds && budget_left)
+      evaluations += screening.Grow(r.baseline_x, x, r.baseline_config.tune.cases_added_per_round, cases, g);
     r.generation.push_back(g);
     if (g.added.empty()) break;
   }

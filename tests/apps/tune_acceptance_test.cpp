@@ -1,12 +1,14 @@
 // The default `dctsync tune` judged on its held-out validation set (every built-in scenario and
 // tune.validation_draws draws the tuner never saw), recomputed here from the cases, not read from
-// the tuner's own verdicts. What holds by construction is asserted: the validation set is
-// complete, every transport margin is kept, and the exit status says whether the tuned controller
-// lost a case the baseline engages. Issue 12's criteria do not all hold yet and are printed, not
-// asserted (issue 12 stays open): engaging every case the baseline engages (16 lost on
-// 2026-12-16), clean engagements (the thesis controller clashes in every case, so the constraints
-// are capped at the baseline's worst), the worst end-stop speed (0.97 against 0.83 m/s) and a 20 %
-// better mean objective (18.8 %); the worst sync time, engagement time and sync speed held then.
+// the tuner's own verdicts. The run is bounded by evaluations, not by the wall clock
+// (tune.max_time_s raised), so it gives the same result on every machine. Asserted: the
+// validation set is complete, every transport margin is kept, the tuned controller engages every
+// case the baseline engages (with the case generation; 44 were lost without it on 2026-12-16),
+// it is no worse on the worst sync time, engagement time and sleeve speed at sync, and the exit
+// status says so.
+// Issue 12's criteria that do not hold are printed, not asserted (issue 12 stays open): clean
+// engagements (the thesis controller clashes in every case: the slip regrows under the drag
+// before the dog teeth), the worst end-stop speed and a 20 % better mean objective.
 // (Release only: the sanitizer pass of scripts/test.sh excludes TuneAcceptance.)
 
 #include <gtest/gtest.h>
@@ -29,7 +31,7 @@ double Worst(const nlohmann::json& cases, const char* key) {
 
 TEST(TuneAcceptance, DefaultTuneOnTheHeldOutCases) {
   const std::string out = MakeTempFolder("dctsync_tune_default");
-  const auto run = RunDctsync({"tune", "--out", out});
+  const auto run = RunDctsync({"tune", "--set", "tune.max_time_s=36000", "--out", out});
   const auto tune = nlohmann::json::parse(ReadText(out + "/tune.json"));
   const auto& v = tune["validation"];
   const auto& baseline = v["baseline"]["cases"];
@@ -42,7 +44,7 @@ TEST(TuneAcceptance, DefaultTuneOnTheHeldOutCases) {
     const std::string name = tuned[i]["name"];
     if (baseline[i]["all_engaged"].get<bool>() && !tuned[i]["all_engaged"].get<bool>()) {
       ++lost;
-      std::cout << "not yet held: the tuned controller does not engage " << name << "\n";
+      std::cout << "the tuned controller does not engage " << name << "\n";
     }
     const bool draw = name.rfind("validation_", 0) == 0;
     draws += draw ? 1 : 0;
@@ -51,7 +53,10 @@ TEST(TuneAcceptance, DefaultTuneOnTheHeldOutCases) {
     tuned_sum += tuned[i]["objective"].get<double>();
   }
   EXPECT_EQ(draws, 200);
+  EXPECT_EQ(lost, 0);
   EXPECT_EQ(run.status, lost > 0 ? 1 : 0) << run.err;  // exit 1 names every lost case
+  for (const char* metric : {"worst_sync_time_s", "worst_engagement_time_s", "worst_sleeve_speed_at_sync_m_per_s"})
+    EXPECT_LE(Worst(tuned, metric), Worst(baseline, metric)) << metric;
   EXPECT_GE(tune["tuned"]["aggregate"]["min_gain_margin_dB"].get<double>(), 6.0);
   EXPECT_GE(tune["tuned"]["aggregate"]["min_phase_margin_deg"].get<double>(), 45.0);
   for (const char* metric : {"worst_sync_time_s", "worst_engagement_time_s", "worst_sleeve_speed_at_sync_m_per_s",
