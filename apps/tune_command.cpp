@@ -37,9 +37,9 @@ struct TuneFlags {
   }
 };
 
-// Shows the operating point, the solve of the case generation, evaluations, best objective, the best point's worst case (and its
-// first unclean engagement), elapsed time and an estimate of the rest on one stderr line, at most
-// twice a second.
+// Shows the operating point, the solve of the case generation, evaluations, best objective, the
+// best point's worst case (and its first unclean engagement), elapsed time and an estimate of the
+// rest on one stderr line, at most twice a second.
 optimize::TuneProgressCallback StderrProgress(int budget, double time_limit_s) {
   auto last_shown_s = std::make_shared<double>(-1.0);
   return [=](const optimize::TuneProgress& t) {

@@ -1,7 +1,6 @@
 #include "optimize/tuning/case_generation.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 #include "optimize/tuning/validation.hpp"
 

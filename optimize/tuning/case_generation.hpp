@@ -25,6 +25,7 @@ struct GenerationRound {
   int screened = 0;                   // pool cases simulated after the solve (0: none left, or the last round)
   std::vector<std::string> regressions;  // pool cases where the tuned point does worse than the baseline, worst first
   std::vector<std::string> added;     // the first of those, which joined the tuning set
+  std::string algorithm;              // the solver that ran (as MakeOptimizer names it)
 };
 
 /// Returns the indices of the cases where `tuned` does worse than `baseline` (the same cases, in

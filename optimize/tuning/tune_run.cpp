@@ -250,7 +250,7 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
     const bool accepted = !r.summary.x.empty() && (round == 0 || r.summary.feasible);
     if (accepted) x = r.summary.x;
     GenerationRound g{static_cast<int>(cases.size()), r.summary.evaluations, std::string(ToString(r.summary.status)),
-                      r.summary.objective, accepted, 0, {}, {}};
+                      r.summary.objective, accepted, 0, {}, {}, r.summary.algorithm};
     const double after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const bool budget_left = spent < full.max_evaluations && (!std::isfinite(full.max_time_s) || after_s < full.max_time_s);
     if (round < rounds && budget_left)

@@ -202,11 +202,12 @@ void AddGeneration(HtmlPage& page, const Json& point) {
     std::string added;
     for (const auto& name : g.at("added")) added += (added.empty() ? "" : ", ") + name.get<std::string>();
     rows.push_back({Cell(std::to_string(++solve), "num"), ValueCell("", g.at("tuning_cases")),
-                    ValueCell("", g.at("evaluations")), ValueCell("", g.at("status")), ValueCell("", g.at("objective")),
+                    ValueCell("", g.at("evaluations")), Cell(g.at("algorithm").get<std::string>() + ": " + g.at("status").get<std::string>()),
+                    ValueCell("", g.at("objective")),
                     Cell(CellText(g.at("accepted"))), ValueCell("", g.at("screened")), Cell(std::to_string(g.at("regressions").size()), "num"),
                     Cell(added.empty() ? "—" : added)});
   }
-  page.Table({"solve", "tuning cases", "evaluations", "status", "best objective", "kept", "screened",
+  page.Table({"solve", "tuning cases", "evaluations", "solver: stop", "best objective", "kept", "screened",
               "worse than baseline", "added"},
              rows);
 }

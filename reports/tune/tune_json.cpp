@@ -210,6 +210,7 @@ Json GenerationJson(const std::vector<optimize::GenerationRound>& rounds) {
   for (const auto& g : rounds)
     out.push_back({{"tuning_cases", g.tuning_cases},
                    {"evaluations", g.evaluations},
+                   {"algorithm", g.algorithm},
                    {"status", g.status},
                    {"objective", NumberOrNull(g.objective)},
                    {"accepted", g.accepted},
@@ -315,8 +316,10 @@ config::Json TuneJson(const optimize::TuneResult& result, const config::Config& 
   if (result.points.empty()) throw std::invalid_argument("TuneJson: the result has no operating point");
   const TunePointResult& first = result.points.front();
   Json out = Envelope(base);
-  // The algorithm that ran (as MakeOptimizer names it); the configured name if none ran.
-  out["solver"] = first.summary.algorithm.empty() ? base.tune.solver : first.summary.algorithm;
+  // The algorithm of the first solve (as MakeOptimizer names it; the later solves of the case
+  // generation refine with tune.refine_solver); the configured name if none ran.
+  const std::string& ran = first.generation.empty() ? first.summary.algorithm : first.generation.front().algorithm;
+  out["solver"] = ran.empty() ? base.tune.solver : ran;
   out["status"] = StatusName(first.summary.status);
   out["evaluations"] = result.evaluations;
   out["seed"] = base.seed;
