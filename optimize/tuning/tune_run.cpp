@@ -210,6 +210,9 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
                                    const std::vector<std::string>& point, const TuneProgressCallback& progress,
                                    TuneProgress state, int& evaluations) {
   const auto started = std::chrono::steady_clock::now();
+  const auto seconds_since_start = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
   TunePointResult r;
   r.operating_point = point;
   r.baseline_config = resolve(std::nullopt, point);
@@ -237,7 +240,7 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
       r.start_x = MarginFeasibleStart(on->problem, r.baseline_x, full);
       x = r.start_x;
     }
-    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double elapsed_s = seconds_since_start();
     state.round = round;
     state.tuning_cases = static_cast<int>(cases.size());
     state.evaluations_before = spent;
@@ -251,8 +254,8 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
     if (accepted) x = r.summary.x;
     GenerationRound g{static_cast<int>(cases.size()), r.summary.evaluations, std::string(ToString(r.summary.status)),
                       r.summary.objective, accepted, 0, {}, {}, r.summary.algorithm};
-    const double after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    const bool budget_left = spent < full.max_evaluations && (!std::isfinite(full.max_time_s) || after_s < full.max_time_s);
+    const bool budget_left = spent < full.max_evaluations &&
+                             (!std::isfinite(full.max_time_s) || seconds_since_start() < full.max_time_s);
     if (round < rounds && budget_left)
       evaluations += screening.Grow(r.baseline_x, x, r.baseline_config.tune.cases_added_per_round, cases, g);
     r.generation.push_back(g);

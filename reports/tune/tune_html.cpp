@@ -201,11 +201,11 @@ void AddGeneration(HtmlPage& page, const Json& point) {
   for (const auto& g : point.at("generation")) {
     std::string added;
     for (const auto& name : g.at("added")) added += (added.empty() ? "" : ", ") + name.get<std::string>();
+    const std::string stop = g.at("algorithm").get<std::string>() + ": " + g.at("status").get<std::string>();
     rows.push_back({Cell(std::to_string(++solve), "num"), ValueCell("", g.at("tuning_cases")),
-                    ValueCell("", g.at("evaluations")), Cell(g.at("algorithm").get<std::string>() + ": " + g.at("status").get<std::string>()),
-                    ValueCell("", g.at("objective")),
-                    Cell(CellText(g.at("accepted"))), ValueCell("", g.at("screened")), Cell(std::to_string(g.at("regressions").size()), "num"),
-                    Cell(added.empty() ? "—" : added)});
+                    ValueCell("", g.at("evaluations")), Cell(stop), ValueCell("", g.at("objective")),
+                    Cell(CellText(g.at("accepted"))), ValueCell("", g.at("screened")),
+                    Cell(std::to_string(g.at("regressions").size()), "num"), Cell(added.empty() ? "—" : added)});
   }
   page.Table({"solve", "tuning cases", "evaluations", "solver: stop", "best objective", "kept", "screened",
               "worse than baseline", "added"},

@@ -21,17 +21,21 @@ namespace {
 // observer builds them from `model` (the plant the controller believes).
 class PredictorLoops {
  public:
-  PredictorLoops(const PlantParams& model, const ControllerParams& controller, const design::DiscreteTransferFunction& loop_plant)
+  PredictorLoops(const PlantParams& model, const ControllerParams& controller,
+                 const design::DiscreteTransferFunction& loop_plant)
       : model_(model), controller_(controller), loop_plant_(loop_plant) {}
 
   design::PredictorLoopAnalysis Analyze(TransportFeedback feedback, const design::PidController& pid) {
     if (feedback == TransportFeedback::kSmith) {
-      const double ts = controller_.sample_time_s;
-      design::TransferFunction g = TransportModel(model_);
-      g.input_delay_s += controller_.control_delay_samples * ts;
-      design::TransferFunction g0 = g;
-      g0.input_delay_s = 0.0;
-      return design::AnalyzeSmithLoop(loop_plant_, design::Discretize(g, ts), design::Discretize(g0, ts), pid);
+      if (!smith_) {
+        const double ts = controller_.sample_time_s;
+        design::TransferFunction g = TransportModel(model_);
+        g.input_delay_s += controller_.control_delay_samples * ts;
+        design::TransferFunction g0 = g;
+        g0.input_delay_s = 0.0;
+        smith_ = SmithModels{design::Discretize(g, ts), design::Discretize(g0, ts)};
+      }
+      return design::AnalyzeSmithLoop(loop_plant_, smith_->delayed, smith_->delay_free, pid);
     }
     if (!kalman_)
       kalman_ = KalmanPredictor(MakeKalmanPredictorModel(MakeForkModel(model_, controller_), model_, controller_,
@@ -44,6 +48,11 @@ class PredictorLoops {
   const PlantParams& model_;
   const ControllerParams& controller_;
   const design::DiscreteTransferFunction& loop_plant_;
+  // Built on first use and shared by every state with that feedback.
+  struct SmithModels {
+    design::DiscreteTransferFunction delayed, delay_free;
+  };
+  std::optional<SmithModels> smith_;
   std::optional<design::LinearPredictor> kalman_;
 };
 
