@@ -387,7 +387,8 @@ void AddPredictorSection(html::HtmlPage& page, const Json& d, int level) {
     }
   page.Table({"loop", "feedback", "stable", "k_max", "GM [dB]", "PM [deg]", "delay margin [ms]", "Ms", "Mt"}, rows);
   page.Paragraph(kPredictorNote);
-  const auto& [first, l] = *loops.items().begin();
+  const std::string first = loops.begin().key();
+  const Json& l = loops.begin().value();
   Json curves = Json::object();
   curves[first + " measured"] = l;
   for (const char* kind : {"smith", "kalman"})
