@@ -245,7 +245,7 @@ Margins ComputeMargins(const FrequencyFunction& loop, const MarginOptions& optio
     m.phase_crossover_rad_per_s = c.frequency_rad_per_s;
   }
   for (const auto& c : m.gain_crossovers) {
-    if (!m.phase_margin_deg || c.value < *m.phase_margin_deg) {
+    if (!m.phase_margin_deg || std::abs(c.value) < std::abs(*m.phase_margin_deg)) {
       m.phase_margin_deg = c.value;
       m.gain_crossover_rad_per_s = c.frequency_rad_per_s;
     }

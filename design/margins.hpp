@@ -45,12 +45,16 @@ struct Crossing {
 };
 
 /// Margins of the loop; the top-level fields are the critical crossing (smallest |GM| in dB,
-/// smallest PM, smallest delay margin); every crossing found is listed. Missing = nullopt.
+/// smallest |PM|, smallest delay margin); every crossing found is listed. Missing = nullopt.
 struct Margins {
   std::optional<double> gain_margin;                ///< absolute factor
   std::optional<double> gain_margin_dB;
   std::optional<double> phase_crossover_rad_per_s;  ///< where the critical GM is taken
-  std::optional<double> phase_margin_deg;           ///< wrapped to (−180, 180]
+  /// 180° + arg L wrapped to (−180, 180] at the gain crossover with the smallest |value|: for a
+  /// stable closed loop |PM| is the smallest phase change that makes it critical — a lag when
+  /// PM > 0, a lead when PM < 0 — whether or not the open loop is stable (Nyquist: stability
+  /// changes only where the rotated curve passes −1).
+  std::optional<double> phase_margin_deg;
   std::optional<double> gain_crossover_rad_per_s;   ///< where the critical PM is taken
   std::optional<double> delay_margin_s;             ///< min over gain crossovers of (PM mod 360°)/ω
   std::optional<double> delay_margin_samples;       ///< discrete loops only

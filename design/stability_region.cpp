@@ -378,7 +378,7 @@ std::function<bool(const PidController&)> MarginTest(std::function<Margins(const
   return [margins = std::move(margins), o](const PidController& c) {
     const Margins m = margins(c);
     return (!m.gain_margin_dB || std::abs(*m.gain_margin_dB) >= o.min_gain_margin_dB) &&
-           (!m.phase_margin_deg || *m.phase_margin_deg >= o.min_phase_margin_deg);
+           (!m.phase_margin_deg || std::abs(*m.phase_margin_deg) >= o.min_phase_margin_deg);
   };
 }
 

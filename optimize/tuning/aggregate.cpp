@@ -60,8 +60,8 @@ AggregateMetrics Aggregate(const std::vector<CaseScore>& scores, const std::vect
   for (const auto& m : margins) {
     if (m.K_N_per_m <= 0.0) continue;  // a state without feedback has no loop
     a.all_loops_stable = a.all_loops_stable && m.stable;
-    if (m.gain_margin_dB) a.min_gain_margin_dB = std::min(a.min_gain_margin_dB, *m.gain_margin_dB);
-    if (m.phase_margin_deg) a.min_phase_margin_deg = std::min(a.min_phase_margin_deg, *m.phase_margin_deg);
+    if (m.gain_margin_dB) a.min_gain_margin_dB = std::min(a.min_gain_margin_dB, std::abs(*m.gain_margin_dB));
+    if (m.phase_margin_deg) a.min_phase_margin_deg = std::min(a.min_phase_margin_deg, std::abs(*m.phase_margin_deg));
   }
   return a;
 }

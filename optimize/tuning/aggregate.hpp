@@ -28,8 +28,10 @@ struct AggregateMetrics {
   double censored_worst_sync_time_s = 0.0;
   double censored_worst_engagement_time_s = 0.0;
   double censored_mean_engagement_time_s = 0.0;
-  double min_gain_margin_dB = 0.0;    // over the transport states; +inf when no state has a phase crossover
-  double min_phase_margin_deg = 0.0;  // over the transport states; +inf when no state has a gain crossover
+  // Smallest |GM| and |PM| over the transport states (a stable loop's negative margin is a gain
+  // decrease or phase lead, design/margins.hpp); +inf when no state has such a crossover.
+  double min_gain_margin_dB = 0.0;
+  double min_phase_margin_deg = 0.0;
   bool all_loops_stable = true;
   // Engagement quality over every engaged gear (issue 10's metrics).
   bool all_engaged_cleanly = true;

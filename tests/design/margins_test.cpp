@@ -86,6 +86,31 @@ TEST(Margins, CrossoversBetweenAndBeyondGridPointsAreFound) {
   EXPECT_NEAR(*m.gain_margin, 2 * zeta / k, 1e-6 * 2 * zeta / k);
 }
 
+// Analytic: L = k·s/(s² + 2ζs + 1)·e^{−sτ} crosses |L| = 1 at ω² ∓ κω − 1 = 0, κ = √(k² − 4ζ²), with
+// PM = remainder(270° − atan2(2ζω, 1 − ω²) − ωτ, 360°): a phase lead of 112° below the resonance and
+// a lag of 81° above it. The critical crossover is the one nearest −1 in either direction (the
+// lag), and the delay margin takes the lag each crossover needs (247.6° at ω₁).
+TEST(Margins, CriticalPhaseMarginIsTheSmallestInMagnitudeWithItsSign) {
+  const double k = 2.0, zeta = 0.3, tau = 0.2;
+  const Margins m = ComputeMargins(TransferFunction{{k, 0.0}, {1.0, 2 * zeta, 1.0}, tau});
+  const double kappa = std::sqrt(k * k - 4 * zeta * zeta);
+  const double w[] = {(-kappa + std::sqrt(kappa * kappa + 4)) / 2, (kappa + std::sqrt(kappa * kappa + 4)) / 2};
+  auto pm = [&](double x) {
+    return std::remainder(270.0 - (std::atan2(2 * zeta * x, 1 - x * x) + x * tau) * 180.0 / kPi, 360.0);
+  };
+  ASSERT_EQ(m.gain_crossovers.size(), 2u);
+  EXPECT_NEAR(m.gain_crossovers[0].value, pm(w[0]), 1e-8);
+  EXPECT_NEAR(m.gain_crossovers[1].value, pm(w[1]), 1e-8);
+  ASSERT_LT(pm(w[0]), -100.0);
+  ASSERT_GT(pm(w[1]), 0.0);
+  ASSERT_LT(pm(w[1]), -pm(w[0]));
+  ASSERT_TRUE(m.phase_margin_deg && m.gain_crossover_rad_per_s && m.delay_margin_s);
+  EXPECT_NEAR(*m.phase_margin_deg, pm(w[1]), 1e-8);
+  EXPECT_NEAR(*m.gain_crossover_rad_per_s, w[1], 1e-9 * w[1]);
+  const double lag_rad[] = {(pm(w[0]) + 360.0) * kPi / 180.0, pm(w[1]) * kPi / 180.0};
+  EXPECT_NEAR(*m.delay_margin_s, std::min(lag_rad[0] / w[0], lag_rad[1] / w[1]), 1e-9);
+}
+
 TEST(Margins, MissingMarginsAreNullopt) {
   // 1/(s + 1): |L| < 1 for ω > 0 and phase never reaches −180°.
   const Margins m = ComputeMargins(TransferFunction{{0.5}, {1.0, 1.0}, 0.0});
