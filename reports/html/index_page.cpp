@@ -11,6 +11,7 @@
 #include "reports/html/json_sections.hpp"
 #include "reports/html/sweep_section.hpp"
 #include "reports/html/trace_section.hpp"
+#include "reports/tune/tune_comparison.hpp"
 #include "reports/tune/tune_html.hpp"
 #include "sim/config/input_error.hpp"
 
@@ -87,6 +88,22 @@ const std::vector<ResultKind>& Kinds() {
   return kinds;
 }
 
+// The tune.json of each subfolder of `folder` (label: the subfolder's name), in name order.
+std::vector<std::pair<std::string, Json>> TuneRunsBelow(const std::filesystem::path& folder) {
+  std::vector<std::pair<std::string, Json>> runs;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    const auto path = entry.path() / "tune.json";
+    if (!entry.is_directory(error) || !std::filesystem::is_regular_file(path, error)) continue;
+    const Json tune = ParseJson(ReadFile(path), path.string());
+    if (!tune.is_object() || !tune.contains("validation"))
+      throw config::InputError(path.string() + ": not a tune.json of dctsync tune (no \"validation\")");
+    runs.emplace_back(entry.path().filename().string(), tune);
+  }
+  std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  return runs;
+}
+
 }  // namespace
 
 std::string IndexHtml(const std::filesystem::path& folder) {
@@ -111,6 +128,15 @@ std::string IndexHtml(const std::filesystem::path& folder) {
       kind.add(page, ReadFile(path), path.string());
     } catch (const Json::exception& e) {  // a field missing or of the wrong type
       throw config::InputError(path.string() + ": malformed: " + e.what());
+    }
+  }
+  const auto runs = TuneRunsBelow(folder);
+  if (!runs.empty()) {
+    found += static_cast<int>(runs.size());
+    try {
+      AddTuneComparison(page, runs, 2);
+    } catch (const Json::exception& e) {
+      throw config::InputError(folder.string() + ": a tune.json below it is malformed: " + e.what());
     }
   }
   if (found == 0) throw config::InputError("no result files in " + folder.string());

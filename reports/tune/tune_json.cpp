@@ -58,7 +58,8 @@ Json AggregateJson(const optimize::AggregateMetrics& a) {
           {"worst_throw_back_speed_m_per_s", NumberOrNull(a.worst_throw_back_speed_m_per_s)},
           {"worst_second_force_peak_ratio", NumberOrNull(a.worst_second_force_peak_ratio)},
           {"censored_worst_sync_time_s", NumberOrNull(a.censored_worst_sync_time_s)},
-          {"censored_worst_engagement_time_s", NumberOrNull(a.censored_worst_engagement_time_s)}};
+          {"censored_worst_engagement_time_s", NumberOrNull(a.censored_worst_engagement_time_s)},
+          {"censored_mean_engagement_time_s", NumberOrNull(a.censored_mean_engagement_time_s)}};
 }
 
 Json MarginsJson(const std::vector<sim::StateLoopMargins>& margins) {

@@ -39,6 +39,40 @@ TEST(IndexPageTune, TuneFolderHasPlotsAndGainTable) {
   EXPECT_EQ(html.find("not reported"), std::string::npos);
 }
 
+// Tune runs in subfolders (scripts/delay_compensation_study.sh) get one table of their validation,
+// read from each run's own tune.json: the fixture's baseline → tuned mean objective 2 → 6.6 is +230 %.
+TEST(IndexPageTune, TuneRunsInSubfoldersAreComparedByTheirValidation) {
+  const auto folder = Folder("index_page_tune_runs");
+  config::Config smith = testing::FixtureBase();
+  smith.controller.transport.feedback = sim::TransportFeedback::kSmith;
+  const optimize::TuneResult result = testing::FixtureResult();
+  WriteOutputs(folder / "a_measured", {{"tune.json", TuneJson(result, testing::FixtureBase()).dump(2)}});
+  WriteOutputs(folder / "b_smith", {{"tune.json", TuneJson(result, smith).dump(2)}});
+  const std::string html = html::IndexHtml(folder);
+  const auto table = html.find("Tune runs compared on their held-out validation");
+  ASSERT_NE(table, std::string::npos);
+  const auto measured = html.find("<td>a_measured</td><td>measured</td>", table);
+  const auto smith_row = html.find("<td>b_smith</td><td>smith</td>", table);
+  ASSERT_NE(measured, std::string::npos) << html.substr(table, 3000);
+  ASSERT_NE(smith_row, std::string::npos);
+  EXPECT_LT(measured, smith_row);
+  EXPECT_NE(html.find("(230 %)", measured), std::string::npos) << html.substr(measured, 1500);
+  EXPECT_NE(html.find("2 result file(s)"), std::string::npos);
+}
+
+TEST(IndexPageTune, ATuneRunWithoutValidationIsRejectedByPath) {
+  const auto folder = Folder("index_page_tune_run_bad");
+  WriteOutputs(folder / "run", {{"tune.json", R"({"operating_points": []})"}});
+  try {
+    html::IndexHtml(folder);
+    FAIL() << "no error";
+  } catch (const config::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run/tune.json: not a tune.json of dctsync tune (no \"validation\")"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(IndexPageTune, ATuneJsonWithoutOperatingPointsIsRejectedByName) {
   const auto folder = Folder("index_page_bad_tune");
   WriteOutputs(folder, {{"tune.json", R"({"solver": "nlopt:LN_BOBYQA"})"}});
