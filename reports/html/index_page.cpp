@@ -110,9 +110,11 @@ std::string IndexHtml(const std::filesystem::path& folder) {
   std::error_code error;
   if (!std::filesystem::is_directory(folder, error))
     throw config::InputError(folder.string() + ": no such folder");
+  const auto runs = TuneRunsBelow(folder);
   std::vector<std::string> others;
   for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
     const std::string name = entry.path().filename().string();
+    if (std::any_of(runs.begin(), runs.end(), [&](const auto& run) { return run.first == name; })) continue;
     const bool known = std::any_of(Kinds().begin(), Kinds().end(), [&](const ResultKind& k) { return name == k.file; });
     const bool companion = std::find(std::begin(kCompanions), std::end(kCompanions), name) != std::end(kCompanions);
     if (!known && !companion && name.find(".tmp-") == std::string::npos) others.push_back(name);
@@ -130,7 +132,6 @@ std::string IndexHtml(const std::filesystem::path& folder) {
       throw config::InputError(path.string() + ": malformed: " + e.what());
     }
   }
-  const auto runs = TuneRunsBelow(folder);
   if (!runs.empty()) {
     found += static_cast<int>(runs.size());
     try {

@@ -11,10 +11,14 @@ using html::Cell;
 using html::FormatValue;
 using html::OptionalNumber;
 
-// "baseline → tuned" of one aggregate metric, scaled (e.g. s to ms); "—" where a run has none.
+constexpr std::size_t kLostNamesShown = 4;
+
+// "baseline → tuned" of one aggregate metric, scaled (e.g. s to ms); "—" where a run has none (null,
+// or a tune.json older than the metric).
 Cell Change(const Json& validation, const char* key, double factor, int digits) {
   auto value = [&](const char* side) {
-    const auto v = OptionalNumber(validation.at(side).at("aggregate").at(key));
+    const Json& aggregate = validation.at(side).at("aggregate");
+    const auto v = aggregate.contains(key) ? OptionalNumber(aggregate.at(key)) : std::nullopt;
     return v ? std::optional<double>(*v * factor) : std::nullopt;
   };
   return Cell(FormatValue(value("baseline"), digits) + " → " + FormatValue(value("tuned"), digits), "num");
@@ -39,10 +43,17 @@ void AddTuneComparison(html::HtmlPage& page, const std::vector<std::pair<std::st
       passed += c.at("pass").get<bool>() ? 1 : 0;
     }
     const double before = b.at("mean_objective").get<double>(), after = t.at("mean_objective").get<double>();
-    std::string lost;
-    for (const auto& n : v.at("regressions")) lost += (lost.empty() ? "" : ", ") + n.get<std::string>();
+    // The count and the first few names: the run's tune.html lists them all.
+    const Json& regressions = v.at("regressions");
+    std::string lost = std::to_string(regressions.size());
+    for (std::size_t i = 0; i < regressions.size() && i < kLostNamesShown; ++i)
+      lost += (i == 0 ? ": " : ", ") + regressions[i].get<std::string>();
+    if (regressions.size() > kLostNamesShown) lost += ", …";
+    bool usable = true;
+    for (const auto& point : tune.at("operating_points")) usable = usable && point.at("tuned_usable").get<bool>();
     rows.push_back({label, tune.at("config").at("controller").at("transport").at("feedback").get<std::string>(),
                     tune.at("solver").get<std::string>(), Cell(std::to_string(tune.at("evaluations").get<int>()), "num"),
+                    Cell(usable ? "yes" : "NO", usable ? "pass" : "fail"),
                     Count(b.at("aggregate"), "cases_engaged") + " → " + Count(t.at("aggregate"), "cases_engaged"),
                     Count(t.at("aggregate"), "cases_engaged_cleanly"),
                     Cell(FormatValue(before, 4) + " → " + FormatValue(after, 4) + " (" +
@@ -56,16 +67,18 @@ void AddTuneComparison(html::HtmlPage& page, const std::vector<std::pair<std::st
                     Cell(FormatValue(OptionalNumber(t.at("aggregate").at("min_gain_margin_dB")), 3) + " / " +
                              FormatValue(OptionalNumber(t.at("aggregate").at("min_phase_margin_deg")), 3),
                          "num"),
-                    lost.empty() ? "none" : lost, std::to_string(passed) + "/" + std::to_string(criteria)});
+                    lost, std::to_string(passed) + "/" + std::to_string(criteria)});
   }
-  page.Table({"run", "feedback", "solver", "evaluations", "engaged (baseline → tuned)", "clean (tuned)",
+  page.Table({"run", "feedback", "solver", "evaluations", "tuned usable", "engaged (baseline → tuned)", "clean (tuned)",
               "mean objective", "mean engagement [ms]", "worst engagement [ms]", "worst sleeve speed at sync [m/s]",
               "worst end-stop speed [m/s]", "worst |slip| at lock [rad/s]", "tuned GM [dB] / PM [deg]", "lost cases",
               "criteria passed"},
              rows);
   page.Paragraph("Each run's validation: every built-in scenario and its held-out draws, the baseline (the run's own "
                  "starting controller) against its tuned controller. Engagement times are censored (a gear that did "
-                 "not engage counts its whole window); each run's own section below has the details.");
+                 "not engage counts its whole window). Tuned usable: the tuned point met every constraint on its "
+                 "final tuning set (else `dctsync tune` exits 1 and the validation judges an infeasible point). Each "
+                 "run's folder holds its tune.html with every case.");
 }
 
 }  // namespace dctsync::reports

@@ -57,7 +57,10 @@ TEST(IndexPageTune, TuneRunsInSubfoldersAreComparedByTheirValidation) {
   ASSERT_NE(smith_row, std::string::npos);
   EXPECT_LT(measured, smith_row);
   EXPECT_NE(html.find("(230 %)", measured), std::string::npos) << html.substr(measured, 1500);
+  EXPECT_NE(html.find("<td>2: normal, validation_1</td>", measured), std::string::npos);  // the lost cases
+  EXPECT_NE(html.find("<td class=\"pass\">yes</td>", measured), std::string::npos);     // tuned usable
   EXPECT_NE(html.find("2 result file(s)"), std::string::npos);
+  EXPECT_EQ(html.find("not reported"), std::string::npos);  // the run folders are the compared runs
 }
 
 TEST(IndexPageTune, ATuneRunWithoutValidationIsRejectedByPath) {
