@@ -37,9 +37,14 @@ enum class TransportFeedback { kMeasured, kSmith, kKalman };
 /// Noise model of the Kalman predictor (sim/control/kalman_predictor.hpp): R = position_noise_m²,
 /// Q from a white force on the fork and a random-walk force bias.
 struct KalmanParams {
-  // The 0.01 mm sensor count (quantization std 2.9 µm) plus the fork–sleeve backlash and spring the
-  // model omits: one count. Smaller values trust the sensor more and pass its steps on.
-  double position_noise_m = 1.0e-5;
+  // What the model's fork position may differ from the measured one by, 0.1 mm: the fork–sleeve
+  // spring the model omits deflects 0.15 mm under a 150 N synchronization force (k_fs = 1e6 N/m),
+  // and table 5.1's sensor backlash is 0.2 mm (±0.1 mm); the 0.01 mm sensor count is far below
+  // both. Smaller values trust the sensor more and pass its steps on: at one count (1e-5 m,
+  // the default until 2026-12-17) the loop crossed |L| = 1 again near the Nyquist frequency with
+  // 2.6 ms of delay margin and turned unstable at 1.5 × T_ad in the model; at 0.1 mm it is
+  // stable for 0.5–1.5 × T_ad with 5.4–10.6 ms (README, delay-compensating feedback).
+  double position_noise_m = 1.0e-4;
   // Force the model does not know, held over one sample: detent-table and friction errors, the
   // fork–sleeve spring. 5 N is 1/6 of the detent's 30 N peak.
   double force_noise_N = 5.0;
