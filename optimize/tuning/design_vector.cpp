@@ -22,7 +22,8 @@ Json::json_pointer PointerOfPath(const std::string& path) {
 }
 
 DesignVector::DesignVector(std::vector<DesignVariable> variables, const config::Config& base, const std::string& field)
-    : variables_(std::move(variables)), base_json_(config::WriteJson(base)) {
+    : variables_(std::move(variables)), base_(base) {
+  const Json base_json = config::WriteJson(base);
   for (std::size_t i = 0; i < variables_.size(); ++i) {
     auto& v = variables_[i];
     const std::string where = field + "[" + std::to_string(i) + "]";
@@ -32,9 +33,9 @@ DesignVector::DesignVector(std::vector<DesignVariable> variables, const config::
     } catch (const Json::exception&) {
       throw InputError(where + ".path = \"" + v.path + "\"; is not a configuration path");
     }
-    if (!base_json_.contains(pointer))
+    if (!base_json.contains(pointer))
       throw InputError(where + ".path = \"" + v.path + "\"; no such configuration field (see `dctsync config --dump`)");
-    const Json& value = base_json_.at(pointer);
+    const Json& value = base_json.at(pointer);
     if (!value.is_number_float() && !value.is_number_integer())
       throw InputError(where + ".path = \"" + v.path + "\"; the field is not numeric (" + value.dump() + ")");
     if (!std::isfinite(v.lower) || !std::isfinite(v.upper))
@@ -47,22 +48,26 @@ DesignVector::DesignVector(std::vector<DesignVariable> variables, const config::
       throw InputError(where + ": the start value of " + v.path + " = " + FormatNumber(start) + " is outside [" +
                        FormatNumber(v.lower) + ", " + FormatNumber(v.upper) + "]");
     if (v.scale == 0.0) v.scale = v.upper - v.lower;
+    std::vector<config::FieldStep> steps;
+    config::Config probe = base;
+    try {
+      steps = config::SplitPath(v.path, where);
+    } catch (const InputError&) {
+      throw InputError(where + ".path = \"" + v.path + "\"; is not a configuration path");
+    }
+    if (!config::SetNumber(probe, steps, start, v.path))
+      throw InputError(where + ".path = \"" + v.path + "\"; no such numeric configuration field");
     pointers_.push_back(pointer);
+    steps_.push_back(std::move(steps));
     start_.push_back(start);
   }
+  for (const auto& v : variables_) sources_[v.path] = "design vector";
 }
 
-config::Config DesignVector::ApplyTo(const Json& base_json, const std::vector<double>& x) const {
-  Json j = base_json;
-  for (std::size_t i = 0; i < pointers_.size(); ++i) {
-    if (j.at(pointers_[i]).is_number_integer()) j[pointers_[i]] = static_cast<long long>(std::llround(x[i]));
-    else j[pointers_[i]] = x[i];
-  }
-  config::ResolvedConfig resolved;
-  config::ApplyPatch(j, "design vector", resolved);
+config::Config DesignVector::ApplyTo(const config::Config& base, const std::vector<double>& x) const {
+  config::ResolvedConfig resolved{base, sources_};
+  for (std::size_t i = 0; i < steps_.size(); ++i) config::SetNumber(resolved.config, steps_[i], x[i], variables_[i].path);
   // Only the variables count as given: derived fields (e.g. the transport gains) follow them.
-  resolved.sources.clear();
-  for (const auto& v : variables_) resolved.sources[v.path] = "design vector";
   config::Validate(resolved.config, "", resolved.sources);
   config::ResolveDerivedFields(resolved);
   return resolved.config;

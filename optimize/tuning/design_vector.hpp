@@ -31,17 +31,20 @@ class DesignVector {
   const std::vector<double>& start() const { return start_; }
   /// Returns the base configuration with the variables set to `x`; throws config::InputError if
   /// the result breaks a configuration rule.
-  config::Config Apply(const std::vector<double>& x) const { return ApplyTo(base_json_, x); }
-  /// Returns `base_json` (a whole configuration, e.g. a scenario's) with the variables set to `x`,
-  /// validated, derived fields resolved; throws config::InputError if a rule is broken.
-  config::Config ApplyTo(const config::Json& base_json, const std::vector<double>& x) const;
+  config::Config Apply(const std::vector<double>& x) const { return ApplyTo(base_, x); }
+  /// Returns `base` (a whole configuration, e.g. a scenario's) with the variables set to `x` (an
+  /// integer field rounded), validated, derived fields resolved; throws config::InputError if a
+  /// rule is broken.
+  config::Config ApplyTo(const config::Config& base, const std::vector<double>& x) const;
   /// Returns the values of the variables in `config`.
   std::vector<double> Read(const config::Config& config) const;
 
  private:
   std::vector<DesignVariable> variables_;
   std::vector<config::Json::json_pointer> pointers_;
-  config::Json base_json_;
+  std::vector<std::vector<config::FieldStep>> steps_;  // the same paths, for config::SetNumber
+  config::SourceMap sources_;                          // every variable's path: "design vector"
+  config::Config base_;
   std::vector<double> start_;
 };
 

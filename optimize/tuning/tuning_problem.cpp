@@ -45,9 +45,7 @@ TuningProblem::TuningProblem(const config::Config& base, std::vector<TuningCase>
       cases_(std::move(cases)),
       vector_(std::move(variables), base, "tune.variables"),
       goal_(std::move(goal)),
-      threads_(threads) {
-  for (const auto& c : cases_) case_json_.push_back(config::WriteJson(c.config));
-}
+      threads_(threads) {}
 
 std::vector<std::string> TuningProblem::ConstraintNames() const {
   std::vector<std::string> names;
@@ -152,7 +150,7 @@ TuningEvaluation TuningProblem::Evaluate(const std::vector<double>& x) const {
         CaseOutcome& o = e.cases[i];
         o.name = cases_[i].name;
         try {
-          o.result = sim::closed_loop::RunClosedLoop(vector_.ApplyTo(case_json_[i], x));
+          o.result = sim::closed_loop::RunClosedLoop(vector_.ApplyTo(cases_[i].config, x));
         } catch (const config::InputError& error) {
           o.result.message = error.what();
         }

@@ -86,7 +86,6 @@ class TuningProblem {
 
   config::Config base_;
   std::vector<TuningCase> cases_;
-  std::vector<config::Json> case_json_;
   DesignVector vector_;
   TuningGoal goal_;
   int threads_;

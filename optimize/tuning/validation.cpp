@@ -63,10 +63,10 @@ int EngagementGrade(const CaseScore& score) {
 
 config::Config WithTunedLeaves(const DesignVector& vector, const config::Config& case_config,
                                const std::vector<double>& x) {
-  config::Json json = config::WriteJson(case_config);
+  config::Config config = case_config;
   for (const auto& v : vector.variables())
-    if (v.path.rfind("controller.transport.", 0) == 0) json["controller"]["transport"]["derive_from_model"] = false;
-  return vector.ApplyTo(json, x);
+    if (v.path.rfind("controller.transport.", 0) == 0) config.controller.transport.derive_from_model = false;
+  return vector.ApplyTo(config, x);
 }
 
 ValidationResult RunValidation(const std::vector<TuningCase>& cases, const DesignVector& vector,

@@ -39,20 +39,12 @@ void ApplyPatch(const Json& patch, const std::string& source, ResolvedConfig& re
   ReadJson(patch, resolved.config, "", source, resolved.sources);
 }
 
-namespace {
-
-// Splits "plant.fork.mass_kg" or "scenario.gear_requests[1].time_s" into keys and indices.
-struct PathStep {
-  std::string key;
-  std::optional<std::size_t> index;
-};
-
-std::vector<PathStep> SplitPath(const std::string& path, const std::string& source) {
-  std::vector<PathStep> steps;
+std::vector<FieldStep> SplitPath(const std::string& path, const std::string& source) {
+  std::vector<FieldStep> steps;
   std::stringstream stream(path);
   std::string part;
   while (std::getline(stream, part, '.')) {
-    PathStep step;
+    FieldStep step;
     const auto bracket = part.find('[');
     step.key = part.substr(0, bracket);
     if (bracket != std::string::npos) {
@@ -68,8 +60,6 @@ std::vector<PathStep> SplitPath(const std::string& path, const std::string& sour
   if (steps.empty()) throw InputError(source + ": empty path; expected PATH=VALUE");
   return steps;
 }
-
-}  // namespace
 
 void ApplySet(const std::string& assignment, ResolvedConfig& resolved) {
   const std::string source = "--set " + assignment;
@@ -94,7 +84,7 @@ void ApplySet(const std::string& assignment, ResolvedConfig& resolved) {
   Json* cursor = &patch;
   const Json* here = &current;
   for (std::size_t i = 0; i < steps.size(); ++i) {
-    const PathStep& step = steps[i];
+    const FieldStep& step = steps[i];
     here = (here && here->is_object() && here->contains(step.key)) ? &(*here)[step.key] : nullptr;
     const bool last = i + 1 == steps.size();
     if (!step.index || !here) {  // an unknown key is left in the patch for the reader to report

@@ -32,6 +32,10 @@ Json ReadJsonFile(const std::string& path);
 /// Applies a JSON patch onto `resolved` (unknown keys and wrong types throw InputError).
 void ApplyPatch(const Json& patch, const std::string& source, ResolvedConfig& resolved);
 
+/// Splits "plant.fork.mass_kg" or "scenario.gear_requests[1].time_s" into keys and indices;
+/// throws InputError naming `source` for an empty key or a malformed index.
+std::vector<FieldStep> SplitPath(const std::string& path, const std::string& source);
+
 /// Applies one "PATH=VALUE" override; VALUE is JSON, or a plain string when it is not JSON.
 void ApplySet(const std::string& assignment, ResolvedConfig& resolved);
 

@@ -10,10 +10,12 @@
 // ReadJson, WriteJson and Validate below are the only visitors; a field cannot be loaded
 // without being dumped and validated.
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -289,14 +291,14 @@ class Validator {
   Validator(std::string path, const SourceMap& sources) : path_(std::move(path)), sources_(sources) {}
 
   void Number(const char* name, const double& x, const Rule& rule = {}, const char* unit = "") {
-    Test(JoinPath(path_, name), x, rule, unit);
+    if (!rule.Admits(x)) Fail(JoinPath(path_, name), x, rule, unit);
   }
   void Number(const char* name, const std::optional<double>& x, const Rule& rule = {}, const char* unit = "") {
-    if (x) Test(JoinPath(path_, name), *x, rule, unit);
+    if (x && !rule.Admits(*x)) Fail(JoinPath(path_, name), *x, rule, unit);
   }
   template <class I>
   void Integer(const char* name, const I& x, const Rule& rule = {}, const char* unit = "") {
-    Test(JoinPath(path_, name), static_cast<double>(x), rule, unit);
+    if (!rule.Admits(static_cast<double>(x))) Fail(JoinPath(path_, name), static_cast<double>(x), rule, unit);
   }
   void Flag(const char*, const bool&) {}
   void Text(const char*, const std::string&) {}
@@ -306,7 +308,7 @@ class Validator {
   void Choice(const char*, const std::optional<E>&, const Choices<E>&) {}
   void Numbers(const char* name, const std::vector<double>& x, const Rule& rule = {}, const char* unit = "") {
     for (std::size_t i = 0; i < x.size(); ++i)
-      Test(JoinPath(path_, name) + "[" + std::to_string(i) + "]", x[i], rule, unit);
+      if (!rule.Admits(x[i])) Fail(JoinPath(path_, name) + "[" + std::to_string(i) + "]", x[i], rule, unit);
   }
   void Strings(const char*, const std::vector<std::string>&) {}
   template <class S>
@@ -322,8 +324,8 @@ class Validator {
   }
 
  private:
-  void Test(const std::string& path, double value, const Rule& rule, const char* unit) const {
-    if (rule.Admits(value)) return;
+  // The path is joined only for a value its rule rejects: validation runs once per tuning evaluation.
+  [[noreturn]] void Fail(const std::string& path, double value, const Rule& rule, const char* unit) const {
     std::string text = FormatNumber(value);
     if (unit && *unit) text += std::string(" ") + unit;
     throw InputError(SourceOf(sources_, path) + ": " + path + " = " + text + "; " + rule.Describe());
@@ -331,6 +333,96 @@ class Validator {
   std::string path_;
   const SourceMap& sources_;
 };
+
+/// One step of a field path: "gear_requests[1]" is the key "gear_requests" and the index 1.
+struct FieldStep {
+  std::string key;
+  std::optional<std::size_t> index;
+};
+
+/// Visitor that sets the numeric leaf at a path of steps to a value, as the same value read from
+/// JSON would (an integer field takes the value rounded to the nearest integer); `found` tells
+/// whether the path named a numeric leaf.
+class NumberSetter {
+ public:
+  NumberSetter(const std::vector<FieldStep>& steps, std::size_t depth, double value, const std::string& message_path)
+      : steps_(steps), depth_(depth), value_(value), message_path_(message_path) {}
+
+  void Number(const char* name, double& x, const Rule& = {}, const char* = "") {
+    if (AtLeaf(name)) Set(x, value_);
+  }
+  void Number(const char* name, std::optional<double>& x, const Rule& = {}, const char* = "") {
+    if (AtLeaf(name)) Set(x, value_);
+  }
+  template <class I>
+    requires std::is_integral_v<I>
+  void Integer(const char* name, I& x, const Rule& = {}, const char* = "") {
+    if (!AtLeaf(name)) return;
+    const long long rounded = std::llround(value_);
+    if (std::is_unsigned_v<I> && rounded < 0)
+      throw InputError("design vector: " + message_path_ + " = " + std::to_string(rounded) +
+                       " (number); expected a non-negative integer");
+    Set(x, static_cast<I>(rounded));
+  }
+  void Flag(const char*, bool&) {}
+  void Text(const char*, std::string&) {}
+  template <class E>
+  void Choice(const char*, E&, const Choices<E>&) {}
+  template <class E>
+  void Choice(const char*, std::optional<E>&, const Choices<E>&) {}
+  void Numbers(const char* name, std::vector<double>& x, const Rule& = {}, const char* = "") {
+    const FieldStep& step = steps_[depth_];
+    if (depth_ + 1 == steps_.size() && step.key == name && step.index && *step.index < x.size()) Set(x[*step.index], value_);
+  }
+  void Strings(const char*, std::vector<std::string>&) {}
+  template <class S>
+  void Group(const char* name, S& sub) {
+    if (Inner(name) && !steps_[depth_].index) Descend(sub);
+  }
+  template <class S>
+  void Optional(const char* name, std::optional<S>& sub) {
+    if (Inner(name) && !steps_[depth_].index && sub) Descend(*sub);
+  }
+  template <class S>
+  void List(const char* name, std::vector<S>& items) {
+    const auto& index = steps_[depth_].index;
+    if (Inner(name) && index && *index < items.size()) Descend(items[*index]);
+  }
+  bool found() const { return found_; }
+
+ private:
+  bool AtLeaf(const char* name) const {
+    return depth_ + 1 == steps_.size() && steps_[depth_].key == name && !steps_[depth_].index;
+  }
+  bool Inner(const char* name) const { return depth_ + 1 < steps_.size() && steps_[depth_].key == name; }
+  template <class T, class U>
+  void Set(T& x, U value) {
+    x = value;
+    found_ = true;
+  }
+  template <class S>
+  void Descend(S& sub) {
+    NumberSetter inner(steps_, depth_ + 1, value_, message_path_);
+    S::Fields(sub, inner);
+    found_ = inner.found_;
+  }
+
+  const std::vector<FieldStep>& steps_;
+  std::size_t depth_;
+  double value_;
+  const std::string& message_path_;
+  bool found_ = false;
+};
+
+/// Sets the numeric leaf of `s` at `steps` to `value` (see NumberSetter); returns false when the
+/// steps name no numeric leaf of `s`. `message_path` names the leaf in an error.
+template <class S>
+bool SetNumber(S& s, const std::vector<FieldStep>& steps, double value, const std::string& message_path) {
+  if (steps.empty()) return false;
+  NumberSetter setter(steps, 0, value, message_path);
+  S::Fields(s, setter);
+  return setter.found();
+}
 
 /// Overwrites the fields of `s` named in JSON object `j`; throws InputError on unknown keys or wrong types.
 template <class S>

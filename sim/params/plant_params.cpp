@@ -12,16 +12,20 @@ void DetentTable::Check(const config::Checker& c) const {
                 "has " + std::to_string(forces_N.size()) + " values but positions_m has " +
                     std::to_string(positions_m.size()) + "; must be the same length");
   c.RequireThat(positions_m.size() >= 2, "positions_m", "needs at least 2 points");
-  for (std::size_t i = 1; i < positions_m.size(); ++i)
-    c.Require(positions_m[i] > positions_m[i - 1], ("positions_m[" + std::to_string(i) + "]").c_str(),
-              positions_m[i], "m", "must be > positions_m[" + std::to_string(i - 1) + "] (strictly increasing)");
+  // The messages are built only for a failing point (validation runs once per tuning evaluation).
+  for (std::size_t i = 1; i < positions_m.size(); ++i) {
+    if (positions_m[i] > positions_m[i - 1]) continue;
+    c.Require(false, ("positions_m[" + std::to_string(i) + "]").c_str(), positions_m[i], "m",
+              "must be > positions_m[" + std::to_string(i - 1) + "] (strictly increasing)");
+  }
   // Antisymmetry F(−l) = −F(l): each point must have its mirror point with the opposite force.
   const double scale = std::max(std::abs(positions_m.front()), std::abs(positions_m.back()));
   for (std::size_t i = 0; i < positions_m.size(); ++i) {
     const std::size_t j = positions_m.size() - 1 - i;
     const bool mirrored = std::abs(positions_m[i] + positions_m[j]) <= 1e-9 * scale &&
                           std::abs(forces_N[i] + forces_N[j]) <= 1e-9 * (1.0 + std::abs(forces_N[i]));
-    c.Require(mirrored, ("forces_N[" + std::to_string(i) + "]").c_str(), forces_N[i], "N",
+    if (mirrored) continue;
+    c.Require(false, ("forces_N[" + std::to_string(i) + "]").c_str(), forces_N[i], "N",
               "the table must be antisymmetric, F(-l) = -F(l): point " + std::to_string(i) + " (" +
                   FormatNumber(positions_m[i]) + " m) does not mirror point " + std::to_string(j) + " (" +
                   FormatNumber(positions_m[j]) + " m, " + FormatNumber(forces_N[j]) + " N)");

@@ -57,6 +57,17 @@ void LeafPaths(const config::Json& j, const std::string& prefix, std::vector<std
 }  // namespace
 
 void CheckTruePlant(const PlantParams& nominal, const TruthParams& truth, const config::SourceMap& sources) {
+  // Table 5.1's case 1 scales f_a,coulomb by 1.4 and f_a,static by 0.87 (7 N against 6.96 N): the
+  // fork then breaks away at the larger of the two (sim/plant/fork.cpp), which is what is checked.
+  const PlantParams true_plant = truth.ApplyTo(nominal);
+  PlantParams checked = true_plant;
+  checked.fork.static_friction_N = std::max(checked.fork.static_friction_N, checked.fork.coulomb_friction_N);
+  try {
+    config::Validate(checked, "plant", {});
+    return;
+  } catch (const config::InputError&) {
+    // Broken: validated again below with the sources that name who made each leaf what it is.
+  }
   // Who made the truth what it is: every source of a scenario.truth field (a scenario, a file, --set).
   std::string truth_sources;
   for (const auto& [path, source] : sources)
@@ -65,17 +76,12 @@ void CheckTruePlant(const PlantParams& nominal, const TruthParams& truth, const 
   if (truth_sources.empty()) truth_sources = "built-in default scenario.truth";
   // A true leaf's source is the nominal leaf's source (when the user set it) and the truth's.
   std::vector<std::string> leaves;
-  const PlantParams true_plant = truth.ApplyTo(nominal);
   LeafPaths(config::WriteJson(true_plant), "plant", leaves);
   config::SourceMap true_sources;
   for (const auto& leaf : leaves) {
     const auto given = sources.find(leaf);
     true_sources[leaf] = (given == sources.end() ? "" : given->second + " and ") + truth_sources;
   }
-  // Table 5.1's case 1 scales f_a,coulomb by 1.4 and f_a,static by 0.87 (7 N against 6.96 N): the
-  // fork then breaks away at the larger of the two (sim/plant/fork.cpp), which is what is checked.
-  PlantParams checked = true_plant;
-  checked.fork.static_friction_N = std::max(checked.fork.static_friction_N, checked.fork.coulomb_friction_N);
   try {
     config::Validate(checked, "plant", true_sources);
   } catch (const config::InputError& e) {

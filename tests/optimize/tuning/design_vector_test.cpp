@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "optimize/tuning/default_design_vector.hpp"
+#include "sim/config/config_loader.hpp"
 #include "sim/config/input_error.hpp"
 
 namespace dctsync::optimize {
@@ -49,6 +53,81 @@ TEST(DesignVector, RejectsBadVariablesNamingThem) {
 TEST(DesignVector, ApplyRejectsAPointThatBreaksAConfigurationRule) {
   DesignVector v({{"controller.sync.f_end_N", 1.0, 1000.0}}, config::Config{}, "tune.variables");
   EXPECT_THROW(v.Apply({500.0}), config::InputError);  // f_end > f_max
+}
+
+// The configuration as reading the whole base back from JSON with the variables patched in
+// gives it (the route Apply took before it set the fields in place), or the error it throws.
+std::string ThroughJson(const DesignVector& v, const config::Config& base, const std::vector<double>& x) {
+  config::Json j = config::WriteJson(base);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const auto pointer = PointerOfPath(v.variables()[i].path);
+    if (j.at(pointer).is_number_integer()) j[pointer] = static_cast<long long>(std::llround(x[i]));
+    else j[pointer] = x[i];
+  }
+  try {
+    config::ResolvedConfig resolved;
+    config::ApplyPatch(j, "design vector", resolved);
+    resolved.sources.clear();
+    for (const auto& variable : v.variables()) resolved.sources[variable.path] = "design vector";
+    config::Validate(resolved.config, "", resolved.sources);
+    config::ResolveDerivedFields(resolved);
+    return config::WriteJson(resolved.config).dump();
+  } catch (const config::InputError& e) {
+    return e.what();
+  }
+}
+
+std::string InPlace(const DesignVector& v, const config::Config& base, const std::vector<double>& x) {
+  try {
+    return config::WriteJson(v.ApplyTo(base, x)).dump();
+  } catch (const config::InputError& e) {
+    return e.what();
+  }
+}
+
+TEST(DesignVector, ApplyGivesWhatReadingThePatchedJsonGives) {
+  config::ResolvedConfig resolved;
+  config::ResolveDerivedFields(resolved);
+  int valid = 0, rejected = 0;
+  for (bool derive : {false, true}) {  // derived gains: a given transport gain contradicts them
+    config::Config base = resolved.config;
+    base.controller.transport.derive_from_model = derive;
+    base.seed = 12345;
+    std::vector<DesignVariable> variables = DefaultDesignVariables(base);
+    variables.push_back({"scenario.gear_requests[1].time_s", 0.5, 1.0});
+    variables.push_back({"plant.synchronizer.friction_surfaces", 1, 3});
+    variables.push_back({"plant.sleeve.detent.positions_m[2]", base.plant.sleeve.detent.positions_m[2],
+                         base.plant.sleeve.detent.positions_m[2]});
+    variables.push_back({"plant.hydraulics.delay_s", -1e-3, 2e-2});  // a negative delay breaks its rule
+    variables.push_back({"seed", 0.0, 1e9});
+    const DesignVector v(variables, base, "tune.variables");
+    std::mt19937_64 random(7);
+    for (int draw = 0; draw < 30; ++draw) {
+      std::vector<double> x;
+      for (const auto& variable : v.variables())
+        x.push_back(std::uniform_real_distribution<double>(variable.lower, variable.upper)(random));
+      const std::string expected = ThroughJson(v, base, x);
+      EXPECT_EQ(InPlace(v, base, x), expected) << "derive " << derive << ", draw " << draw;
+      (expected.front() == '{' ? valid : rejected) += 1;
+    }
+  }
+  // Both outcomes occur: points that give a configuration and points a rule rejects.
+  EXPECT_GT(valid, 0);
+  EXPECT_GT(rejected, 0);
+}
+
+TEST(DesignVector, SetNumberFindsOnlyNumericLeaves) {
+  config::Config c;
+  EXPECT_TRUE(config::SetNumber(c, config::SplitPath("controller.sync.f_max_N", "test"), 321.0, "p"));
+  EXPECT_EQ(c.controller.sync.f_max_N, 321.0);
+  EXPECT_TRUE(config::SetNumber(c, config::SplitPath("scenario.gear_requests[0].time_s", "test"), 0.25, "p"));
+  EXPECT_EQ(c.scenario.gear_requests[0].time_s, 0.25);
+  EXPECT_FALSE(config::SetNumber(c, config::SplitPath("scenario.name", "test"), 1.0, "p"));
+  EXPECT_FALSE(config::SetNumber(c, config::SplitPath("controller.sync", "test"), 1.0, "p"));
+  EXPECT_FALSE(config::SetNumber(c, config::SplitPath("controller.sync.f_max_N.x", "test"), 1.0, "p"));
+  EXPECT_FALSE(config::SetNumber(c, config::SplitPath("scenario.gear_requests[99].time_s", "test"), 1.0, "p"));
+  EXPECT_FALSE(config::SetNumber(c, config::SplitPath("controller[0].sync.f_max_N", "test"), 1.0, "p"));
+  EXPECT_THROW(config::SetNumber(c, config::SplitPath("seed", "test"), -2.0, "seed"), config::InputError);
 }
 
 }  // namespace
