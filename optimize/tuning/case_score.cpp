@@ -49,6 +49,18 @@ std::vector<CensoredEngagement> CensorEngagements(const sim::closed_loop::Closed
   return out;
 }
 
+double ClashPenalty(const CensoredEngagement& e, const sim::CleanEngagementParams& clean, const sim::TuneWeights& w) {
+  using R = ScoreReferences;
+  if (!e.engaged) return 0.0;
+  const auto excess = [](double value, double tolerance) { return std::max(0.0, value - tolerance); };
+  return w.slip_at_lock_excess * excess(e.slip_at_lock_rad_per_s, clean.max_slip_at_lock_rad_per_s) /
+             R::kSlipAtLock_rad_per_s +
+         w.throw_back_excess * excess(e.throw_back_speed_m_per_s, clean.max_throw_back_speed_m_per_s) /
+             R::kThrowBack_m_per_s +
+         w.second_force_peak_excess * excess(e.second_force_peak_ratio, clean.max_second_force_peak_ratio) /
+             R::kForcePeakRatio;
+}
+
 CaseScore ScoreCase(const sim::closed_loop::ClosedLoopResult& result, const config::Config& config,
                     const sim::TuneWeights& w) {
   using R = ScoreReferences;
@@ -70,7 +82,8 @@ CaseScore ScoreCase(const sim::closed_loop::ClosedLoopResult& result, const conf
            w.sleeve_speed_at_sync * e.sleeve_speed_at_sync_m_per_s / R::kSleeveSpeedAtSync_m_per_s +
            w.sleeve_speed_at_end_stop * e.sleeve_speed_at_end_stop_m_per_s / R::kEndStopSpeed_m_per_s +
            w.saturation_penalty * e.saturated_time_s / R::kSaturatedTime_s +
-           w.line_switch_penalty * e.active_line_switches + w.not_engaged_penalty * e.work_left;
+           w.line_switch_penalty * e.active_line_switches + w.not_engaged_penalty * e.work_left +
+           ClashPenalty(e, config.simulation.clean_engagement, w);
   }
   score.objective = score.engagements.empty() ? 0.0 : sum / static_cast<double>(score.engagements.size());
   if (!score.run_ok) score.objective += w.not_engaged_penalty;

@@ -16,7 +16,7 @@ struct ScoreReferences {
   static constexpr double kSleeveSpeedAtSync_m_per_s = 0.1;  // the fig. 5.1 bound
   static constexpr double kEndStopSpeed_m_per_s = 0.4;  // fig. 5.1
   static constexpr double kSaturatedTime_s = 0.1;
-  // Scales of the clean-engagement constraints (one unit of violation each).
+  // Scales of the clean-engagement constraints and clash penalty (one unit of excess each).
   static constexpr double kSlipAtLock_rad_per_s = 5.0;  // the thesis' Omega_end
   static constexpr double kThrowBack_m_per_s = 0.1;     // the fig. 5.1 bound on the sleeve speed
   static constexpr double kForcePeakRatio = 1.0 / 3.0;  // the double-bump rule (REFERENCE.md)
@@ -63,9 +63,15 @@ struct CaseScore {
 std::vector<CensoredEngagement> CensorEngagements(const sim::closed_loop::ClosedLoopResult& result,
                                                   double duration_s, double dogging_end_m);
 
+/// Returns the clash term of one engagement: w_l·(|slip at lock| − tol)⁺/5 rad/s +
+/// w_t·(throw-back − tol)⁺/0.1 m/s + w_p·(second force peak ratio − tol)⁺/(1/3), the tolerances
+/// those of `clean`; 0 for a gear that did not engage (its work_left is penalised instead).
+double ClashPenalty(const CensoredEngagement& e, const sim::CleanEngagementParams& clean, const sim::TuneWeights& weights);
+
 /// Scores `result`: per engagement  w_e·t_eng/0.4 s + w_s·t_sync/0.24 s + w_v·v_sync/0.1 m/s +
-/// w_i·v_end/0.4 m/s + w_sat·t_saturated/0.1 s + w_sw·(active-line switches) + w_ne·work_left,
-/// averaged over the case's engagements; a run that did not reach its end adds w_ne once more.
+/// w_i·v_end/0.4 m/s + w_sat·t_saturated/0.1 s + w_sw·(active-line switches) + w_ne·work_left +
+/// ClashPenalty (tolerances of config.simulation.clean_engagement), averaged over the case's
+/// engagements; a run that did not reach its end adds w_ne once more.
 CaseScore ScoreCase(const sim::closed_loop::ClosedLoopResult& result, const config::Config& config,
                     const sim::TuneWeights& weights);
 

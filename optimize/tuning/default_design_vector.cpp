@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "optimize/tuning/case_score.hpp"
+
 namespace dctsync::optimize {
 
 const std::vector<std::string>& TransportStatePaths() {
@@ -57,6 +59,23 @@ std::vector<DesignVariable> DefaultDesignVariables(const config::Config& base) {
     out.push_back({"controller.transport.kalman.bias_rate_N_per_sqrt_s", k.bias_rate_N_per_sqrt_s / 10.0,
                    10.0 * k.bias_rate_N_per_sqrt_s});
   }
+  // What decides the motion after the blocker releases (issue 12): the sleeve has to reach the dog
+  // teeth fast and soon, before the drag regrows the slip, or the chamfers throw it back
+  // (sim/plant/dogging.hpp). The engaging reference ramp, from half the thesis' 0.1 mm/ms up to the
+  // thesis' end-stop speed (fig. 5.1, 0.4 m/s): a reference faster than the speed the sleeve may hit
+  // the end stop with has no use. The wait before the integral part of ±3 and ±4 enters, from none
+  // (the integral acts from the state's first sample) to twice the thesis' 50 ms (or the base's,
+  // if longer). Where ±3 hands over to ±4 once the sleeve passed l_dogg,start without settling,
+  // anywhere in the dogging zone: beyond l_dogg,end the gear is engaged and the handover would
+  // never come.
+  const auto& sm = base.controller.state_machine;
+  out.push_back({"controller.state_machine.ramp_rate_m_per_s", 0.5 * sm.ramp_rate_m_per_s,
+                 std::max(sm.ramp_rate_m_per_s, ScoreReferences::kEndStopSpeed_m_per_s)});
+  for (const std::size_t i : {std::size_t{1}, std::size_t{2}})  // ±3, ±4
+    out.push_back({TransportStatePaths()[i] + ".integral_delay_s", 0.0, std::max(2.0 * pids[i]->integral_delay_s, 0.1)});
+  const double zone_m = base.plant.sleeve.dogging_end_m - base.plant.sleeve.dogging_start_m;
+  out.push_back({"controller.state_machine.engage_transition_offset_m", 0.0,
+                 std::max(zone_m, sm.engage_transition_offset_m)});
   return out;
 }
 

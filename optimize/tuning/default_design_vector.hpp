@@ -1,6 +1,7 @@
 #pragma once
 // The default design vector of `dctsync tune`: the transport PID of every transport state and the
-// seven parameters of the manual synchronization controller, bounded around the baseline.
+// seven parameters of the manual synchronization controller, and the state machine's post-release
+// motion, bounded around the baseline.
 
 #include <vector>
 
@@ -21,6 +22,8 @@ double ReachableSyncForceLimit_N(const config::Config& config);
 /// so that every point inside them keeps f_0 <= f_ss <= f_max and f_end <= f_ss, and f_max stays
 /// below ReachableSyncForceLimit_N; k_s,lo and k_s,hi are split at their geometric mean. With
 /// controller.transport.feedback = kalman, also the predictor's three noise parameters (×/÷ 10).
+/// Last, the post-release motion: the engaging ramp rate, the integral delays of ±3 and ±4 and the
+/// ±3 -> ±4 handover offset.
 std::vector<DesignVariable> DefaultDesignVariables(const config::Config& base);
 
 }  // namespace dctsync::optimize

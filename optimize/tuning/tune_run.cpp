@@ -152,7 +152,7 @@ std::vector<ParetoPoint> ParetoFront(const config::Config& base, const std::vect
                                      const std::vector<double>& start, Options options, int threads, int& evaluations) {
   const int n_points = base.tune.pareto_points;
   TuningGoal front_goal = goal;
-  front_goal.weights = sim::TuneWeights{1.0, 0.0, 0.0, 0.0, goal.weights.not_engaged_penalty, 0.0, 0.0};
+  front_goal.weights = sim::TuneWeights{1.0, 0.0, 0.0, 0.0, goal.weights.not_engaged_penalty, 0.0, 0.0, 0.0, 0.0, 0.0};
   front_goal.no_worse_than.reset();
   options.max_evaluations =
       std::max(4 * static_cast<int>(variables.size()), base.tune.max_evaluations / (n_points + 1));

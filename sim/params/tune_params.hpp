@@ -38,6 +38,16 @@ struct TuneWeights {
   double not_engaged_penalty = 10.0;   // per gear that does not engage (and once more per run that fails)
   double saturation_penalty = 0.5;     // per 0.1 s with an active line at p_max
   double line_switch_penalty = 0.2;    // per switch of the active line during synchronization
+  // Clash: the excess of each engagement-quality metric over its simulation.clean_engagement
+  // tolerance, graded (0 when within it), so the tuner sees how far from clean a gear is even
+  // when no controller near the baseline engages cleanly. Per the scales of the constraints
+  // (ScoreReferences): 5 rad/s of slip at lock (Ω_end), 0.1 m/s of throw-back (the fig. 5.1 sleeve
+  // speed bound), 1/3 of second force peak ratio (the double-bump rule). One unit weighs as much as
+  // 0.4 s of engagement time or an end-stop impact at 0.4 m/s: a clash is a defect the driver
+  // hears and the teeth wear from, not a comfort term.
+  double slip_at_lock_excess = 1.0;
+  double throw_back_excess = 1.0;
+  double second_force_peak_excess = 1.0;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -48,6 +58,9 @@ struct TuneWeights {
     v.Number("not_engaged_penalty", s.not_engaged_penalty, Rule::NonNegative());
     v.Number("saturation_penalty", s.saturation_penalty, Rule::NonNegative());
     v.Number("line_switch_penalty", s.line_switch_penalty, Rule::NonNegative());
+    v.Number("slip_at_lock_excess", s.slip_at_lock_excess, Rule::NonNegative());
+    v.Number("throw_back_excess", s.throw_back_excess, Rule::NonNegative());
+    v.Number("second_force_peak_excess", s.second_force_peak_excess, Rule::NonNegative());
   }
 };
 

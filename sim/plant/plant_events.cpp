@@ -171,16 +171,17 @@ void Plant::Transition(PlantState& s, int guard, std::vector<PlantEvent>* events
       m.side = side;
       m.flank = flank;
       // Thrown back, the sleeve leaves the chamfer zone at once (the retreat guard starts at zero and rises):
-      // the contact ends at this instant with the chamfer force of now, unless that pulls (Settle separates),
-      // the sleeve left on the zone's boundary (≈1e-16 m from where the entry was located).
+      // the contact ends at this instant, unless the chamfer force of now pulls (Settle separates), the
+      // sleeve left on the zone's boundary (≈1e-16 m from where the entry was located).
       // Left to the integrator, a step longer than the sleeve's reversal under the fork misses the exit.
-      if (after < 0.0) {
-        const double chamfer_N = Evaluate(m, x).chamfer_force_N;
-        if (chamfer_N >= 0.0) {
-          s.peak_chamfer_force_N = chamfer_N;
-          x.sleeve_position_m = side * s.dogging_start_m[Index(side)];  // on the boundary: a return fires again
-          Transition(s, kDoggingRetreat, events);
-        }
+      // Such a contact carries its impulse (the throw-back speed says how hard) and no force over any
+      // interval, so it adds nothing to the peak chamfer force (the double bump): the force its
+      // constraint would carry at this instant is mostly the fork–sleeve damper answering the sleeve's
+      // velocity jump, c_fs·Δv (≈ 480 of 530 N in `normal`), and that acts between fork and sleeve on the
+      // free, retreating sleeve, not on the chamfer.
+      if (after < 0.0 && Evaluate(m, x).chamfer_force_N >= 0.0) {
+        x.sleeve_position_m = side * s.dogging_start_m[Index(side)];  // on the boundary: a return fires again
+        Transition(s, kDoggingRetreat, events);
       }
       return;
     }

@@ -86,5 +86,46 @@ TEST(CaseScore, WeightedTermsAveragedOverEngagementsPlusPenalties) {
   EXPECT_NEAR(ScoreCase(stalled, config, w).objective, both.objective + 10.0, 1e-12);
 }
 
+TEST(CaseScore, ClashPenaltyGradesTheExcessOverEachTolerance) {
+  sim::CleanEngagementParams clean;  // 3 rad/s, 0.01 m/s, 1/3
+  sim::TuneWeights w;
+  w.slip_at_lock_excess = 1.0;
+  w.throw_back_excess = 2.0;
+  w.second_force_peak_excess = 0.5;
+  CensoredEngagement e;
+  e.engaged = true;
+  e.slip_at_lock_rad_per_s = 3.0;
+  e.throw_back_speed_m_per_s = 0.01;
+  e.second_force_peak_ratio = 1.0 / 3.0;
+  EXPECT_DOUBLE_EQ(ClashPenalty(e, clean, w), 0.0);  // on every tolerance: clean, no penalty
+  // By hand: (8 − 3)/5 + 2·(0.21 − 0.01)/0.1 + 0.5·(1 − 1/3)/(1/3) = 1 + 4 + 1 = 6.
+  e.slip_at_lock_rad_per_s = 8.0;
+  e.throw_back_speed_m_per_s = 0.21;
+  e.second_force_peak_ratio = 1.0;
+  EXPECT_NEAR(ClashPenalty(e, clean, w), 6.0, 1e-12);
+  // Graded: a little less clash, a little less penalty (no jump at the tolerance either).
+  e.throw_back_speed_m_per_s = 0.11;
+  EXPECT_NEAR(ClashPenalty(e, clean, w), 4.0, 1e-12);
+  // A gear that did not engage is penalised by its work left, not here.
+  e.engaged = false;
+  EXPECT_DOUBLE_EQ(ClashPenalty(e, clean, w), 0.0);
+}
+
+TEST(CaseScore, TheObjectiveCarriesTheClashOfEachEngagement) {
+  config::Config config;
+  config.scenario.duration_s = 1.2;
+  sim::TuneWeights w;
+  ClosedLoopResult clean = TwoGears(true);
+  ClosedLoopResult clashing = clean;
+  clashing.engagements[0].max_throw_back_speed_m_per_s = 0.31;  // 3 units of excess at w = 1
+  clashing.engagements[1].slip_at_lock_rad_per_s = -13.0;       // 2 units, the sign does not matter
+  const double a = ScoreCase(clean, config, w).objective, b = ScoreCase(clashing, config, w).objective;
+  EXPECT_NEAR(b - a, (w.throw_back_excess * 3.0 + w.slip_at_lock_excess * 2.0) / 2.0, 1e-12);
+  // The tolerances are the configuration's: loosened past the clash, the penalty is gone.
+  config.simulation.clean_engagement.max_throw_back_speed_m_per_s = 0.5;
+  config.simulation.clean_engagement.max_slip_at_lock_rad_per_s = 20.0;
+  EXPECT_NEAR(ScoreCase(clashing, config, w).objective, a, 1e-12);
+}
+
 }  // namespace
 }  // namespace dctsync::optimize

@@ -20,10 +20,10 @@ config::Config Baseline() {
   return c;
 }
 
-TEST(DefaultDesignVector, HasTheTwelveGainsAndSevenManualParametersAroundTheBaseline) {
+TEST(DefaultDesignVector, HasTheTwelveGainsSevenManualAndFourPostReleaseParametersAroundTheBaseline) {
   const config::Config base = Baseline();
   const auto vars = DefaultDesignVariables(base);
-  ASSERT_EQ(vars.size(), 19u);
+  ASSERT_EQ(vars.size(), 23u);
   const DesignVector v(vars, base, "tune.variables");  // throws if the baseline is outside a box
   EXPECT_EQ(vars[0].path, "controller.transport.before_sync.K_N_per_m");
   EXPECT_EQ(vars[8].path, "controller.transport.engaging.Kd_s");
@@ -34,11 +34,42 @@ TEST(DefaultDesignVector, HasTheTwelveGainsAndSevenManualParametersAroundTheBase
   EXPECT_NEAR(v.start()[0], 0.3 * 3.74e4, 0.01 * 0.3 * 3.74e4);  // K = 0.3·K̃ (REFERENCE T1)
 }
 
+TEST(DefaultDesignVector, PostReleaseMotionIsBoundedByTheEndStopSpeedAndTheDoggingZone) {
+  const config::Config base = Baseline();
+  const auto vars = DefaultDesignVariables(base);
+  const DesignVector v(vars, base, "tune.variables");
+  ASSERT_EQ(vars.size(), 23u);
+  // Ramp: half the thesis' 0.1 mm/ms up to its end-stop speed (fig. 5.1, 0.4 m/s).
+  EXPECT_EQ(vars[19].path, "controller.state_machine.ramp_rate_m_per_s");
+  EXPECT_DOUBLE_EQ(v.start()[19], 0.1);
+  EXPECT_DOUBLE_EQ(vars[19].lower, 0.05);
+  EXPECT_DOUBLE_EQ(vars[19].upper, 0.4);
+  // Integral delays of ±3 and ±4: none up to twice the thesis' 50 ms.
+  EXPECT_EQ(vars[20].path, "controller.transport.after_sync.integral_delay_s");
+  EXPECT_EQ(vars[21].path, "controller.transport.engaging.integral_delay_s");
+  for (int i : {20, 21}) {
+    EXPECT_DOUBLE_EQ(v.start()[i], 0.05);
+    EXPECT_DOUBLE_EQ(vars[i].lower, 0.0);
+    EXPECT_DOUBLE_EQ(vars[i].upper, 0.1);
+  }
+  // The ±3 -> ±4 handover anywhere in the dogging zone, 3.5 to 5 mm.
+  EXPECT_EQ(vars[22].path, "controller.state_machine.engage_transition_offset_m");
+  EXPECT_DOUBLE_EQ(v.start()[22], 0.5e-3);
+  EXPECT_DOUBLE_EQ(vars[22].lower, 0.0);
+  EXPECT_NEAR(vars[22].upper, 1.5e-3, 1e-15);
+  // Every corner of these four is a valid configuration.
+  for (int mask = 0; mask < 16; ++mask) {
+    std::vector<double> x = v.start();
+    for (int bit = 0; bit < 4; ++bit) x[19 + bit] = (mask >> bit) & 1 ? vars[19 + bit].upper : vars[19 + bit].lower;
+    EXPECT_NO_THROW(v.Apply(x)) << "corner " << mask;
+  }
+}
+
 TEST(DefaultDesignVector, KalmanFeedbackAddsItsNoiseModelWithinADecade) {
   config::Config base = Baseline();
   base.controller.transport.feedback = sim::TransportFeedback::kKalman;
   const auto vars = DefaultDesignVariables(base);
-  ASSERT_EQ(vars.size(), 22u);
+  ASSERT_EQ(vars.size(), 26u);
   const DesignVector v(vars, base, "tune.variables");
   EXPECT_EQ(vars[19].path, "controller.transport.kalman.position_noise_m");
   EXPECT_DOUBLE_EQ(vars[19].lower, 1.0e-6);
@@ -46,7 +77,7 @@ TEST(DefaultDesignVector, KalmanFeedbackAddsItsNoiseModelWithinADecade) {
   EXPECT_EQ(vars[21].path, "controller.transport.kalman.bias_rate_N_per_sqrt_s");
   EXPECT_DOUBLE_EQ(v.start()[20], base.controller.transport.kalman.force_noise_N);
   base.controller.transport.feedback = sim::TransportFeedback::kSmith;  // the Smith predictor has no parameters
-  EXPECT_EQ(DefaultDesignVariables(base).size(), 19u);
+  EXPECT_EQ(DefaultDesignVariables(base).size(), 23u);
 }
 
 TEST(DefaultDesignVector, ForceLimitIsTheTighterSideOfTheActuator) {
