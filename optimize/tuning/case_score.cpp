@@ -51,14 +51,17 @@ std::vector<CensoredEngagement> CensorEngagements(const sim::closed_loop::Closed
 
 double ClashPenalty(const CensoredEngagement& e, const sim::CleanEngagementParams& clean, const sim::TuneWeights& w) {
   using R = ScoreReferences;
-  if (!e.engaged) return 0.0;
-  const auto excess = [](double value, double tolerance) { return std::max(0.0, value - tolerance); };
-  return w.slip_at_lock_excess * excess(e.slip_at_lock_rad_per_s, clean.max_slip_at_lock_rad_per_s) /
-             R::kSlipAtLock_rad_per_s +
-         w.throw_back_excess * excess(e.throw_back_speed_m_per_s, clean.max_throw_back_speed_m_per_s) /
-             R::kThrowBack_m_per_s +
-         w.second_force_peak_excess * excess(e.second_force_peak_ratio, clean.max_second_force_peak_ratio) /
-             R::kForcePeakRatio;
+  constexpr double c = R::kClashSaturation;
+  if (!e.engaged) return (w.slip_at_lock_excess + w.throw_back_excess + w.second_force_peak_excess) * c;
+  const auto term = [c](double weight, double value, double tolerance, double scale) {
+    return weight * c * std::tanh(std::max(0.0, value - tolerance) / scale / c);
+  };
+  return term(w.slip_at_lock_excess, e.slip_at_lock_rad_per_s, clean.max_slip_at_lock_rad_per_s,
+              R::kSlipAtLock_rad_per_s) +
+         term(w.throw_back_excess, e.throw_back_speed_m_per_s, clean.max_throw_back_speed_m_per_s,
+              R::kThrowBack_m_per_s) +
+         term(w.second_force_peak_excess, e.second_force_peak_ratio, clean.max_second_force_peak_ratio,
+              R::kForcePeakRatio);
 }
 
 CaseScore ScoreCase(const sim::closed_loop::ClosedLoopResult& result, const config::Config& config,

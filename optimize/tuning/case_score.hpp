@@ -20,6 +20,10 @@ struct ScoreReferences {
   static constexpr double kSlipAtLock_rad_per_s = 5.0;  // the thesis' Omega_end
   static constexpr double kThrowBack_m_per_s = 0.1;     // the fig. 5.1 bound on the sleeve speed
   static constexpr double kForcePeakRatio = 1.0 / 3.0;  // the double-bump rule (REFERENCE.md)
+  // The clash penalty's terms saturate at this many units (ClashPenalty): beyond a plain clash
+  // (10 rad/s, 0.2 m/s, a ratio 2/3 over the tolerances) more of it should not outweigh the
+  // engagement itself, and a gear that did not engage pays the saturated value.
+  static constexpr double kClashSaturation = 2.0;
 };
 
 /// One engagement's metrics with what did not happen replaced by its censored value: an
@@ -63,9 +67,10 @@ struct CaseScore {
 std::vector<CensoredEngagement> CensorEngagements(const sim::closed_loop::ClosedLoopResult& result,
                                                   double duration_s, double dogging_end_m);
 
-/// Returns the clash term of one engagement: w_l·(|slip at lock| − tol)⁺/5 rad/s +
-/// w_t·(throw-back − tol)⁺/0.1 m/s + w_p·(second force peak ratio − tol)⁺/(1/3), the tolerances
-/// those of `clean`; 0 for a gear that did not engage (its work_left is penalised instead).
+/// Returns the clash term of one engagement: Σ w·C·tanh(u/C) over u = (|slip at lock| − tol)⁺/5 rad/s,
+/// (throw-back − tol)⁺/0.1 m/s and (second force peak ratio − tol)⁺/(1/3), with the tolerances of
+/// `clean` and C = kClashSaturation; a gear that did not engage pays (w_l + w_t + w_p)·C, so that not
+/// engaging is never cheaper than any clash (graded over the clash, a step down when a gear engages).
 double ClashPenalty(const CensoredEngagement& e, const sim::CleanEngagementParams& clean, const sim::TuneWeights& weights);
 
 /// Scores `result`: per engagement  w_e·t_eng/0.4 s + w_s·t_sync/0.24 s + w_v·v_sync/0.1 m/s +

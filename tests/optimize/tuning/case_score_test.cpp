@@ -76,51 +76,65 @@ TEST(CaseScore, WeightedTermsAveragedOverEngagementsPlusPenalties) {
   const CaseScore both = ScoreCase(TwoGears(true), config, w);
   EXPECT_TRUE(both.all_engaged);
   EXPECT_NEAR(both.objective, (2.25 + 1.8125) / 2.0, 1e-12);
-  // Second not engaged, nothing known of what was left: 0.5/0.4 + 0.5·0.45/0.24 + 0.25 + 0 + 10·1.
+  // Second not engaged, nothing known of what was left: 0.5/0.4 + 0.5·0.45/0.24 + 0.25 + 0 + 10·1,
+  // and the saturated clash of its three metrics at weight 1.
   const CaseScore missed = ScoreCase(TwoGears(false), config, w);
   EXPECT_FALSE(missed.all_engaged);
-  EXPECT_NEAR(missed.objective, (2.25 + 1.25 + 0.9375 + 0.25 + 10.0) / 2.0, 1e-12);
+  EXPECT_NEAR(missed.objective, (2.25 + 1.25 + 0.9375 + 0.25 + 10.0 + 3.0 * ScoreReferences::kClashSaturation) / 2.0,
+              1e-12);
   // A run that stalled adds the penalty once more.
   ClosedLoopResult stalled = TwoGears(true);
   stalled.status = sim::closed_loop::RunStatus::kStalled;
   EXPECT_NEAR(ScoreCase(stalled, config, w).objective, both.objective + 10.0, 1e-12);
 }
 
-TEST(CaseScore, ClashPenaltyGradesTheExcessOverEachTolerance) {
+TEST(CaseScore, ClashPenaltyGradesTheExcessOverEachToleranceAndSaturates) {
   sim::CleanEngagementParams clean;  // 3 rad/s, 0.01 m/s, 1/3
   sim::TuneWeights w;
   w.slip_at_lock_excess = 1.0;
   w.throw_back_excess = 2.0;
   w.second_force_peak_excess = 0.5;
+  const double c = ScoreReferences::kClashSaturation;
+  const auto saturating = [c](double units) { return c * std::tanh(units / c); };
   CensoredEngagement e;
   e.engaged = true;
   e.slip_at_lock_rad_per_s = 3.0;
   e.throw_back_speed_m_per_s = 0.01;
   e.second_force_peak_ratio = 1.0 / 3.0;
   EXPECT_DOUBLE_EQ(ClashPenalty(e, clean, w), 0.0);  // on every tolerance: clean, no penalty
-  // By hand: (8 − 3)/5 + 2·(0.21 − 0.01)/0.1 + 0.5·(1 − 1/3)/(1/3) = 1 + 4 + 1 = 6.
+  // Units of excess by hand: (8 − 3)/5 = 1, (0.21 − 0.01)/0.1 = 2, (1 − 1/3)/(1/3) = 2.
   e.slip_at_lock_rad_per_s = 8.0;
   e.throw_back_speed_m_per_s = 0.21;
   e.second_force_peak_ratio = 1.0;
-  EXPECT_NEAR(ClashPenalty(e, clean, w), 6.0, 1e-12);
-  // Graded: a little less clash, a little less penalty (no jump at the tolerance either).
+  EXPECT_NEAR(ClashPenalty(e, clean, w), saturating(1.0) + 2.0 * saturating(2.0) + 0.5 * saturating(2.0), 1e-12);
+  // Near the tolerance it is the plain excess: 0.001 units of throw-back, 2·0.001.
+  EXPECT_NEAR(saturating(1e-3), 1e-3, 1e-9);
+  // Graded: a little less clash, a little less penalty.
+  const double more = ClashPenalty(e, clean, w);
   e.throw_back_speed_m_per_s = 0.11;
-  EXPECT_NEAR(ClashPenalty(e, clean, w), 4.0, 1e-12);
-  // A gear that did not engage is penalised by its work left, not here.
+  EXPECT_LT(ClashPenalty(e, clean, w), more);
+  // However hard the clash, it never reaches what a gear that did not engage pays.
+  e.slip_at_lock_rad_per_s = 1e3;
+  e.throw_back_speed_m_per_s = 10.0;
+  e.second_force_peak_ratio = 100.0;
+  const double worst = ClashPenalty(e, clean, w);
   e.engaged = false;
-  EXPECT_DOUBLE_EQ(ClashPenalty(e, clean, w), 0.0);
+  EXPECT_DOUBLE_EQ(ClashPenalty(e, clean, w), (1.0 + 2.0 + 0.5) * c);
+  EXPECT_LT(worst, ClashPenalty(e, clean, w));
 }
 
 TEST(CaseScore, TheObjectiveCarriesTheClashOfEachEngagement) {
   config::Config config;
   config.scenario.duration_s = 1.2;
   sim::TuneWeights w;
+  const double c = ScoreReferences::kClashSaturation;
   ClosedLoopResult clean = TwoGears(true);
   ClosedLoopResult clashing = clean;
-  clashing.engagements[0].max_throw_back_speed_m_per_s = 0.31;  // 3 units of excess at w = 1
+  clashing.engagements[0].max_throw_back_speed_m_per_s = 0.31;  // 3 units of excess
   clashing.engagements[1].slip_at_lock_rad_per_s = -13.0;       // 2 units, the sign does not matter
   const double a = ScoreCase(clean, config, w).objective, b = ScoreCase(clashing, config, w).objective;
-  EXPECT_NEAR(b - a, (w.throw_back_excess * 3.0 + w.slip_at_lock_excess * 2.0) / 2.0, 1e-12);
+  EXPECT_NEAR(b - a, (w.throw_back_excess * c * std::tanh(3.0 / c) + w.slip_at_lock_excess * c * std::tanh(2.0 / c)) / 2.0,
+              1e-12);
   // The tolerances are the configuration's: loosened past the clash, the penalty is gone.
   config.simulation.clean_engagement.max_throw_back_speed_m_per_s = 0.5;
   config.simulation.clean_engagement.max_slip_at_lock_rad_per_s = 20.0;
