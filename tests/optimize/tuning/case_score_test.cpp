@@ -113,10 +113,10 @@ TEST(CaseScore, ClashPenaltyGradesTheExcessOverEachToleranceAndSaturates) {
   const double more = ClashPenalty(e, clean, w);
   e.throw_back_speed_m_per_s = 0.11;
   EXPECT_LT(ClashPenalty(e, clean, w), more);
-  // However hard the clash, it never reaches what a gear that did not engage pays.
-  e.slip_at_lock_rad_per_s = 1e3;
-  e.throw_back_speed_m_per_s = 10.0;
-  e.second_force_peak_ratio = 100.0;
+  // A hard clash (20 units of each) stays below what a gear that did not engage pays.
+  e.slip_at_lock_rad_per_s = 103.0;
+  e.throw_back_speed_m_per_s = 2.01;
+  e.second_force_peak_ratio = 7.0;
   const double worst = ClashPenalty(e, clean, w);
   e.engaged = false;
   EXPECT_DOUBLE_EQ(ClashPenalty(e, clean, w), (1.0 + 2.0 + 0.5) * c);

@@ -122,6 +122,36 @@ TEST(EngagementQuality, AnEarlyReleaseClashesAndSaysWhy) {
   EXPECT_TRUE(clash_seen);
 }
 
+// A touch that throws the sleeve back ends the contact at its instant: it carries an impulse (the
+// throw-back speed) and no force over any interval. Right after it the fork–sleeve damper answers
+// the sleeve's velocity jump with c_fs·Δv on the free sleeve; that is not a chamfer force, so the
+// double bump is what the contacts that lasted carried, well below that answer in `normal`.
+TEST(EngagementQuality, AThrownBackTouchAddsNoForceToTheDoubleBump) {
+  const config::Config config = ScenarioConfig("normal");
+  const ClosedLoopResult r = RunClosedLoop(config);
+  const EngagementMetrics& e = r.engagements.at(0);
+  ASSERT_TRUE(e.engaged);
+  ASSERT_GT(e.max_throw_back_speed_m_per_s, config.simulation.clean_engagement.max_throw_back_speed_m_per_s);
+  double damper_answer_N = 0.0, lasting_peak_N = 0.0;
+  int throw_backs = 0;
+  for (std::size_t i = 0; i + 1 < r.events.size(); ++i) {
+    const plant::PlantEvent &touch = r.events[i], &next = r.events[i + 1];
+    if (touch.kind == plant::PlantEventKind::kDoggingEntry && touch.value < 0.0 &&
+        next.kind == plant::PlantEventKind::kDoggingExit && next.t_s == touch.t_s) {
+      ++throw_backs;
+      EXPECT_EQ(next.value, 0.0) << "at " << next.t_s << " s";
+      const double jump = touch.side * touch.sleeve_velocity_m_per_s - touch.value;  // outward speed lost
+      damper_answer_N = std::max(damper_answer_N, config.plant.coupling.damping_N_s_per_m * jump);
+    }
+    if (touch.kind == plant::PlantEventKind::kDoggingSeparation || touch.kind == plant::PlantEventKind::kDoggingMeshed)
+      lasting_peak_N = std::max(lasting_peak_N, touch.value);
+  }
+  EXPECT_GT(throw_backs, 0);
+  EXPECT_DOUBLE_EQ(e.peak_chamfer_force_N, lasting_peak_N);
+  EXPECT_GT(lasting_peak_N, 0.0);
+  EXPECT_LT(e.peak_chamfer_force_N, 0.25 * damper_answer_N);
+}
+
 TEST(EngagementQuality, HalvingTheStepKeepsTheQualityMetrics) {
   for (const char* scenario : {"normal", "cold_positive_slip"}) {
     SCOPED_TRACE(scenario);
