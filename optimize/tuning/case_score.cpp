@@ -49,6 +49,21 @@ std::vector<CensoredEngagement> CensorEngagements(const sim::closed_loop::Closed
   return out;
 }
 
+double ClashPenalty(const CensoredEngagement& e, const sim::CleanEngagementParams& clean, const sim::TuneWeights& w) {
+  using R = ScoreReferences;
+  constexpr double c = R::kClashSaturation;
+  if (!e.engaged) return (w.slip_at_lock_excess + w.throw_back_excess + w.second_force_peak_excess) * c;
+  const auto term = [c](double weight, double value, double tolerance, double scale) {
+    return weight * c * std::tanh(std::max(0.0, value - tolerance) / scale / c);
+  };
+  return term(w.slip_at_lock_excess, e.slip_at_lock_rad_per_s, clean.max_slip_at_lock_rad_per_s,
+              R::kSlipAtLock_rad_per_s) +
+         term(w.throw_back_excess, e.throw_back_speed_m_per_s, clean.max_throw_back_speed_m_per_s,
+              R::kThrowBack_m_per_s) +
+         term(w.second_force_peak_excess, e.second_force_peak_ratio, clean.max_second_force_peak_ratio,
+              R::kForcePeakRatio);
+}
+
 CaseScore ScoreCase(const sim::closed_loop::ClosedLoopResult& result, const config::Config& config,
                     const sim::TuneWeights& w) {
   using R = ScoreReferences;
@@ -70,7 +85,8 @@ CaseScore ScoreCase(const sim::closed_loop::ClosedLoopResult& result, const conf
            w.sleeve_speed_at_sync * e.sleeve_speed_at_sync_m_per_s / R::kSleeveSpeedAtSync_m_per_s +
            w.sleeve_speed_at_end_stop * e.sleeve_speed_at_end_stop_m_per_s / R::kEndStopSpeed_m_per_s +
            w.saturation_penalty * e.saturated_time_s / R::kSaturatedTime_s +
-           w.line_switch_penalty * e.active_line_switches + w.not_engaged_penalty * e.work_left;
+           w.line_switch_penalty * e.active_line_switches + w.not_engaged_penalty * e.work_left +
+           ClashPenalty(e, config.simulation.clean_engagement, w);
   }
   score.objective = score.engagements.empty() ? 0.0 : sum / static_cast<double>(score.engagements.size());
   if (!score.run_ok) score.objective += w.not_engaged_penalty;
