@@ -40,20 +40,19 @@ Json PointJson(const optimize::TunePointResult& p) {
                              {"margins",
                               {{"baseline", MarginJson(p.baseline.margins, state.name)},
                                {"tuned", MarginJson(p.tuned.margins, state.name)}}}};
-  Json sync = Json::object();
-  for (const auto& parameter : kSyncParameters)
-    sync[parameter.name] = {{"symbol", parameter.symbol},
-                            {"unit", parameter.unit},
-                            {"baseline", NumberOrNull(baseline.sync.*parameter.value)},
-                            {"tuned", NumberOrNull(tuned.sync.*parameter.value)}};
-  return {{"operating_point", p.operating_point},
+  Json out = {{"operating_point", p.operating_point},
           {"sample_time_s", baseline.sample_time_s},
           {"oil_temperature_C", p.baseline_config.scenario.oil_temperature_C},
           {"status", std::string(optimize::ToString(p.summary.status))},
           {"tuned_usable", p.tuned_usable},
           {"objective", {{"baseline", NumberOrNull(p.baseline.objective)}, {"tuned", NumberOrNull(p.tuned.objective)}}},
-          {"transport", std::move(transport)},
-          {"sync", std::move(sync)}};
+          {"transport", std::move(transport)}};
+  for (const auto& parameter : kControllerParameters)
+    out[parameter.group][parameter.name] = {{"symbol", parameter.symbol},
+                                            {"unit", parameter.unit},
+                                            {"baseline", NumberOrNull(parameter.of(baseline))},
+                                            {"tuned", NumberOrNull(parameter.of(tuned))}};
+  return out;
 }
 
 // A CSV cell of a JSON number: 10 significant digits, empty for null.
@@ -81,8 +80,8 @@ std::string GainTableCsv(const optimize::TuneResult& result) {
   for (const auto& state : kTransportStates)
     for (const auto& gain : kPidGains)
       for (const char* which : {"baseline", "tuned"}) csv << ',' << state.name << '.' << gain.name << '.' << which;
-  for (const auto& parameter : kSyncParameters)
-    for (const char* which : {"baseline", "tuned"}) csv << ",sync." << parameter.name << '.' << which;
+  for (const auto& parameter : kControllerParameters)
+    for (const char* which : {"baseline", "tuned"}) csv << ',' << parameter.group << '.' << parameter.name << '.' << which;
   csv << '\n';
   for (const auto& p : result.points) {
     const Json point = PointJson(p);
@@ -93,8 +92,9 @@ std::string GainTableCsv(const optimize::TuneResult& result) {
       for (const auto& gain : kPidGains)
         for (const char* which : {"baseline", "tuned"})
           csv << ',' << CsvNumber(point["transport"][state.name][which][gain.name]);
-    for (const auto& parameter : kSyncParameters)
-      for (const char* which : {"baseline", "tuned"}) csv << ',' << CsvNumber(point["sync"][parameter.name][which]);
+    for (const auto& parameter : kControllerParameters)
+      for (const char* which : {"baseline", "tuned"})
+        csv << ',' << CsvNumber(point[parameter.group][parameter.name][which]);
     csv << '\n';
   }
   return csv.str();
@@ -110,7 +110,7 @@ std::string GainTableMarkdown(const optimize::TuneResult& result) {
     md << "\n## " << PointHeading(point) << "\n\n"
        << ObjectiveLine(point) << "\n\n"
        << "Transport PID per state, u = K·(e + K_i·∫e dt + K_d·de/dt):\n\n"
-       << Markdown(PidTable(point)) << "\nManual synchronization controller (appendix B):\n\n"
+       << Markdown(PidTable(point)) << "\n" << kManualTableTitle << ":\n\n"
        << Markdown(ManualTable(point)) << "\nTransport loop margins:\n\n"
        << Markdown(MarginTable(point));
   }

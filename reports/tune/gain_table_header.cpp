@@ -31,8 +31,10 @@ std::string GainTableHeader(const optimize::TuneResult& result, const std::strin
   std::ostringstream h;
   h << "/* gain_table.h: tuned controller gains written by dctsync " << dctsync_version << " (`dctsync tune`).\n"
     << " * One block per operating point of the gain schedule. Transport PID per state (thesis eq. 4.8,\n"
-    << " * u = K (e + K_i integral(e) + K_d de/dt)), states in the order of DCTSYNC_TRANSPORT_STATE_*;\n"
-    << " * the seven parameters of the manual synchronization controller (appendix B). SI units, named. */\n"
+    << " * u = K (e + K_i integral(e) + K_d de/dt), the integral entering integral_delay_s after the state\n"
+    << " * begins), states in the order of DCTSYNC_TRANSPORT_STATE_*; the seven parameters of the manual\n"
+    << " * synchronization controller (appendix B) and the state machine's post-release motion (the\n"
+    << " * reference ramp of states +-4 and 10, the +-3 -> +-4 handover offset). SI units, named. */\n"
     << "#ifndef DCTSYNC_GAIN_TABLE_H\n#define DCTSYNC_GAIN_TABLE_H\n\n";
   int index = 0;
   for (const auto& state : kTransportStates)
@@ -42,7 +44,7 @@ std::string GainTableHeader(const optimize::TuneResult& result, const std::strin
     << "  double sample_time_s;\n"
     << "  double oil_temperature_C;\n";
   for (const auto& gain : kPidGains) h << "  double transport_" << gain.name << "[DCTSYNC_TRANSPORT_STATE_COUNT];\n";
-  for (const auto& parameter : kSyncParameters) h << "  double sync_" << parameter.name << ";\n";
+  for (const auto& parameter : kControllerParameters) h << "  double " << parameter.group << '_' << parameter.name << ";\n";
   h << "} dctsync_gain_point;\n\n"
     << "static const int dctsync_gain_point_count = " << result.points.size() << ";\n\n"
     << "static const dctsync_gain_point dctsync_gain_points[" << result.points.size() << "] = {\n";
@@ -60,8 +62,8 @@ std::string GainTableHeader(const optimize::TuneResult& result, const std::strin
       h << "}, /* " << gain.name << " */\n";
     }
     h << "   ";
-    for (std::size_t k = 0; k < std::size(kSyncParameters); ++k)
-      h << (k ? ", " : "") << CDouble(c.sync.*kSyncParameters[k].value);
+    for (std::size_t k = 0; k < std::size(kControllerParameters); ++k)
+      h << (k ? ", " : "") << CDouble(kControllerParameters[k].of(c));
     h << "}" << (i + 1 < result.points.size() ? "," : "") << "\n";
   }
   h << "};\n\n"

@@ -66,8 +66,8 @@ TextTable PidTable(const Json& point) {
 
 TextTable ManualTable(const Json& point) {
   TextTable table{{"parameter", "unit", "baseline", "tuned", "change [%]"}, {}};
-  for (const auto& parameter : kSyncParameters) {
-    const Json& entry = point.at("sync").at(parameter.name);
+  for (const auto& parameter : kControllerParameters) {
+    const Json& entry = point.at(parameter.group).at(parameter.name);
     table.rows.push_back({std::string(parameter.symbol) + " (" + parameter.name + ")", parameter.unit,
                           Number(entry.at("baseline")), Number(entry.at("tuned")),
                           Change(entry.at("baseline"), entry.at("tuned"))});

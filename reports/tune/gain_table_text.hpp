@@ -24,7 +24,11 @@ std::string ObjectiveLine(const config::Json& point);
 /// Returns the transport PID table: state | K [N/m] baseline | tuned | K_i [1/s] … | K_d [s] ….
 TextTable PidTable(const config::Json& point);
 
-/// Returns the manual-controller table: parameter | unit | baseline | tuned | change [%].
+/// The title of ManualTable.
+inline constexpr const char* kManualTableTitle =
+    "Manual synchronization controller (appendix B) and the state machine's post-release motion";
+
+/// Returns the table of kControllerParameters: parameter | unit | baseline | tuned | change [%].
 TextTable ManualTable(const config::Json& point);
 
 /// Returns the transport loop margins table: state | GM [dB] baseline | tuned | PM [°] baseline | tuned.

@@ -57,9 +57,11 @@ TEST(GainTableHeader, ACProgramReadsBackTheTunedGainsOfEveryPoint) {
       "  for (i = 0; i < dctsync_gain_point_count; ++i) {\n"
       "    const dctsync_gain_point *p = dctsync_gain_point_at(i);\n"
       "    printf(\"%.17g %.17g\\n\", p->sample_time_s, p->oil_temperature_C);\n"
-      "    for (s = 0; s < DCTSYNC_TRANSPORT_STATE_COUNT; ++s)\n"
-      "      printf(\"%.17g %.17g %.17g\\n\", p->transport_K_N_per_m[s], p->transport_Ki_per_s[s], p->transport_Kd_s[s]);\n";
-  for (const auto& parameter : kSyncParameters) program += std::string("    printf(\"%.17g\\n\", p->sync_") + parameter.name + ");\n";
+      "    for (s = 0; s < DCTSYNC_TRANSPORT_STATE_COUNT; ++s) {\n";
+  for (const auto& gain : kPidGains) program += std::string("      printf(\"%.17g\\n\", p->transport_") + gain.name + "[s]);\n";
+  program += "    }\n";
+  for (const auto& parameter : kControllerParameters)
+    program += std::string("    printf(\"%.17g\\n\", p->") + parameter.group + "_" + parameter.name + ");\n";
   program += "  }\n  return dctsync_gain_point_at(dctsync_gain_point_count) == 0 ? 0 : 1;\n}\n";
   Write(dir / "main.c", program);
   ASSERT_EQ(Shell("cc -std=c99 -Wall -Werror " + (dir / "main.c").string() + " -o " + (dir / "main").string()), 0);
@@ -77,9 +79,9 @@ TEST(GainTableHeader, ACProgramReadsBackTheTunedGainsOfEveryPoint) {
         out >> v;
         EXPECT_EQ(v, c.transport.*state.pid.*gain.value) << state.name << " " << gain.name;
       }
-    for (const auto& parameter : kSyncParameters) {
+    for (const auto& parameter : kControllerParameters) {
       out >> v;
-      EXPECT_EQ(v, c.sync.*parameter.value) << parameter.name;
+      EXPECT_EQ(v, parameter.of(c)) << parameter.name;
     }
   }
   EXPECT_TRUE(out.good());

@@ -25,7 +25,7 @@ double Cell(const html::CsvTable& table, std::size_t row, const std::string& col
 
 TEST(GainTableCsv, HeaderListsEveryParameterWithBaselineBesideTuned) {
   const html::CsvTable csv = html::ParseCsv(GainTableCsv(testing::FixtureResult()), "gain_table.csv");
-  ASSERT_EQ(csv.header.size(), 5u + 4 * 3 * 2 + 7 * 2);
+  ASSERT_EQ(csv.header.size(), 5u + 4 * 4 * 2 + (7 + 2) * 2);
   EXPECT_EQ(std::vector<std::string>(csv.header.begin(), csv.header.begin() + 9),
             (std::vector<std::string>{"sample_time_s", "oil_temperature_C", "status", "objective_baseline",
                                       "objective_tuned", "before_sync.K_N_per_m.baseline",
@@ -33,8 +33,10 @@ TEST(GainTableCsv, HeaderListsEveryParameterWithBaselineBesideTuned) {
                                       "before_sync.Ki_per_s.tuned"}));
   for (const char* state : {"after_sync", "engaging", "disengaging"})
     EXPECT_TRUE(csv.Column(std::string(state) + ".Kd_s.tuned")) << state;
-  EXPECT_EQ(csv.header[csv.header.size() - 2], "sync.omega_end_rad_per_s.baseline");
-  EXPECT_EQ(csv.header.back(), "sync.omega_end_rad_per_s.tuned");
+  EXPECT_TRUE(csv.Column("engaging.integral_delay_s.tuned"));
+  EXPECT_TRUE(csv.Column("sync.omega_end_rad_per_s.tuned"));
+  EXPECT_EQ(csv.header[csv.header.size() - 2], "state_machine.engage_transition_offset_m.baseline");
+  EXPECT_EQ(csv.header.back(), "state_machine.engage_transition_offset_m.tuned");
 }
 
 TEST(GainTableCsv, OneRowPerOperatingPointWithItsValues) {
@@ -71,7 +73,7 @@ TEST(GainTableMarkdown, ShowsTheNumbersWithUnits) {
   EXPECT_TRUE(Contains(md, "## T_s = 5 ms, oil 10 °C"));
   EXPECT_TRUE(Contains(md, "| state | K [N/m] baseline | K [N/m] tuned | K_i [1/s] baseline | K_i [1/s] tuned | "
                            "K_d [s] baseline | K_d [s] tuned |"));
-  EXPECT_TRUE(Contains(md, "| before_sync (±1) | 1000 | 1500 | 52 | 52 | 0.00481 | 0.00481 |"));
+  EXPECT_TRUE(Contains(md, "| before_sync (±1) | 1000 | 1500 | 52 | 52 | 0.00481 | 0.00481 | 0.05 | 0.05 |"));
   EXPECT_TRUE(Contains(md, "| engaging (±4) | 166.7 | 166.7 |"));
   EXPECT_TRUE(Contains(md, "| disengaging (10) |"));
   EXPECT_TRUE(Contains(md, "| parameter | unit | baseline | tuned | change [%] |"));
@@ -97,7 +99,8 @@ TEST(GainTableJson, HoldsBaselineAndTunedPerStateAndParameter) {
   EXPECT_DOUBLE_EQ(p.at("objective").at("tuned").get<double>(), 1.5);
   const Json& before = p.at("transport").at("before_sync");
   EXPECT_EQ(before.at("thesis_state"), "±1");
-  EXPECT_EQ(before.at("baseline"), Json({{"K_N_per_m", 1000.0}, {"Ki_per_s", 52.0}, {"Kd_s", 0.00481}}));
+  EXPECT_EQ(before.at("baseline"),
+            Json({{"K_N_per_m", 1000.0}, {"Ki_per_s", 52.0}, {"Kd_s", 0.00481}, {"integral_delay_s", 0.05}}));
   EXPECT_DOUBLE_EQ(before.at("tuned").at("K_N_per_m").get<double>(), 1500.0);
   EXPECT_DOUBLE_EQ(before.at("margins").at("tuned").at("phase_margin_deg").get<double>(), 50.0);
   EXPECT_TRUE(p.at("transport").at("engaging").at("margins").at("baseline").at("gain_margin_dB").is_null());
@@ -105,6 +108,11 @@ TEST(GainTableJson, HoldsBaselineAndTunedPerStateAndParameter) {
   EXPECT_EQ(p.at("sync").at("f_max_N"),
             Json({{"symbol", "f_max"}, {"unit", "N"}, {"baseline", 150.0}, {"tuned", 200.0}}));
   EXPECT_EQ(p.at("sync").at("omega_end_rad_per_s").at("unit"), "rad/s");
+  // The post-release motion the default design vector tunes, read from the configurations.
+  EXPECT_EQ(p.at("state_machine").size(), 2u);
+  EXPECT_EQ(p.at("state_machine").at("ramp_rate_m_per_s"),
+            Json({{"symbol", "v_ramp"}, {"unit", "m/s"}, {"baseline", 0.1}, {"tuned", 0.1}}));
+  EXPECT_EQ(p.at("state_machine").at("engage_transition_offset_m").at("unit"), "m");
 }
 
 }  // namespace
