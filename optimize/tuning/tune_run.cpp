@@ -315,7 +315,7 @@ Options OptimizerOptions(const config::Config& config) {
   o.xtol_rel = tune.xtol_rel;
   o.ftol_rel = tune.ftol_rel;
   o.kkt_tolerance = 1.0e-4;
-  o.constraint_tolerance = 1.0e-6;
+  o.constraint_tolerance = kTuneConstraintTolerance;
   o.seed = config.seed;
   o.multi_start = tune.multi_start;
   o.restarts = tune.restarts;

@@ -31,6 +31,9 @@ struct TuningEvaluation {
   AggregateMetrics aggregate;
 };
 
+/// The violation the tuner's solves accept as met (their Options::constraint_tolerance, scaled g).
+inline constexpr double kTuneConstraintTolerance = 1.0e-6;
+
 /// The terms the tuning objective is made of and the extra constraints it carries.
 struct TuningGoal {
   sim::TuneWeights weights;
