@@ -17,9 +17,6 @@ namespace dctsync::sim {
 
 namespace {
 
-// The bracketing grid of a measured state's margins (the default is 2000 points).
-constexpr int kMeasuredLoopGridPoints = 200;
-
 // The predictors' loops on `loop_plant` (control delay included), their models built as the
 // observer builds them from `model` (the plant the controller believes).
 class PredictorLoops {
@@ -65,12 +62,9 @@ std::vector<StateLoopMargins> TransportLoopMargins(const PlantParams& plant, con
                                                    const TransportMarginOptions& options) {
   const double ts = controller.sample_time_s;
   const design::DiscreteTransferFunction loop_plant = TransportLoopPlant(plant, ts, controller.control_delay_samples);
-  // Gain, phase and delay margins only: no Ms, Mt or disk margin. Every crossover of these
-  // discrete loops is a root of the unit-circle series ComputeMargins joins to its bracketing, so
-  // the grid is only its cross-check and a coarse one finds the same margins (the tests compare).
+  // Gain, phase and delay margins only: no Ms, Mt or disk margin.
   design::MarginOptions crossovers;
   crossovers.peaks = false;
-  crossovers.grid_points = kMeasuredLoopGridPoints;
   using Choice = std::optional<TransportFeedback> FeedbackByState::*;
   const std::tuple<const char*, const StatePid*, Choice> states[] = {
       {"before_sync", &controller.transport.before_sync, &FeedbackByState::before_sync},

@@ -45,51 +45,6 @@ TEST(TransportMargins, AGainAboveKmaxIsUnstableWithNegativeGainMargin) {
   EXPECT_LT(*margins[1].gain_margin_dB, 0.0);
 }
 
-// The measured states' margins (bracketed on a coarse grid, the crossovers from the unit-circle
-// roots) are those of the default 2000-point analysis of the same loop, over gains from well
-// inside to beyond the stable range and with and without the integral and derivative parts.
-TEST(TransportMargins, MeasuredStatesEqualTheDefaultGridAnalysis) {
-  const auto base = Resolved();
-  const double ts = base.controller.sample_time_s;
-  const auto loop_plant = TransportLoopPlant(base.plant, ts, base.controller.control_delay_samples);
-  int compared = 0;
-  for (double k_scale : {0.05, 0.3, 1.0, 2.0, 3.5}) {
-    for (double ki_scale : {0.0, 1.0, 4.0}) {
-      for (double kd_scale : {0.0, 1.0, 3.0}) {
-        auto controller = base.controller;
-        for (StatePid* pid : {&controller.transport.before_sync, &controller.transport.after_sync,
-                              &controller.transport.engaging, &controller.transport.disengaging}) {
-          pid->K_N_per_m *= k_scale;
-          pid->Ki_per_s *= ki_scale;
-          pid->Kd_s *= kd_scale;
-        }
-        const auto margins = TransportLoopMargins(base.plant, controller);
-        for (const auto& m : margins) {
-          if (m.K_N_per_m <= 0.0) continue;
-          const auto loop = design::Series(design::DiscretePid({m.K_N_per_m, m.Ki_per_s, m.Kd_s}, ts), loop_plant);
-          const auto fine = design::ComputeMargins(loop);
-          const std::string at = m.state + " K×" + std::to_string(k_scale) + " Ki×" + std::to_string(ki_scale) +
-                                 " Kd×" + std::to_string(kd_scale);
-          ASSERT_EQ(m.gain_margin_dB.has_value(), fine.gain_margin_dB.has_value()) << at;
-          ASSERT_EQ(m.phase_margin_deg.has_value(), fine.phase_margin_deg.has_value()) << at;
-          ASSERT_EQ(m.delay_margin_s.has_value(), fine.delay_margin_s.has_value()) << at;
-          if (m.gain_margin_dB) {
-            EXPECT_NEAR(*m.gain_margin_dB, *fine.gain_margin_dB, 1e-9) << at;
-          }
-          if (m.phase_margin_deg) {
-            EXPECT_NEAR(*m.phase_margin_deg, *fine.phase_margin_deg, 1e-9) << at;
-          }
-          if (m.delay_margin_s) {
-            EXPECT_NEAR(*m.delay_margin_s, *fine.delay_margin_s, 1e-9 * *fine.delay_margin_s) << at;
-          }
-          ++compared;
-        }
-      }
-    }
-  }
-  EXPECT_EQ(compared, 5 * 3 * 3 * 4);
-}
-
 // With a predictor the tuner constrains the loop the predictor is in: the Smith loop on the
 // nominal plant (a perfect model) has the delay-free loop's k_max, and the Kalman state's
 // margins are the design study's Kalman loop at the same gains; a measured state is unchanged.
