@@ -72,8 +72,9 @@ TEST(DefaultDesignVector, KalmanFeedbackAddsItsNoiseModelWithinADecade) {
   ASSERT_EQ(vars.size(), 26u);
   const DesignVector v(vars, base, "tune.variables");
   EXPECT_EQ(vars[19].path, "controller.transport.kalman.position_noise_m");
-  EXPECT_DOUBLE_EQ(vars[19].lower, 1.0e-6);
-  EXPECT_DOUBLE_EQ(vars[19].upper, 1.0e-4);
+  const double r_m = base.controller.transport.kalman.position_noise_m;  // a decade either way
+  EXPECT_DOUBLE_EQ(vars[19].lower, r_m / 10.0);
+  EXPECT_DOUBLE_EQ(vars[19].upper, 10.0 * r_m);
   EXPECT_EQ(vars[21].path, "controller.transport.kalman.bias_rate_N_per_sqrt_s");
   EXPECT_DOUBLE_EQ(v.start()[20], base.controller.transport.kalman.force_noise_N);
   base.controller.transport.feedback = sim::TransportFeedback::kSmith;  // the Smith predictor has no parameters
