@@ -18,13 +18,15 @@ constexpr double kGainMarginScale_dB = 6.0;
 constexpr double kPhaseMarginScale_deg = 45.0;
 const char* const kStateNames[] = {"before_sync", "after_sync", "engaging", "disengaging"};
 
-// g <= 0 when |`margin`| >= `minimum`; a missing margin (no crossover) is infinitely large; an
-// unstable loop violates by 1. The magnitude: of a stable loop, a negative margin is the gain
-// decrease or phase lead that makes it critical (design/margins.hpp), as a predictor loop has.
+// g <= kTuneConstraintTolerance when |`margin`| >= `minimum`, so a point the solves accept meets the
+// minimum exactly (the validation checks it on the same loops: 44.99999996° failed 45° without);
+// a missing margin (no crossover) is infinitely large; an unstable loop violates by 1. The
+// magnitude: of a stable loop, a negative margin is the gain decrease or phase lead that makes it
+// critical (design/margins.hpp), as a predictor loop has.
 double MarginConstraint(bool stable, const std::optional<double>& margin, double minimum, double scale) {
   if (!stable) return 1.0;
   if (!margin) return -1.0;
-  return (minimum - std::abs(*margin)) / scale;
+  return (minimum - std::abs(*margin)) / scale + kTuneConstraintTolerance;
 }
 
 }  // namespace

@@ -47,13 +47,13 @@ TEST(TuningProblem, GainMarginConstraintIsZeroAtSixDecibelsBelowTheLargestStable
   TuningGoal goal = GoalOf(base.tune);
   const TuningProblem problem(base, NormalOnly(base), vars, goal, 1);
   // The gain margin of a loop K·L0 is k_max/K: at K = k_max/2 it is 20·log10(2) = 6.02 dB.
-  double lo = 1.0e3, hi = 1.0e5;  // bisection on the sign of the gain-margin constraint
+  double lo = 1.0e3, hi = 1.0e5;  // bisection on where the solves accept the gain-margin constraint
   for (int i = 0; i < 60; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (problem.MarginConstraints({mid})[0] <= 0.0 ? lo : hi) = mid;
+    (problem.MarginConstraints({mid})[0] <= kTuneConstraintTolerance ? lo : hi) = mid;
   }
   const double k_at_6dB = lo;
-  // The constraint's zero is the 6 dB itself.
+  // Accepted means met: the largest accepted gain keeps the 6 dB itself, not 6 dB minus the tolerance.
   const config::Config at = problem.vector().Apply({k_at_6dB});
   const auto margins = sim::TransportLoopMargins(at.plant, at.controller);
   ASSERT_TRUE(margins[0].gain_margin_dB);
