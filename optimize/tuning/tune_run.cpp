@@ -152,7 +152,17 @@ std::vector<ParetoPoint> ParetoFront(const config::Config& base, const std::vect
                                      const std::vector<double>& start, Options options, int threads, int& evaluations) {
   const int n_points = base.tune.pareto_points;
   TuningGoal front_goal = goal;
-  front_goal.weights = sim::TuneWeights{1.0, 0.0, 0.0, 0.0, goal.weights.not_engaged_penalty, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // Engagement time alone (every other term zero), a gear that does not engage still paying its penalty.
+  front_goal.weights = sim::TuneWeights{.engagement_time = 1.0,
+                                        .sync_time = 0.0,
+                                        .sleeve_speed_at_sync = 0.0,
+                                        .sleeve_speed_at_end_stop = 0.0,
+                                        .not_engaged_penalty = goal.weights.not_engaged_penalty,
+                                        .saturation_penalty = 0.0,
+                                        .line_switch_penalty = 0.0,
+                                        .slip_at_lock_excess = 0.0,
+                                        .throw_back_excess = 0.0,
+                                        .second_force_peak_excess = 0.0};
   front_goal.no_worse_than.reset();
   options.max_evaluations =
       std::max(4 * static_cast<int>(variables.size()), base.tune.max_evaluations / (n_points + 1));
