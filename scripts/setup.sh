@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev coinor-libipopt-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
   chromium  # headless-browser checks of sweep.html and design.html (tests/reports)
+  python3-scipy  # the independent SciPy analysis the design cross-check test and bench/compare_scipy.sh run
 )
 if [[ "${DCTSYNC_WITH_MPI:-0}" == 1 ]]; then packages+=(libopenmpi-dev openmpi-bin); fi
 
