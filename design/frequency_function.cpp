@@ -17,15 +17,24 @@ std::complex<double> FrequencyFunction::operator()(double frequency_rad_per_s) c
   return Rational(frequency_rad_per_s) * std::polar(1.0, -frequency_rad_per_s * delay_s);
 }
 
+std::vector<std::complex<double>> DynamicsRoots(const Polynomial& p) {
+  if (p.Trimmed().Degree() < 1) return {};
+  return p.Roots();
+}
+
 std::pair<double, double> FrequencyFunction::NaturalRange() const {
+  std::vector<std::complex<double>> roots = DynamicsRoots(num);
+  const std::vector<std::complex<double>> poles = DynamicsRoots(den);
+  roots.insert(roots.end(), poles.begin(), poles.end());
+  return NaturalRangeOf(roots);
+}
+
+std::pair<double, double> FrequencyFunction::NaturalRangeOf(const std::vector<std::complex<double>>& roots) const {
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
   auto consider = [&](double w) {
     if (w > 0.0 && std::isfinite(w)) { lo = std::min(lo, w); hi = std::max(hi, w); }
   };
-  for (const Polynomial* p : {&num, &den}) {
-    if (p->Trimmed().Degree() < 1) continue;
-    for (const auto& r : p->Roots()) consider(IsDiscrete() ? std::abs(std::log(r)) / sample_time_s : std::abs(r));
-  }
+  for (const auto& r : roots) consider(IsDiscrete() ? std::abs(std::log(r)) / sample_time_s : std::abs(r));
   if (delay_s > 0.0) consider(1.0 / delay_s);
   if (hi == 0.0) { lo = 1.0; hi = 1.0; }
   lo *= 1e-2;

@@ -4,6 +4,7 @@
 
 #include <complex>
 #include <utility>
+#include <vector>
 
 #include "design/discrete_transfer_function.hpp"
 #include "design/polynomial.hpp"
@@ -27,7 +28,12 @@ struct FrequencyFunction {
   /// Returns a frequency range [low, high] in rad/s covering the model's dynamics: two decades
   /// beyond its pole/zero/delay frequencies, capped at π/T for discrete models.
   std::pair<double, double> NaturalRange() const;
+  /// Returns NaturalRange() from the roots of num and den given (DynamicsRoots of each, joined).
+  std::pair<double, double> NaturalRangeOf(const std::vector<std::complex<double>>& roots) const;
 };
+
+/// Returns the roots NaturalRange considers of p: p.Roots(), or none when p is constant after trimming.
+std::vector<std::complex<double>> DynamicsRoots(const Polynomial& p);
 
 /// Returns the frequency view of g (validated; throws like ValidateStructure).
 FrequencyFunction ToFrequencyFunction(const TransferFunction& g);

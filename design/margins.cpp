@@ -168,7 +168,12 @@ DiskMargin DiskMarginFromAlpha(double alpha, double frequency_rad_per_s) {
 }
 
 std::vector<double> MarginGrid(const FrequencyFunction& loop, const MarginOptions& options) {
-  const auto [natural_lo, natural_hi] = loop.NaturalRange();
+  return MarginGrid(loop, loop.NaturalRange(), options);
+}
+
+std::vector<double> MarginGrid(const FrequencyFunction& loop, std::pair<double, double> natural_range,
+                               const MarginOptions& options) {
+  const auto [natural_lo, natural_hi] = natural_range;
   const double lo = options.low_rad_per_s.value_or(natural_lo / 10.0);
   const double hi = options.high_rad_per_s.value_or(natural_hi);
   const std::vector<double> base = LogGrid(lo, hi, options.grid_points);
@@ -192,19 +197,30 @@ std::vector<double> MarginGrid(const FrequencyFunction& loop, const MarginOption
   return grid;
 }
 
+MarginGridSamples SampleOnMarginGrid(const FrequencyFunction& loop, const MarginOptions& options) {
+  MarginGridSamples s{MarginGrid(loop, options), {}, {}};
+  const std::vector<double>& grid = s.frequency_rad_per_s;
+  s.value.resize(grid.size());
+  s.gain_above_one.resize(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const std::complex<double> rational = loop.Rational(grid[i]);
+    s.gain_above_one[i] = std::abs(rational) > 1.0;  // log|L| > 0
+    s.value[i] = rational * std::polar(1.0, -grid[i] * loop.delay_s);
+  }
+  return s;
+}
+
 Margins ComputeMargins(const FrequencyFunction& loop, const MarginOptions& options) {
-  const std::vector<double> grid = MarginGrid(loop, options);
+  return ComputeMargins(loop, SampleOnMarginGrid(loop, options), options);
+}
+
+Margins ComputeMargins(const FrequencyFunction& loop, const MarginGridSamples& samples, const MarginOptions& options) {
+  const std::vector<double>& grid = samples.frequency_rad_per_s;
+  const std::vector<std::complex<double>>& values = samples.value;
+  const std::vector<char>& above_one = samples.gain_above_one;
   Margins m;
   auto log_gain = [&](double w) { return std::log(std::abs(loop.Rational(w))); };
   auto imag = [&](double w) { return loop(w).imag(); };
-  // L on the grid, evaluated once (as loop(w) computes it): the brackets and the peaks read it.
-  std::vector<std::complex<double>> values(grid.size());
-  std::vector<char> above_one(grid.size());
-  for (std::size_t i = 0; i < grid.size(); ++i) {
-    const std::complex<double> rational = loop.Rational(grid[i]);
-    above_one[i] = std::abs(rational) > 1.0;  // log|L| > 0
-    values[i] = rational * std::polar(1.0, -grid[i] * loop.delay_s);
-  }
   std::vector<double> gain_w, phase_w;
   for (std::size_t i = 1; i < grid.size(); ++i) {
     const double a = grid[i - 1], b = grid[i];

@@ -69,6 +69,22 @@ struct Margins {
 
 /// Returns the bracketing grid (rad/s) used for a loop: log spacing plus delay-phase refinement.
 std::vector<double> MarginGrid(const FrequencyFunction& loop, const MarginOptions& options = {});
+/// Returns the bracketing grid for a loop whose natural range is already known (`natural_range`:
+/// loop.NaturalRange()); the same points as MarginGrid(loop, options).
+std::vector<double> MarginGrid(const FrequencyFunction& loop, std::pair<double, double> natural_range,
+                               const MarginOptions& options);
+
+/// A loop sampled on its margin grid: what ComputeMargins brackets the crossovers and the peaks with.
+struct MarginGridSamples {
+  std::vector<double> frequency_rad_per_s;   ///< MarginGrid(loop, options)
+  std::vector<std::complex<double>> value;   ///< L there, delay included
+  std::vector<char> gain_above_one;          ///< |L| > 1 there
+};
+/// Returns the loop sampled on MarginGrid(loop, options), each value as loop(w) computes it.
+MarginGridSamples SampleOnMarginGrid(const FrequencyFunction& loop, const MarginOptions& options = {});
+/// Computes the margins of the loop from its samples on the margin grid (SampleOnMarginGrid's, or
+/// the same values computed another way, e.g. LoopFamily's); every refinement evaluates `loop`.
+Margins ComputeMargins(const FrequencyFunction& loop, const MarginGridSamples& samples, const MarginOptions& options);
 /// Computes the margins of the loop: crossovers by bracketing on MarginGrid and Brent refinement,
 /// joined by the exact roots of |num|² − |den|² (gain) and, without a continuous delay,
 /// Im(num·conj den) (phase) on the jω axis / unit circle, so none is missed between grid points.

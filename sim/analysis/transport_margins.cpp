@@ -3,6 +3,7 @@
 #include <optional>
 #include <tuple>
 
+#include "design/loop_family.hpp"
 #include "design/margins.hpp"
 #include "design/predictor_loop.hpp"
 #include "design/smith_loop.hpp"
@@ -12,6 +13,7 @@
 #include "design/zoh.hpp"
 #include "sim/control/kalman_predictor.hpp"
 #include "sim/model/transport_model.hpp"
+#include "sim/params/memo.hpp"
 
 namespace dctsync::sim {
 
@@ -56,15 +58,40 @@ class PredictorLoops {
   std::optional<design::LinearPredictor> kalman_;
 };
 
+// What a family of PID loops on one loop plant depends on: the plant and the PID's fixed denominator.
+struct PidFamilyKey {
+  design::DiscreteTransferFunction loop_plant;
+  design::Polynomial pid_den;
+  bool operator==(const PidFamilyKey& o) const {
+    return loop_plant.num == o.loop_plant.num && loop_plant.den == o.loop_plant.den &&
+           loop_plant.sample_time_s == o.loop_plant.sample_time_s &&
+           loop_plant.delay_samples == o.loop_plant.delay_samples && pid_den == o.pid_den;
+  }
+};
+
+// Distinct families kept (one per loop plant and PID structure, PID or PD).
+constexpr std::size_t kKeptPidFamilies = 64;
+
+// The gain, phase and delay margins (no Ms, Mt or disk margin) of `pid` on `loop_plant`, the plant
+// part sampled once per loop plant and PID structure (design::LoopFamily).
+design::Margins PidLoopCrossovers(const design::DiscreteTransferFunction& pid,
+                                  const design::DiscreteTransferFunction& loop_plant) {
+  static Memo<PidFamilyKey, design::LoopFamily> kept(kKeptPidFamilies);
+  const auto family = kept.Get({loop_plant, pid.den}, [](const PidFamilyKey& key) {
+    design::MarginOptions crossovers;
+    crossovers.peaks = false;
+    const design::FrequencyFunction plant = design::ToFrequencyFunction(key.loop_plant);
+    return design::LoopFamily({plant.num, key.pid_den * plant.den, plant.delay_s, plant.sample_time_s}, crossovers);
+  });
+  return family->ComputeMargins(pid.num);
+}
+
 }  // namespace
 
 std::vector<StateLoopMargins> TransportLoopMargins(const PlantParams& plant, const ControllerParams& controller,
                                                    const TransportMarginOptions& options) {
   const double ts = controller.sample_time_s;
   const design::DiscreteTransferFunction loop_plant = TransportLoopPlant(plant, ts, controller.control_delay_samples);
-  // Gain, phase and delay margins only: no Ms, Mt or disk margin.
-  design::MarginOptions crossovers;
-  crossovers.peaks = false;
   using Choice = std::optional<TransportFeedback> FeedbackByState::*;
   const std::tuple<const char*, const StatePid*, Choice> states[] = {
       {"before_sync", &controller.transport.before_sync, &FeedbackByState::before_sync},
@@ -94,10 +121,9 @@ std::vector<StateLoopMargins> TransportLoopMargins(const PlantParams& plant, con
       m.k_max = design::LargestStableGain(design::Series(design::DiscretePid({1.0, pid->Ki_per_s, pid->Kd_s}, ts),
                                                          loop_plant)).k_max;
     if (pid->K_N_per_m > 0.0) {
-      const auto open_loop =
-          design::Series(design::DiscretePid({pid->K_N_per_m, pid->Ki_per_s, pid->Kd_s}, ts), loop_plant);
-      m.stable = design::IsClosedLoopStable(open_loop);
-      const auto margins = design::ComputeMargins(open_loop, crossovers);
+      const auto controller_tf = design::DiscretePid({pid->K_N_per_m, pid->Ki_per_s, pid->Kd_s}, ts);
+      m.stable = design::IsClosedLoopStable(design::Series(controller_tf, loop_plant));
+      const auto margins = PidLoopCrossovers(controller_tf, loop_plant);
       m.gain_margin_dB = margins.gain_margin_dB;
       m.phase_margin_deg = margins.phase_margin_deg;
       m.delay_margin_s = margins.delay_margin_s;
