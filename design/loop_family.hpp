@@ -27,6 +27,9 @@ class LoopFamily {
   /// has no significant digit). A member whose zeros widen the grid's range, or a gated grid
   /// (delay_points_min_gain > 0), takes the direct route.
   Margins ComputeMargins(const Polynomial& numerator) const;
+  /// Returns true when the member's margin grid is the family's (ComputeMargins forms its grid
+  /// values as n·F; otherwise it takes the direct route).
+  bool SharesGrid(const Polynomial& numerator) const;
   /// Returns the fixed part F.
   const FrequencyFunction& fixed() const { return fixed_; }
 

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace dctsync::design {
 
@@ -40,9 +41,28 @@ std::vector<std::complex<double>> ClosedLoopPoles(const TransferFunction& loop) 
   return (loop.den + loop.num).Roots();
 }
 
+bool IsSchurStable(const Polynomial& p) {
+  if (!p.IsFinite()) {
+    const auto roots = p.Roots();
+    return std::all_of(roots.begin(), roots.end(), [](auto r) { return std::abs(r) < 1.0; });
+  }
+  std::vector<double> a = p.Trimmed().Ascending();
+  if (a.empty()) throw std::invalid_argument("roots of the zero polynomial are undefined; need a nonzero coefficient");
+  // Schur–Cohn: with k = a_0/a_n, p has all roots in |z| < 1 iff |k| < 1 and (p − k·z^n·p(1/z))/z,
+  // of degree n − 1, has; its coefficients are a_{i+1} − k·a_{n−1−i}.
+  std::vector<double> b(a.size());
+  for (std::size_t n = a.size() - 1; n > 0; --n) {
+    const double k = a[0] / a[n];
+    if (!(std::abs(k) < 1.0)) return false;
+    for (std::size_t i = 0; i < n; ++i) b[i] = a[i + 1] - k * a[n - 1 - i];
+    std::swap(a, b);
+  }
+  return true;
+}
+
 bool IsClosedLoopStable(const DiscreteTransferFunction& loop) {
-  const auto poles = ClosedLoopPoles(loop);
-  return std::all_of(poles.begin(), poles.end(), [](auto p) { return std::abs(p) < 1.0; });
+  const DiscreteTransferFunction f = FoldDelay(loop);
+  return IsSchurStable(f.den + f.num);
 }
 
 bool IsClosedLoopStable(const TransferFunction& loop) {

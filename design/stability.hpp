@@ -27,7 +27,12 @@ std::vector<std::complex<double>> ClosedLoopPoles(const DiscreteTransferFunction
 /// Returns the closed-loop poles (roots of den + num); throws std::invalid_argument if the loop
 /// has an input delay (infinitely many poles).
 std::vector<std::complex<double>> ClosedLoopPoles(const TransferFunction& loop);
-/// Returns true when every closed-loop pole lies strictly inside the unit circle.
+/// Returns true when every root of p lies strictly inside the unit circle, by the Schur–Cohn
+/// recursion (no root computed); for a p with non-finite coefficients, from its roots.
+/// Throws std::invalid_argument for the zero polynomial, as Roots() does.
+bool IsSchurStable(const Polynomial& p);
+/// Returns true when every closed-loop pole lies strictly inside the unit circle (IsSchurStable
+/// of den·z^d + num).
 bool IsClosedLoopStable(const DiscreteTransferFunction& loop);
 /// Returns true when the closed loop is exponentially stable: Hurwitz roots without delay,
 /// CountClosedLoopRhpRoots with one (false when that count is undetermined: not certified).
