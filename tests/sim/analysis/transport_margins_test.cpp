@@ -2,9 +2,15 @@
 
 #include "sim/analysis/transport_margins.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+
 #include <gtest/gtest.h>
 
+#include "design/margins.hpp"
 #include "design/pid.hpp"
+#include "design/stability.hpp"
 #include "design/root_locus.hpp"
 #include "design/zoh.hpp"
 #include "sim/analysis/design_study.hpp"
@@ -79,6 +85,41 @@ TEST(TransportMargins, PredictorStatesAnalyseTheLoopWithThePredictor) {
 
   EXPECT_EQ(*margins[2].gain_margin_dB, *measured[2].gain_margin_dB);  // engaging: measured, as before
   EXPECT_EQ(*margins[2].k_max, *measured[2].k_max);
+}
+
+// The margins come from the plant part sampled once per loop plant (design::LoopFamily); they
+// must be those of the series loop analysed directly, for PID and PD states at random gains.
+TEST(TransportMargins, SharedPlantSamplesGiveTheDirectLoopsMargins) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> decades(-1.0, 1.0);
+  for (int trial = 0; trial < 30; ++trial) {
+    config::Config config = Resolved({"controller.transport.derive_from_model=false"});
+    StatePid* states[] = {&config.controller.transport.before_sync, &config.controller.transport.after_sync,
+                          &config.controller.transport.engaging, &config.controller.transport.disengaging};
+    for (StatePid* s : states) {
+      s->K_N_per_m = 1.0e4 * std::pow(10.0, 0.6 * decades(rng));
+      s->Ki_per_s = trial % 3 == 0 ? 0.0 : 50.0 * std::pow(10.0, decades(rng));
+      s->Kd_s = 5e-3 * std::pow(10.0, decades(rng));
+    }
+    const auto margins = TransportLoopMargins(config.plant, config.controller);
+    const double ts = config.controller.sample_time_s;
+    const auto plant = TransportLoopPlant(config.plant, ts, config.controller.control_delay_samples);
+    design::MarginOptions crossovers;
+    crossovers.peaks = false;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const auto loop = design::Series(design::DiscretePid({states[i]->K_N_per_m, states[i]->Ki_per_s, states[i]->Kd_s}, ts), plant);
+      const auto direct = design::ComputeMargins(loop, crossovers);
+      SCOPED_TRACE(::testing::Message() << "trial " << trial << " state " << i);
+      EXPECT_EQ(margins[i].stable, design::ClosedLoopPoles(loop).size() > 0 &&
+                                       std::ranges::all_of(design::ClosedLoopPoles(loop), [](auto p) { return std::abs(p) < 1.0; }));
+      for (const auto& [a, b] : {std::pair{margins[i].gain_margin_dB, direct.gain_margin_dB},
+                                 std::pair{margins[i].phase_margin_deg, direct.phase_margin_deg},
+                                 std::pair{margins[i].delay_margin_s, direct.delay_margin_s}}) {
+        ASSERT_EQ(a.has_value(), b.has_value());
+        if (a) EXPECT_LE(std::abs(*a - *b), 1e-12 * std::abs(*b));
+      }
+    }
+  }
 }
 
 }  // namespace
