@@ -109,8 +109,10 @@ struct TuneParams {
   // `generation_rounds` times. The budget (max_evaluations, max_time_s) is shared by the solves.
   // The solves after the first repair and refine its result with the local `refine_solver`: a
   // new CRS2 population would spend most of its share on random points far from it (2026-12-16:
-  // its last solve, 373 evaluations, ended worse than its start).
-  int generation_rounds = 2;
+  // its last solve, 373 evaluations, ended worse than its start). Three rounds, not two: the point
+  // of the last solve is never screened, and with two the default tune lost 5, 5 and 1 held-out
+  // cases on seeds 20090101, 2 and 3; with three 1, 3 and 1 (2026-12-17, evaluation-bounded runs).
+  int generation_rounds = 3;
   std::string refine_solver = "nlopt:LN_COBYLA";
   int screening_draws = 40;
   int cases_added_per_round = 3;

@@ -138,7 +138,7 @@ TEST(TuneCommand, CaseGenerationAddsScreenedTuningDrawsToTheTuningSet) {
   const auto& point = tune["operating_points"][0];
   const auto& rounds = point["generation"];
   ASSERT_GE(rounds.size(), 1u);
-  ASSERT_LE(rounds.size(), 3u);  // tune.generation_rounds = 2 after the first solve
+  ASSERT_LE(rounds.size(), tune["config"]["tune"]["generation_rounds"].get<std::size_t>() + 1);  // after the first solve
   EXPECT_EQ(rounds[0]["tuning_cases"], 2);
   std::set<std::string> added;
   for (std::size_t k = 0; k < rounds.size(); ++k) {
