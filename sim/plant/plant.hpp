@@ -149,15 +149,29 @@ class Plant {
   void Guards(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& g) const;
   // Sets `d` to the slopes dg/dt of the guards at `x` that have one in closed form (0 for the others).
   void GuardSlopes(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& d) const;
-  // Returns a step length ≤ dt at which a guard that is negative at both ends of the step from `s` to
-  // `x1` but rises and falls inside it has reached zero (a double crossing the ends do not show); dt if none.
-  double HiddenCrossing(const PlantState& s, const Evaluation& k1, const GuardValues& g0, double dt,
-                        const Kinematics& x1, const Evaluation& e1, const GuardValues& g1) const;
+  // Returns a step length ≤ dt at which a guard that is negative at both ends of the step from `s`
+  // (guards g0, slopes d0) to the end (g1, d1) but rises and falls inside it has reached zero (a double
+  // crossing the ends do not show); dt if none.
+  double HiddenCrossing(const PlantState& s, const Evaluation& k1, const GuardValues& g0, const GuardValues& d0,
+                        double dt, const GuardValues& g1, const GuardValues& d1) const;
   // A step length at which a guard has fired, with the state, forces and guards there.
   struct Located;
-  // Locates where `guard` (g_lo at the start, g_hi at dt) fires inside the step of length dt from `s`.
-  Located Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo, double g_hi) const;
+  // Locates where `guard` (value g_lo and slope d_lo at the start, g_hi and d_hi at dt; a slope 0 where
+  // GuardSlopes gives none) fires inside the step of length dt from `s`.
+  Located Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo, double d_lo,
+                 double g_hi, double d_hi) const;
+  // Handles the located event of `guard` at s.x: one handler per contact kind below.
   void Transition(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
+  // The fork's static friction: the fork stops (sticks or reverses) or breaks away.
+  void OnForkFriction(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
+  // The blocker ring: the sleeve arrives at a synchronizer (blocks or passes), synchronizes or is released.
+  void OnBlockerRing(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
+  // The dog-teeth chamfers: the sleeve touches (rests on, or is thrown back), separates or retreats.
+  void OnChamfer(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
+  // The splines: the gear locks (the residual slip as one impact) or unlocks.
+  void OnSplines(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
+  // The sleeve's end stops: an impact (rebound or rest) or the release from rest.
+  void OnEndStop(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
   void Redraw(PlantState& s, int side) const;
   // Sets ω_i to `input_speed_rad_per_s` in one impact, booking J_i·Δω_i as impact impulse.
   void Jolt(PlantState& s, double input_speed_rad_per_s) const;

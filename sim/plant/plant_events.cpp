@@ -103,140 +103,170 @@ void Plant::Log(std::vector<PlantEvent>* events, PlantEventKind kind, const Kine
 }
 
 void Plant::Transition(PlantState& s, int guard, std::vector<PlantEvent>* events) const {
-  Kinematics& x = s.x;
-  PlantModes& m = s.mode;
-  const Evaluation e = Evaluate(m, x);
   switch (guard) {
     case kForkStop:
-      x.fork_velocity_m_per_s = 0.0;
-      if (fork_.Holds(e.fork_other_N)) {
-        m.fork = ForkMode::kStuck;
-        m.fork_direction = 0;
-        Log(events, PlantEventKind::kForkStick, x, 0, e.fork_other_N);
-      } else {
-        m.fork_direction = e.fork_other_N > 0.0 ? 1 : -1;  // reverses at once: |F_a,r| > f_static
-      }
-      return;
     case kForkBreakaway:
-      m.fork = ForkMode::kSliding;
-      m.fork_direction = e.fork_other_N > 0.0 ? 1 : -1;
-      Log(events, PlantEventKind::kForkSlip, x, 0, e.fork_other_N);
-      return;
+      return OnForkFriction(s, guard, events);
     case kSyncPositive:
-    case kSyncNegative: {
-      const int side = guard == kSyncPositive ? 1 : -1;
-      const double slip = Slip(x, side);
-      Redraw(s, side);
-      if (std::abs(slip) < sleeve_.min_blocking_slip_rad_per_s()) {
-        Log(events, PlantEventKind::kSyncPassed, x, side, 0.0);
-        m.passed_sync_side = side;
-        return;
-      }
-      Log(events, PlantEventKind::kSyncArrival, x, side, 0.0);
-      x.sleeve_position_m = side * sleeve_.sync_position_m();
-      x.sleeve_velocity_m_per_s = 0.0;  // stopped at once by the blocker ring (2.2.1)
-      m.sleeve = SleeveMode::kBlocked;
-      m.side = side;
-      m.slip_sign_at_block = slip > 0.0 ? 1 : -1;
-      s.peak_sync_force_N = 0.0;
-      return;
-    }
+    case kSyncNegative:
     case kSynchronized:
     case kBlockRelease:
-      Log(events, guard == kSynchronized ? PlantEventKind::kSynchronized : PlantEventKind::kSyncReleased, x, m.side,
-          s.peak_sync_force_N);
-      if (guard == kSynchronized) m.passed_sync_side = m.side;
-      m.sleeve = SleeveMode::kFree;
-      m.side = 0;
-      return;
-    case kDoggingEntry: {
-      const int side = SideOf(x.sleeve_position_m);
-      const int flank = s.dogging_flank[Index(side)];
-      const double outward = side * x.sleeve_velocity_m_per_s;
-      const double flank_slip = flank * Slip(x, side);
-      if (!dogging_.Touches(outward, flank_slip)) {
-        s.dogging_done[Index(side)] = true;  // the shaft turns away faster than the chamfer asks
-        return;
-      }
-      // A chamfer turning into the sleeve throws it back (after < 0) and the fork pushes it in again:
-      // a Zeno series of ever weaker touches. A throw-back slower than contact_rest_speed_m_per_s
-      // rests on the chamfer instead (as at the end stops), losing J_i·k·|after| of shaft momentum.
-      double after = dogging_.SpeedAfterTouch(outward, flank_slip);
-      if (after < 0.0 && -after < simulation_.contact_rest_speed_m_per_s) after = 0.0;
-      Log(events, PlantEventKind::kDoggingEntry, x, side, after);
-      x.sleeve_velocity_m_per_s = side * after;
-      Jolt(s, shafts_.Reference(side) + flank * dogging_.turn_rad_per_m() * after);
-      s.peak_chamfer_force_N = 0.0;
-      m.sleeve = SleeveMode::kDogging;
-      m.side = side;
-      m.flank = flank;
-      // Thrown back, the sleeve leaves the chamfer zone at once (the retreat guard starts at zero and rises):
-      // the contact ends at this instant, unless the chamfer force of now pulls (Settle separates), the
-      // sleeve left on the zone's boundary (≈1e-16 m from where the entry was located).
-      // Left to the integrator, a step longer than the sleeve's reversal under the fork misses the exit.
-      // Such a contact carries its impulse (the throw-back speed says how hard) and no force over any
-      // interval, so it adds nothing to the peak chamfer force (the double bump): the force its
-      // constraint would carry at this instant is mostly the fork–sleeve damper answering the sleeve's
-      // velocity jump, c_fs·Δv (≈ 480 of 530 N in `normal`), and that acts between fork and sleeve on the
-      // free, retreating sleeve, not on the chamfer.
-      if (after < 0.0 && Evaluate(m, x).chamfer_force_N >= 0.0) {
-        x.sleeve_position_m = side * s.dogging_start_m[Index(side)];  // on the boundary: a return fires again
-        Transition(s, kDoggingRetreat, events);
-      }
-      return;
-    }
+      return OnBlockerRing(s, guard, events);
+    case kDoggingEntry:
     case kDoggingSeparation:
     case kDoggingRetreat:
-      Log(events, guard == kDoggingSeparation ? PlantEventKind::kDoggingSeparation : PlantEventKind::kDoggingExit, x,
-          m.side, s.peak_chamfer_force_N);
-      if (guard == kDoggingSeparation) s.dogging_done[Index(m.side)] = true;
-      m.sleeve = SleeveMode::kFree;
-      m.side = 0;
-      m.flank = 0;
-      return;
-    case kGearLock: {
-      const int side = m.sleeve == SleeveMode::kDogging ? m.side : SideOf(x.sleeve_position_m);
-      if (m.sleeve == SleeveMode::kDogging) Log(events, PlantEventKind::kDoggingMeshed, x, side, s.peak_chamfer_force_N);
-      // The splines mesh (5.2, fig. 5.4): the output side, whose inertia the vehicle dominates, takes
-      // the residual slip as one plastic impact, J_i·(i·ω_o − ω_i), booked as impact impulse.
-      const double impulse = shafts_.inertia_kg_m2() * (shafts_.Reference(side) - x.input_speed_rad_per_s);
-      Log(events, PlantEventKind::kGearLocked, x, side, impulse);
-      Jolt(s, shafts_.Reference(side));
-      m.locked_gear = GearOf(side);
-      m.sleeve = SleeveMode::kFree;
-      m.side = 0;
-      m.flank = 0;
-      return;
-    }
+      return OnChamfer(s, guard, events);
+    case kGearLock:
     case kGearUnlock:
-      Log(events, PlantEventKind::kGearUnlocked, x, SideOf(m.locked_gear), 0.0);
-      m.locked_gear = Gear::kNeutral;
-      return;
-    case kEndStop: {
-      const int side = SideOf(x.sleeve_position_m);
-      const double impact = side * x.sleeve_velocity_m_per_s;
-      const double rebound = sleeve_.restitution() * impact;
-      Log(events, PlantEventKind::kEndStopImpact, x, side,
-          sleeve_.penetration_per_speed_s() * impact + sleeve_.StaticPenetration(side * e.sleeve_other_N));
-      x.sleeve_position_m = side * sleeve_.end_stop_m();
-      if (rebound > simulation_.contact_rest_speed_m_per_s) {
-        x.sleeve_velocity_m_per_s = -side * rebound;
-      } else {
-        x.sleeve_velocity_m_per_s = 0.0;
-        m.sleeve = SleeveMode::kAtEndStop;
-        m.side = side;
-        Log(events, PlantEventKind::kEndStopRest, x, side, rebound);
-      }
-      return;
-    }
+      return OnSplines(s, guard, events);
+    case kEndStop:
     case kEndStopRelease:
-      Log(events, PlantEventKind::kEndStopRelease, x, m.side, 0.0);
-      m.sleeve = SleeveMode::kFree;
-      m.side = 0;
-      return;
+      return OnEndStop(s, guard, events);
     case kDetentBreakpoint:  // the next step's closed form is that of the segment beyond
     default:
       return;
+  }
+}
+
+void Plant::OnForkFriction(PlantState& s, int guard, std::vector<PlantEvent>* events) const {
+  Kinematics& x = s.x;
+  PlantModes& m = s.mode;
+  const Evaluation e = Evaluate(m, x);
+  if (guard == kForkBreakaway) {
+    m.fork = ForkMode::kSliding;
+    m.fork_direction = e.fork_other_N > 0.0 ? 1 : -1;
+    Log(events, PlantEventKind::kForkSlip, x, 0, e.fork_other_N);
+    return;
+  }
+  x.fork_velocity_m_per_s = 0.0;
+  if (fork_.Holds(e.fork_other_N)) {
+    m.fork = ForkMode::kStuck;
+    m.fork_direction = 0;
+    Log(events, PlantEventKind::kForkStick, x, 0, e.fork_other_N);
+  } else {
+    m.fork_direction = e.fork_other_N > 0.0 ? 1 : -1;  // reverses at once: |F_a,r| > f_static
+  }
+}
+
+void Plant::OnBlockerRing(PlantState& s, int guard, std::vector<PlantEvent>* events) const {
+  Kinematics& x = s.x;
+  PlantModes& m = s.mode;
+  if (guard == kSynchronized || guard == kBlockRelease) {
+    Log(events, guard == kSynchronized ? PlantEventKind::kSynchronized : PlantEventKind::kSyncReleased, x, m.side,
+        s.peak_sync_force_N);
+    if (guard == kSynchronized) m.passed_sync_side = m.side;
+    m.sleeve = SleeveMode::kFree;
+    m.side = 0;
+    return;
+  }
+  const int side = guard == kSyncPositive ? 1 : -1;
+  const double slip = Slip(x, side);
+  Redraw(s, side);
+  if (std::abs(slip) < sleeve_.min_blocking_slip_rad_per_s()) {
+    Log(events, PlantEventKind::kSyncPassed, x, side, 0.0);
+    m.passed_sync_side = side;
+    return;
+  }
+  Log(events, PlantEventKind::kSyncArrival, x, side, 0.0);
+  x.sleeve_position_m = side * sleeve_.sync_position_m();
+  x.sleeve_velocity_m_per_s = 0.0;  // stopped at once by the blocker ring (2.2.1)
+  m.sleeve = SleeveMode::kBlocked;
+  m.side = side;
+  m.slip_sign_at_block = slip > 0.0 ? 1 : -1;
+  s.peak_sync_force_N = 0.0;
+}
+
+void Plant::OnChamfer(PlantState& s, int guard, std::vector<PlantEvent>* events) const {
+  Kinematics& x = s.x;
+  PlantModes& m = s.mode;
+  if (guard == kDoggingSeparation || guard == kDoggingRetreat) {
+    Log(events, guard == kDoggingSeparation ? PlantEventKind::kDoggingSeparation : PlantEventKind::kDoggingExit, x,
+        m.side, s.peak_chamfer_force_N);
+    if (guard == kDoggingSeparation) s.dogging_done[Index(m.side)] = true;
+    m.sleeve = SleeveMode::kFree;
+    m.side = 0;
+    m.flank = 0;
+    return;
+  }
+  const int side = SideOf(x.sleeve_position_m);
+  const int flank = s.dogging_flank[Index(side)];
+  const double outward = side * x.sleeve_velocity_m_per_s;
+  const double flank_slip = flank * Slip(x, side);
+  if (!dogging_.Touches(outward, flank_slip)) {
+    s.dogging_done[Index(side)] = true;  // the shaft turns away faster than the chamfer asks
+    return;
+  }
+  // A chamfer turning into the sleeve throws it back (after < 0) and the fork pushes it in again:
+  // a Zeno series of ever weaker touches. A throw-back slower than contact_rest_speed_m_per_s
+  // rests on the chamfer instead (as at the end stops), losing J_i·k·|after| of shaft momentum.
+  double after = dogging_.SpeedAfterTouch(outward, flank_slip);
+  if (after < 0.0 && -after < simulation_.contact_rest_speed_m_per_s) after = 0.0;
+  Log(events, PlantEventKind::kDoggingEntry, x, side, after);
+  x.sleeve_velocity_m_per_s = side * after;
+  Jolt(s, shafts_.Reference(side) + flank * dogging_.turn_rad_per_m() * after);
+  s.peak_chamfer_force_N = 0.0;
+  m.sleeve = SleeveMode::kDogging;
+  m.side = side;
+  m.flank = flank;
+  // Thrown back, the sleeve leaves the chamfer zone at once (the retreat guard starts at zero and rises):
+  // the contact ends at this instant, unless the chamfer force of now pulls (Settle separates), the
+  // sleeve left on the zone's boundary (≈1e-16 m from where the entry was located).
+  // Left to the integrator, a step longer than the sleeve's reversal under the fork misses the exit.
+  // Such a contact carries its impulse (the throw-back speed says how hard) and no force over any
+  // interval, so it adds nothing to the peak chamfer force (the double bump): the force its
+  // constraint would carry at this instant is mostly the fork–sleeve damper answering the sleeve's
+  // velocity jump, c_fs·Δv (≈ 480 of 530 N in `normal`), and that acts between fork and sleeve on the
+  // free, retreating sleeve, not on the chamfer.
+  if (after < 0.0 && Evaluate(m, x).chamfer_force_N >= 0.0) {
+    x.sleeve_position_m = side * s.dogging_start_m[Index(side)];  // on the boundary: a return fires again
+    OnChamfer(s, kDoggingRetreat, events);
+  }
+}
+
+void Plant::OnSplines(PlantState& s, int guard, std::vector<PlantEvent>* events) const {
+  Kinematics& x = s.x;
+  PlantModes& m = s.mode;
+  if (guard == kGearUnlock) {
+    Log(events, PlantEventKind::kGearUnlocked, x, SideOf(m.locked_gear), 0.0);
+    m.locked_gear = Gear::kNeutral;
+    return;
+  }
+  const int side = m.sleeve == SleeveMode::kDogging ? m.side : SideOf(x.sleeve_position_m);
+  if (m.sleeve == SleeveMode::kDogging) Log(events, PlantEventKind::kDoggingMeshed, x, side, s.peak_chamfer_force_N);
+  // The splines mesh (5.2, fig. 5.4): the output side, whose inertia the vehicle dominates, takes
+  // the residual slip as one plastic impact, J_i·(i·ω_o − ω_i), booked as impact impulse.
+  const double impulse = shafts_.inertia_kg_m2() * (shafts_.Reference(side) - x.input_speed_rad_per_s);
+  Log(events, PlantEventKind::kGearLocked, x, side, impulse);
+  Jolt(s, shafts_.Reference(side));
+  m.locked_gear = GearOf(side);
+  m.sleeve = SleeveMode::kFree;
+  m.side = 0;
+  m.flank = 0;
+}
+
+void Plant::OnEndStop(PlantState& s, int guard, std::vector<PlantEvent>* events) const {
+  Kinematics& x = s.x;
+  PlantModes& m = s.mode;
+  if (guard == kEndStopRelease) {
+    Log(events, PlantEventKind::kEndStopRelease, x, m.side, 0.0);
+    m.sleeve = SleeveMode::kFree;
+    m.side = 0;
+    return;
+  }
+  const Evaluation e = Evaluate(m, x);
+  const int side = SideOf(x.sleeve_position_m);
+  const double impact = side * x.sleeve_velocity_m_per_s;
+  const double rebound = sleeve_.restitution() * impact;
+  Log(events, PlantEventKind::kEndStopImpact, x, side,
+      sleeve_.penetration_per_speed_s() * impact + sleeve_.StaticPenetration(side * e.sleeve_other_N));
+  x.sleeve_position_m = side * sleeve_.end_stop_m();
+  if (rebound > simulation_.contact_rest_speed_m_per_s) {
+    x.sleeve_velocity_m_per_s = -side * rebound;
+  } else {
+    x.sleeve_velocity_m_per_s = 0.0;
+    m.sleeve = SleeveMode::kAtEndStop;
+    m.side = side;
+    Log(events, PlantEventKind::kEndStopRest, x, side, rebound);
   }
 }
 

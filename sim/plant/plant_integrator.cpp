@@ -141,23 +141,26 @@ void Plant::StepFree(const PlantState& s, const Evaluation& k1, double dt, doubl
   if (s.mode.locked_gear == Gear::kNeutral) AddShaftImpulse(x, k1.drag_torque_Nm, dt, 0.0, 0.0, end);
 }
 
-double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const GuardValues& g0, double dt,
-                             const Kinematics& x1, const Evaluation& e1, const GuardValues& g1) const {
-  GuardValues d0, d1, g, d;
-  GuardSlopes(s, s.x, k1, d0);
-  GuardSlopes(s, x1, e1, d1);
+double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const GuardValues& g0, const GuardValues& d0,
+                             double dt, const GuardValues& g1, const GuardValues& d1) const {
+  GuardValues g, d;
   // Guards negative at both ends that rise at the start and fall at the end have a maximum inside.
   std::array<bool, kGuardCount> rises_and_falls{};
   for (int i = 0; i < kGuardCount; ++i) rises_and_falls[i] = g0[i] < 0.0 && g1[i] < 0.0 && d0[i] > 0.0 && d1[i] < 0.0;
   Kinematics x;
   Evaluation e;
   double shortest = dt;
-  // Illinois search for the root of guard `slope_guard`'s slope, returning early where any of `group`
+  // Illinois search for the root of guard `slope_guard`'s slope, its trials at the maximum of the cubic
+  // through the guard's values and slopes at the bracket's ends, returning early where any of `group`
   // has reached zero. The sleeve-position guards (slope ±v_s) share their maximum, where v_s = 0.
   auto search = [&](int slope_guard, auto in_group) {
     IllinoisBracket b{0.0, dt, d0[slope_guard], d1[slope_guard]};
+    // The guard and its slope at the bracket's ends (b's values are the slopes, scaled by the Illinois rule).
+    double value_lo = g0[slope_guard], slope_lo = d0[slope_guard], value_hi = g1[slope_guard], slope_hi = d1[slope_guard];
     for (int iteration = 0; iteration < kHiddenIterations && b.hi - b.lo > kHiddenResolution * dt; ++iteration) {
-      const double t = b.Next();
+      const double width = b.hi - b.lo;
+      const double peak = b.lo + width * CubicHermite(width, value_lo, slope_lo, value_hi, slope_hi).Peak();
+      const double t = b.Next(0.5 * kHiddenResolution * dt, peak);
       Step(s, k1, t, x, e);
       Guards(s, x, e, g);
       for (int i = 0; i < kGuardCount; ++i)
@@ -166,6 +169,8 @@ double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const Gu
           return;
         }
       GuardSlopes(s, x, e, d);
+      (d[slope_guard] <= 0.0 ? value_hi : value_lo) = g[slope_guard];
+      (d[slope_guard] <= 0.0 ? slope_hi : slope_lo) = d[slope_guard];
       b.Update(t, d[slope_guard], d[slope_guard] <= 0.0);
     }
   };
@@ -179,22 +184,32 @@ double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const Gu
 }
 
 Plant::Located Plant::Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo,
-                             double g_hi) const {
-  // Illinois regula falsi on the step length; returns a length at which the guard has fired, with
-  // the state there (kept from the trial, so the caller need not step there again). A guard
-  // starting at zero (a contact left exactly at its boundary) fires only once it is positive: a
-  // length too short to move the state would otherwise count and repeat the last event forever.
+                             double d_lo, double g_hi, double d_hi) const {
+  // An Illinois regula falsi bracket on the step length, its trials at the root of the cubic through
+  // the guard's values and slopes at the bracket's ends where the guard has a slope; returns a length
+  // at which the guard has fired, with the state there (kept from the trial, so the caller need not
+  // step there again). A guard starting at zero (a contact left exactly at its boundary) fires only
+  // once it is positive: a length too short to move the state would otherwise count and repeat the
+  // last event forever.
   const double g_start = g_lo;
   IllinoisBracket b{0.0, dt, g_lo, g_hi};
+  const bool sloped = d_lo != 0.0 || d_hi != 0.0;
+  double value_lo = g_lo, slope_lo = d_lo, value_hi = g_hi, slope_hi = d_hi;  // the guard at the bracket's ends
   Located at;
   Kinematics x;
   Evaluation e;
-  GuardValues g;
+  GuardValues g, d;
   for (int iteration = 0; iteration < 100 && b.hi - b.lo > kLocateTolerance_s; ++iteration) {
-    const double tau = b.Next();
+    const double width = b.hi - b.lo;
+    const double guess = sloped ? b.lo + width * CubicHermite(width, value_lo, slope_lo, value_hi, slope_hi).Root()
+                                : IllinoisBracket::kNoGuess;
+    const double tau = b.Next(0.5 * kLocateTolerance_s, guess);
     Step(s, k1, tau, x, e);
     Guards(s, x, e, g);
+    if (sloped) GuardSlopes(s, x, e, d);
     const bool fired = Fires(g_start, g[guard]);
+    (fired ? value_hi : value_lo) = g[guard];
+    (fired ? slope_hi : slope_lo) = d[guard];
     b.Update(tau, g[guard], fired);
     if (fired) {
       at.inside = true;
@@ -218,8 +233,9 @@ bool Plant::Healthy(const Kinematics& x) const {
 AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEvent>* events,
                               PlantRecorder* recorder) const {
   Evaluation k1 = Evaluate(s.mode, s.x);
-  GuardValues g0, g1;
+  GuardValues g0, g1, d0, d1;  // guards and their slopes at the start and the end of the step
   Guards(s, s.x, k1, g0);
+  GuardSlopes(s, s.x, k1, d0);
   Kinematics x1;
   Evaluation e1;
   // Regular motion needs one step per max_step_s plus a few per located event; far more means the
@@ -243,18 +259,20 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     if (s.pending_head < s.pending.size()) stop_at(s.pending[s.pending_head].arrival_s);
     Step(s, k1, dt, x1, e1);
     Guards(s, x1, e1, g1);
-    if (const double hidden = HiddenCrossing(s, k1, g0, dt, x1, e1, g1); hidden < dt) {
+    GuardSlopes(s, x1, e1, d1);
+    if (const double hidden = HiddenCrossing(s, k1, g0, d0, dt, g1, d1); hidden < dt) {
       dt = hidden;
       t_next = s.x.t_s + dt;
       Step(s, k1, dt, x1, e1);
       Guards(s, x1, e1, g1);
+      GuardSlopes(s, x1, e1, d1);
     }
     double tau = dt;
     int first = -1;  // the guard that fires first
     Located earliest;
     for (int i = 0; i < kGuardCount; ++i)
       if (Fires(g0[i], g1[i])) {
-        Located at = Locate(s, k1, dt, i, g0[i], g1[i]);
+        Located at = Locate(s, k1, dt, i, g0[i], d0[i], g1[i], d1[i]);
         if (first < 0 || at.dt < tau) {
           tau = at.dt;
           first = i;
@@ -287,6 +305,7 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     if (!fired) {
       k1 = e1;
       g0 = g1;
+      d0 = d1;
       continue;
     }
     // The fork, the sleeve and the detent segment switch independently: one located instant may switch
@@ -303,6 +322,7 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     Settle(s, events);
     k1 = Evaluate(s.mode, s.x);
     Guards(s, s.x, k1, g0);
+    GuardSlopes(s, s.x, k1, d0);
   }
   ApplyArrivedRequests(s);
   return {AdvanceStatus::kOk, "reached the end time"};

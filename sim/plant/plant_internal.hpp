@@ -2,9 +2,12 @@
 // What the parts of the plant (plant.cpp: assembly and signals; plant_integrator.cpp: steps, event
 // location and Advance; plant_events.cpp: guards and the handling of each located event) share.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "sim/plant/plant.hpp"
 
@@ -52,13 +55,29 @@ inline double NextUniform(std::uint64_t& state) {
 struct IllinoisBracket {
   double lo, hi, f_lo, f_hi;
   int last = 0;
-  // Returns the next trial point: the secant's root, or the midpoint when it falls outside.
-  double Next() const {
-    const double t = hi - f_hi * (hi - lo) / (f_hi - f_lo);
-    return t > lo && t < hi ? t : 0.5 * (lo + hi);
+  static constexpr double kNoGuess = -1.0;  // a guess never inside a bracket of step lengths
+  // The latest trial and how far the latest two trials moved (for the safeguard on guesses).
+  double previous = kNoGuess;
+  double last_move = std::numeric_limits<double>::infinity();
+  double move_before = std::numeric_limits<double>::infinity();
+  // Returns the next trial point: `guess` (an interpolation's root) when it lies in the bracket and
+  // moves less than half as far from the latest trial as the trial before last moved (Brent's
+  // safeguard: a guess creeping along a flat function gives way to the midpoint), else the secant's
+  // root (no guess), else the midpoint; a point closer than `min_step` to an end (or on it) is tried
+  // at that distance instead, so that once the estimates have converged one trial closes the bracket
+  // to 2·min_step.
+  double Next(double min_step, double guess) const {
+    double t = guess;
+    if (t >= lo && t <= hi && previous != kNoGuess && std::abs(t - previous) > 0.5 * move_before) t = 0.5 * (lo + hi);
+    if (!(t >= lo && t <= hi)) t = hi - f_hi * (hi - lo) / (f_hi - f_lo);
+    if (!(t >= lo && t <= hi) || hi - lo <= 2.0 * min_step) return 0.5 * (lo + hi);
+    return std::clamp(t, lo + min_step, hi - min_step);
   }
   // Moves the end on `t`'s side (`beyond`: the side of hi), halving the other end's value when the same end moves twice.
   void Update(double t, double f, bool beyond) {
+    move_before = last_move;
+    last_move = previous != kNoGuess ? std::abs(t - previous) : std::numeric_limits<double>::infinity();
+    previous = t;
     if (beyond) {
       hi = t;
       f_hi = f;
@@ -71,6 +90,42 @@ struct IllinoisBracket {
       last = -1;
     }
   }
+};
+
+// The cubic Hermite interpolant on [0, h] of the values f0, f1 and slopes s0, s1 at the ends, in u = t/h.
+class CubicHermite {
+ public:
+  CubicHermite(double h, double f0, double s0, double f1, double s1)
+      : a_(f0), b_(h * s0), c_(3.0 * (f1 - f0) - h * (2.0 * s0 + s1)), d_(2.0 * (f0 - f1) + h * (s0 + s1)) {}
+  // Returns u of a root in [0, 1] where the cubic rises through zero (for f0 ≤ 0 < f1).
+  double Root() const {
+    return Crossing([this](double u) { return Value(u); }, [this](double u) { return Slope(u); }, a_, Value(1.0));
+  }
+  // Returns u of the maximum in [0, 1] (for s0 > 0 > s1).
+  double Peak() const {
+    return Crossing([this](double u) { return -Slope(u); }, [this](double u) { return -Curvature(u); }, -b_,
+                    -Slope(1.0));
+  }
+
+ private:
+  double Value(double u) const { return a_ + u * (b_ + u * (c_ + u * d_)); }
+  double Slope(double u) const { return b_ + u * (2.0 * c_ + 3.0 * u * d_); }
+  double Curvature(double u) const { return 2.0 * c_ + 6.0 * u * d_; }
+  // Safeguarded Newton on f (f(0) = f_0 ≤ 0 < f(1) = f_1, slope df) from the chord's root.
+  template <class F, class DF>
+  static double Crossing(F f, DF df, double f_0, double f_1) {
+    double lo = 0.0, hi = 1.0, u = f_0 / (f_0 - f_1);
+    for (int iteration = 0; iteration < 40; ++iteration) {
+      const double value = f(u), slope = df(u);
+      (value > 0.0 ? hi : lo) = u;
+      double next = slope != 0.0 ? u - value / slope : 0.5 * (lo + hi);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      if (std::abs(next - u) <= 1e-15) return next;
+      u = next;
+    }
+    return u;
+  }
+  double a_, b_, c_, d_;  // p(u) = a + b·u + c·u² + d·u³
 };
 
 }  // namespace internal
