@@ -111,16 +111,18 @@ class CubicHermite {
   double Value(double u) const { return a_ + u * (b_ + u * (c_ + u * d_)); }
   double Slope(double u) const { return b_ + u * (2.0 * c_ + 3.0 * u * d_); }
   double Curvature(double u) const { return 2.0 * c_ + 6.0 * u * d_; }
-  // Safeguarded Newton on f (f(0) = f_0 ≤ 0 < f(1) = f_1, slope df) from the chord's root.
+  // Safeguarded Newton on f (f(0) = f_0 ≤ 0 < f(1) = f_1, slope df) from the chord's root, to a
+  // step or bracket below kTolerance (a guess for the next trial needs no more).
   template <class F, class DF>
   static double Crossing(F f, DF df, double f_0, double f_1) {
+    constexpr double kTolerance = 1e-10;
     double lo = 0.0, hi = 1.0, u = f_0 / (f_0 - f_1);
     for (int iteration = 0; iteration < 40; ++iteration) {
       const double value = f(u), slope = df(u);
       (value > 0.0 ? hi : lo) = u;
       double next = slope != 0.0 ? u - value / slope : 0.5 * (lo + hi);
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      if (std::abs(next - u) <= 1e-15) return next;
+      if (std::abs(next - u) <= kTolerance || hi - lo <= kTolerance) return next;
       u = next;
     }
     return u;
