@@ -64,6 +64,7 @@ void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e
 }
 
 void Plant::GuardSlopes(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& d) const {
+  // The same guards as Guards sets (an inactive guard has no slope, so no double-crossing search).
   d.fill(0.0);
   const PlantModes& m = s.mode;
   if (m.fork == ForkMode::kSliding) d[kForkStop] = -m.fork_direction * e.rate[1];
@@ -74,9 +75,9 @@ void Plant::GuardSlopes(const PlantState& s, const Kinematics& x, const Evaluati
       if (m.locked_gear != Gear::kNeutral) {
         d[kGearUnlock] = -SideOf(m.locked_gear) * v;
       } else {
-        d[kSyncPositive] = v;
-        d[kSyncNegative] = -v;
-        d[kDoggingEntry] = SideOf(position) * v;
+        if (m.passed_sync_side != 1) d[kSyncPositive] = v;
+        if (m.passed_sync_side != -1) d[kSyncNegative] = -v;
+        if (!s.dogging_done[Index(SideOf(position))]) d[kDoggingEntry] = SideOf(position) * v;
         d[kGearLock] = SideOf(position) * v;
       }
       if (ExactFree(s)) {

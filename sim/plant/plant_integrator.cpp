@@ -298,14 +298,16 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     s.x = x1;
     ++s.steps;
     s.peak_pressure_Pa = std::max({s.peak_pressure_Pa, x1.p1_Pa, x1.p2_Pa});
-    if (s.mode.passed_sync_side != 0 && s.mode.passed_sync_side * s.x.sleeve_position_m < sleeve_.sync_position_m())
-      s.mode.passed_sync_side = 0;
+    const bool back_inside =
+        s.mode.passed_sync_side != 0 && s.mode.passed_sync_side * s.x.sleeve_position_m < sleeve_.sync_position_m();
+    if (back_inside) s.mode.passed_sync_side = 0;
     if (recorder) recorder->OnStep(*this, before, s);
     if (!Healthy(s.x)) return {AdvanceStatus::kDiverged, "the plant state became non-finite or left the bounds"};
     if (!fired) {
       k1 = e1;
       g0 = g1;
-      d0 = d1;
+      if (back_inside) GuardSlopes(s, s.x, k1, d0);  // the synchronizer's guard is active again
+      else d0 = d1;
       continue;
     }
     // The fork, the sleeve and the detent segment switch independently: one located instant may switch
