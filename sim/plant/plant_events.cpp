@@ -1,4 +1,5 @@
-// The plant events: guard functions and their slopes, and the handling of each located event.
+// The plant events: guard functions and their slopes, and the handling of each located event (one
+// handler per contact kind: fork friction, blocker ring, chamfers, splines, end stops).
 
 #include <algorithm>
 #include <cmath>
