@@ -198,7 +198,7 @@ Plant::Located Plant::Locate(const PlantState& s, const Evaluation& k1, double d
   Located at;
   Kinematics x;
   Evaluation e;
-  GuardValues g, d;
+  GuardValues g, d{};  // d stays 0 for a guard without a slope
   for (int iteration = 0; iteration < 100 && b.hi - b.lo > kLocateTolerance_s; ++iteration) {
     const double width = b.hi - b.lo;
     const double guess = sloped ? b.lo + width * CubicHermite(width, value_lo, slope_lo, value_hi, slope_hi).Root()
