@@ -26,7 +26,8 @@ FrequencyResponse Assemble(const std::vector<double>& grid, std::vector<std::com
     double phase = std::arg(rational[i]);
     if (i > 0) phase += 2 * std::numbers::pi * std::round((previous - phase) / (2 * std::numbers::pi));
     previous = phase;
-    r.value[i] = rational[i] * std::polar(1.0, -grid[i] * delay_s);
+    // Without a delay the phasor is polar(1, −0) = (1, −0) for every ω: no sincos needed.
+    r.value[i] = rational[i] * (delay_s == 0.0 ? std::complex<double>(1.0, -0.0) : std::polar(1.0, -grid[i] * delay_s));
     r.magnitude[i] = std::abs(rational[i]);
     r.magnitude_dB[i] = 20.0 * std::log10(r.magnitude[i]);
     r.phase_deg[i] = (phase - grid[i] * delay_s) * kDegPerRad;
@@ -70,11 +71,20 @@ FrequencyResponse ComputeFrequencyResponse(const DiscreteTransferFunction& g, co
 }
 
 SensitivityResponses ComputeSensitivities(const FrequencyFunction& loop, const std::vector<double>& grid) {
+  std::vector<std::complex<double>> l(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i) l[i] = loop(grid[i]);
+  return ComputeSensitivities(grid, l);
+}
+
+SensitivityResponses ComputeSensitivities(const FrequencyResponse& open_loop) {
+  return ComputeSensitivities(open_loop.frequency_rad_per_s, open_loop.value);
+}
+
+SensitivityResponses ComputeSensitivities(const std::vector<double>& grid, const std::vector<std::complex<double>>& loop) {
   std::vector<std::complex<double>> s(grid.size()), t(grid.size());
   for (std::size_t i = 0; i < grid.size(); ++i) {
-    const std::complex<double> l = loop(grid[i]);
-    s[i] = 1.0 / (1.0 + l);
-    t[i] = l / (1.0 + l);
+    s[i] = 1.0 / (1.0 + loop[i]);
+    t[i] = loop[i] / (1.0 + loop[i]);
   }
   return {Assemble(grid, std::move(s), 0.0), Assemble(grid, std::move(t), 0.0)};
 }

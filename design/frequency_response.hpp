@@ -39,5 +39,10 @@ FrequencyResponse ComputeFrequencyResponse(const TransferFunction& g, const std:
 FrequencyResponse ComputeFrequencyResponse(const DiscreteTransferFunction& g, const std::vector<double>& grid_rad_per_s);
 /// Returns S and T of the unity-feedback loop with open loop f on the grid (rad/s).
 SensitivityResponses ComputeSensitivities(const FrequencyFunction& loop, const std::vector<double>& grid_rad_per_s);
+/// Returns S and T from the open loop's values on its grid (what the above computes, without evaluating it again).
+SensitivityResponses ComputeSensitivities(const FrequencyResponse& open_loop);
+/// Returns S and T from the open-loop values loop[i] = L(grid[i]) (sizes equal).
+SensitivityResponses ComputeSensitivities(const std::vector<double>& grid_rad_per_s,
+                                          const std::vector<std::complex<double>>& loop);
 
 }  // namespace dctsync::design

@@ -10,7 +10,11 @@ namespace dctsync::design {
 
 // The curves pass through the loop's own frequencies exactly.
 std::vector<double> ResponseGrid(const FrequencyFunction& f, const Margins& m, int points) {
-  std::vector<double> grid = DefaultGrid(f, points);
+  return ResponseGrid(f.NaturalRange(), m, points);
+}
+
+std::vector<double> ResponseGrid(std::pair<double, double> natural_range, const Margins& m, int points) {
+  std::vector<double> grid = LogGrid(natural_range.first, natural_range.second, points);
   const double lo = grid.front(), hi = grid.back();
   auto add = [&](double w) { if (w > lo && w < hi) grid.push_back(w); };
   for (const auto& c : m.gain_crossovers) add(c.frequency_rad_per_s);
@@ -33,13 +37,13 @@ LoopAnalysis Analyze(const PidController& controller, const Model& c, const Mode
   a.open_loop = loop;
   a.gain_limit = LargestStableGain(shape);
   a.closed_loop_stable = IsClosedLoopStable(loop);
-  a.margins = ComputeMargins(loop, o.margins);
+  const FrequencyFunction f = ToFrequencyFunction(loop);
+  const std::pair<double, double> range = f.NaturalRange();  // the margin grid's and the responses'
+  a.margins = ComputeMargins(f, SampleOnMarginGrid(f, range, o.margins), o.margins);
   if (!a.closed_loop_stable) a.margins.disk = DiskMarginFromAlpha(0.0, 0.0);  // no robustness to lose
   a.step = ClosedLoopStep(loop, o.step);
-  const FrequencyFunction f = ToFrequencyFunction(loop);
-  const std::vector<double> grid = ResponseGrid(f, a.margins, o.frequency_points);
-  a.open_loop_response = ComputeFrequencyResponse(f, grid);
-  a.sensitivities = ComputeSensitivities(f, grid);
+  a.open_loop_response = ComputeFrequencyResponse(f, ResponseGrid(range, a.margins, o.frequency_points));
+  a.sensitivities = ComputeSensitivities(a.open_loop_response);
   return a;
 }
 

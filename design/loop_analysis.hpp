@@ -1,6 +1,7 @@
 #pragma once
 // One-call analysis of a PID-family loop around a plant: open loop, k_max, margins, step, S/T.
 
+#include <utility>
 #include <variant>
 
 #include "design/discrete_transfer_function.hpp"
@@ -36,6 +37,8 @@ struct LoopAnalysis {
 /// Returns the log grid of the reported responses of loop `f` joined by its own frequencies
 /// (every crossover and the peaks of |S|, |T| and the disk margin in `m`).
 std::vector<double> ResponseGrid(const FrequencyFunction& f, const Margins& m, int points);
+/// Returns the same grid for a loop whose natural range is already known (f.NaturalRange()).
+std::vector<double> ResponseGrid(std::pair<double, double> natural_range, const Margins& m, int points);
 
 /// Analyses the continuous loop C(s)·P(s) (plant input delay included); throws
 /// std::invalid_argument for an invalid plant (ValidatePlant) or controller (Validate).

@@ -198,13 +198,18 @@ std::vector<double> MarginGrid(const FrequencyFunction& loop, std::pair<double, 
 }
 
 MarginGridSamples SampleOnMarginGrid(const FrequencyFunction& loop, const MarginOptions& options) {
-  MarginGridSamples s{MarginGrid(loop, options), {}, {}};
+  return SampleOnMarginGrid(loop, loop.NaturalRange(), options);
+}
+
+MarginGridSamples SampleOnMarginGrid(const FrequencyFunction& loop, std::pair<double, double> natural_range,
+                                     const MarginOptions& options) {
+  MarginGridSamples s{MarginGrid(loop, natural_range, options), {}, {}};
   const std::vector<double>& grid = s.frequency_rad_per_s;
   s.value.resize(grid.size());
   s.gain_above_one.resize(grid.size());
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const std::complex<double> rational = loop.Rational(grid[i]);
-    s.gain_above_one[i] = std::abs(rational) > 1.0;  // log|L| > 0
+    s.gain_above_one[i] = std::norm(rational) > 1.0;  // log|L| > 0 (|L|² > 1: no hypot)
     s.value[i] = rational * std::polar(1.0, -grid[i] * loop.delay_s);
   }
   return s;

@@ -82,6 +82,9 @@ struct MarginGridSamples {
 };
 /// Returns the loop sampled on MarginGrid(loop, options), each value as loop(w) computes it.
 MarginGridSamples SampleOnMarginGrid(const FrequencyFunction& loop, const MarginOptions& options = {});
+/// Returns the same samples for a loop whose natural range is already known (loop.NaturalRange()).
+MarginGridSamples SampleOnMarginGrid(const FrequencyFunction& loop, std::pair<double, double> natural_range,
+                                     const MarginOptions& options);
 /// Computes the margins of the loop from its samples on the margin grid (SampleOnMarginGrid's, or
 /// the same values computed another way, e.g. LoopFamily's); every refinement evaluates `loop`.
 Margins ComputeMargins(const FrequencyFunction& loop, const MarginGridSamples& samples, const MarginOptions& options);
