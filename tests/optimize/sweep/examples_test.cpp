@@ -12,7 +12,8 @@ namespace {
 TEST(SweepExamples, EveryExampleResolvesAndPlansItsCases) {
   const std::pair<const char*, std::size_t> expected[] = {{"temperature_slip.json", 25}, {"delay_detent.json", 11},
                                                           {"margin_map.json", 176}, {"table_5_1_monte_carlo.json", 1000},
-                                                          {"tornado_uncertain.json", 21}, {"delay_compensation.json", 200}};
+                                                          {"tornado_uncertain.json", 21}, {"delay_compensation.json", 200},
+                                                          {"post_release_clean.json", 400}};
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(DCTSYNC_SOURCE_DIR) + "/examples/sweeps")) {
     ++files;
