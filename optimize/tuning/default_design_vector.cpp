@@ -34,9 +34,15 @@ std::vector<DesignVariable> DefaultDesignVariables(const config::Config& base) {
     // K up to 3× the largest seed (0.3·K̃) reaches past the largest stable gain (≈2.8×, table 4.5)
     // in every state — the engaging state's soft 0.05·K̃ seed included, so that it can hold the
     // sleeve against the detent's push: the margin constraints, not the bounds, keep the loops
-    // stable. K_i = 0 (a PD) and K_d = 0 are allowed.
+    // stable. K_d = 0 is allowed, and K_i = 0 (a PD) except in Disengaging: that state ends when
+    // the fork has settled within settle_band of neutral, and the detent compensation's table may
+    // be off by half (the uncertainty set), ≈15 N at the groove. The P part alone leaves that
+    // ≈1.3 mm from neutral at the seed gain, outside the 0.5 mm band; the integral removes it at a
+    // rate ≈K_i (e ∝ exp(−K_i t)), so at a quarter of the seed's 52 1/s in ln(1.3/0.5)/13 ≈ 75 ms.
+    // Tuned to 6 1/s, it took ≈165 ms and the next gear missed its 0.5 s in 4 held-out draws.
+    const bool disengaging = i == 3;
     out.push_back({group + ".K_N_per_m", 0.1 * pid.K_N_per_m, 3.0 * largest_K});
-    out.push_back({group + ".Ki_per_s", 0.0, 4.0 * pid.Ki_per_s});
+    out.push_back({group + ".Ki_per_s", disengaging ? 0.25 * pid.Ki_per_s : 0.0, 4.0 * pid.Ki_per_s});
     out.push_back({group + ".Kd_s", 0.0, 3.0 * pid.Kd_s});
   }
   const auto& s = base.controller.sync;

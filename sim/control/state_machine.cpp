@@ -145,7 +145,7 @@ StateMachineOutputs StateMachine::Step(const StateMachineInputs& in) {
   const double target = Target();
   const int now = StatePhase(state_);
   if (now == 4 || now == 10) {
-    const double step = sm_.ramp_rate_m_per_s * ts_;
+    const double step = (now == 4 ? sm_.ramp_rate_m_per_s : sm_.disengaging_ramp_rate_m_per_s) * ts_;
     reference_m_ = reference_m_ < target ? std::min(reference_m_ + step, target) : std::max(reference_m_ - step, target);
   } else {
     reference_m_ = target;

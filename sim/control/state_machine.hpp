@@ -18,7 +18,7 @@
 //   d·2: held at d·l_synch (not used: the synchronization controller is force control)
 //   d·3: d·l_dogg,start       "to stabilise the sleeve where dogging may start" (section 5)
 //   d·4: ramp at ramp_rate from y1 at entry to d·end_stop (section 5: 0.1 mm/ms)
-//   5:   d·end_stop (not used)          10: ramp at ramp_rate from y1 at entry to 0
+//   5:   d·end_stop (not used)          10: ramp at disengaging_ramp_rate from y1 at entry to 0
 //   0:   0 (not used)
 // HandleCounter compares y1 with the state's target (the end of a ramp), so StateShift means the
 // fork has settled within settle_band of where the state is taking it for settle_time.

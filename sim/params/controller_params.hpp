@@ -237,8 +237,14 @@ struct ObserverParams {
 
 /// State machine (section 4.1, appendix C).
 struct StateMachineParams {
-  // Position reference ramp of ±4 and 10 (section 5: 0.1 mm/ms).
+  // Position reference ramp of ±4, Engaging (section 5: 0.1 mm/ms): the speed the sleeve hits the
+  // end stop with.
   double ramp_rate_m_per_s = 0.1;
+  // Position reference ramp of 10, Disengaging (section 5: the same 0.1 mm/ms). A parameter of its
+  // own: a slower ±4 ramp softens the end-stop impact, but the same ramp out of the gear reaches
+  // neutral later and delays the next gear (tuned to 0.05 m/s for both, the negative gear of
+  // param_variation_2 and of 4 held-out draws missed its 0.5 s; 2026-12-18).
+  double disengaging_ramp_rate_m_per_s = 0.1;
   // HandleCounter(): band around the reference and the time to stay in it before StateShift.
   // 0.5 mm: the sleeve comes into neutral at ≈0.35 m/s at the end of Disengaging (10) and the
   // detent stops it ≈0.3 mm past neutral (the ±0.3 mm groove of the detent table); with 0.2 mm the
@@ -266,6 +272,7 @@ struct StateMachineParams {
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
     v.Number("ramp_rate_m_per_s", s.ramp_rate_m_per_s, Rule::Positive(), "m/s");
+    v.Number("disengaging_ramp_rate_m_per_s", s.disengaging_ramp_rate_m_per_s, Rule::Positive(), "m/s");
     v.Number("settle_band_m", s.settle_band_m, Rule::Positive(), "m");
     v.Number("settle_time_s", s.settle_time_s, Rule::NonNegative(), "s");
     v.Number("sync_done_slip_rad_per_s", s.sync_done_slip_rad_per_s, Rule::Positive(), "rad/s");

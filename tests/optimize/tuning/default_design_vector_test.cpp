@@ -34,6 +34,22 @@ TEST(DefaultDesignVector, HasTheTwelveGainsSevenManualAndFourPostReleaseParamete
   EXPECT_NEAR(v.start()[0], 0.3 * 3.74e4, 0.01 * 0.3 * 3.74e4);  // K = 0.3·K̃ (REFERENCE T1)
 }
 
+// K_i may fall to 0 (a PD) in every state but Disengaging, whose integral has to remove the
+// detent table's error at neutral: there at least a quarter of the seed's 1/(2L).
+TEST(DefaultDesignVector, OnlyDisengagingKeepsAQuarterOfTheSeedsIntegralAction) {
+  const config::Config base = Baseline();
+  const auto vars = DefaultDesignVariables(base);
+  const DesignVector v(vars, base, "tune.variables");
+  for (int state = 0; state < 4; ++state) {
+    const int i = 3 * state + 1;
+    ASSERT_NE(vars[i].path.find(".Ki_per_s"), std::string::npos) << vars[i].path;
+    const bool disengaging = vars[i].path == "controller.transport.disengaging.Ki_per_s";
+    EXPECT_EQ(disengaging, state == 3);
+    EXPECT_NEAR(v.start()[i], 1.0 / (2 * 9.625e-3), 1e-9) << vars[i].path;  // table 4.5, REFERENCE T1
+    EXPECT_DOUBLE_EQ(vars[i].lower, disengaging ? 0.25 * v.start()[i] : 0.0) << vars[i].path;
+  }
+}
+
 TEST(DefaultDesignVector, PostReleaseMotionIsBoundedByTheEndStopSpeedAndTheDoggingZone) {
   const config::Config base = Baseline();
   const auto vars = DefaultDesignVariables(base);

@@ -137,6 +137,25 @@ TEST(StateMachine, TransitionSequenceForScriptedTrajectory) {
   EXPECT_NEAR(o.rot_speed_reference_rad_per_s, 75.0, 1e-12);
 }
 
+// Engaging (±4) and Disengaging (10) ramp at their own rates.
+TEST(StateMachine, EngagingAndDisengagingRampAtTheirOwnRates) {
+  Rig r;
+  r.params.state_machine.ramp_rate_m_per_s = 0.05;
+  r.params.state_machine.disengaging_ramp_rate_m_per_s = 0.2;
+  r.sm = StateMachine(MakeStateMachineGeometry(r.plant), r.params, r.plant);
+  r.Step(0.0, 300.0, Gear::kPositive);     // -> 1
+  r.Step(3.0e-3, 300.0, Gear::kPositive);  // -> 2
+  r.Step(3.2e-3, 0.0, Gear::kPositive);    // -> 3
+  StateMachineOutputs o = r.Step(4.1e-3, 0.0, Gear::kPositive);  // passed l_dogg,start + 0.5 mm -> 4
+  ASSERT_EQ(o.state, ControlState::kEngagingPositive);
+  EXPECT_NEAR(o.position_reference_m, 4.1e-3 + 0.05 * kTs, 1e-12);
+  o = r.Step(4.2e-3, 0.0, Gear::kNegative);  // -> 10, from y1 = 4.2 mm
+  ASSERT_EQ(o.state, ControlState::kDisengaging);
+  EXPECT_NEAR(o.position_reference_m, 4.2e-3 - 0.2 * kTs, 1e-12);
+  o = r.Step(4.0e-3, 0.0, Gear::kNegative);
+  EXPECT_NEAR(o.position_reference_m, 4.2e-3 - 2 * 0.2 * kTs, 1e-12);
+}
+
 // Fig. C.1: a change of request before engagement jumps to Disengaging from any of ±1 … ±4.
 TEST(StateMachine, RequestChangeBeforeEngagementDisengages) {
   for (int phase = 1; phase <= 4; ++phase) {
