@@ -5,10 +5,12 @@
 // validation set is complete, every transport margin is kept, the tuned controller is no worse
 // on the worst sync time, engagement time and sleeve speed at sync, and the exit status says
 // whether it lost a case the baseline engages. Issue 12's criteria that do not hold are printed,
-// not asserted (issue 12 stays open): engaging every case the baseline engages (with the case
-// generation 1 of 211 is lost, detent_wrong, 2026-12-17; 44 without it), clean engagements (the
-// thesis controller clashes in every case: the slip regrows under the drag before the dog
-// teeth), the worst end-stop speed and a 20 % better mean objective (19.0 %).
+// not asserted (issue 12 stays open): engaging every case the baseline engages (3 of 211 lost,
+// detent_wrong and two draws, whose negative gear engages 1-37 ms after the run's end, 2026-12-18;
+// 44 without the case generation), clean engagements (the thesis controller clashes in every
+// case: the slip regrows under the drag before the dog teeth), the worst end-stop speed (0.819
+// against 0.811 m/s) and a 20 % better mean objective (28.1 %; 17.8-28.8 % over eight seeds,
+// README).
 // (Release only: the sanitizer pass of scripts/test.sh excludes TuneAcceptance.)
 
 #include <gtest/gtest.h>
