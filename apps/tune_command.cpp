@@ -123,9 +123,16 @@ void RegisterTuneCommand(CLI::App& app, CommandBody& selected) {
                   << config::FormatNumber(v.baseline_mean_objective) << " (baseline) -> "
                   << config::FormatNumber(v.tuned_mean_objective) << ", " << v.tuned_aggregate.cases_engaged_cleanly
                   << " engaged cleanly (baseline " << v.baseline_aggregate.cases_engaged_cleanly << ")\n";
-        for (const auto& name : v.regressions)
+        for (const auto& name : v.regressions) {
           std::cerr << "dctsync tune: FAILED validation case " << name
-                    << ": the tuned controller does worse than the baseline there (see tune.json validation)\n";
+                    << ": the tuned controller does worse than the baseline there";
+          for (const auto& l : v.lost_reruns)
+            if (l.name == name)
+              std::cerr << (l.after_end_s ? " (run to " + config::FormatNumber(l.duration_s) + " s, its last gear engages " +
+                                                config::FormatNumber(std::round(1e4 * *l.after_end_s) / 10.0) + " ms after the case's end)"
+                                          : " (run to " + config::FormatNumber(l.duration_s) + " s, a gear still does not engage)");
+          std::cerr << " (see tune.json validation)\n";
+        }
         regressed = regressed || !v.regressions.empty();
       }
       return result.AllUsable() && !regressed ? kSuccess : kResultFailure;

@@ -1,5 +1,7 @@
 #include "optimize/tuning/validation.hpp"
 
+#include <algorithm>
+
 #include "optimize/parallel/parallel_map.hpp"
 #include "sim/config/format.hpp"
 #include "sim/config/input_error.hpp"
@@ -69,6 +71,33 @@ config::Config WithTunedLeaves(const DesignVector& vector, const config::Config&
   return vector.ApplyTo(config, x);
 }
 
+namespace {
+
+// The tuned controller on a case `kLostCaseExtension_s` longer than the case's own.
+LostCaseRerun RerunLonger(const TuningCase& c, const DesignVector& vector, const std::vector<double>& tuned_x) {
+  LostCaseRerun rerun;
+  rerun.name = c.name;
+  const double own_end_s = c.config.scenario.duration_s;
+  rerun.duration_s = own_end_s + kLostCaseExtension_s;
+  try {
+    config::Config config = WithTunedLeaves(vector, c.config, tuned_x);
+    config.scenario.duration_s = rerun.duration_s;
+    const auto result = sim::closed_loop::RunClosedLoop(config);
+    rerun.all_engaged = result.status == sim::closed_loop::RunStatus::kOk && !result.engagements.empty();
+    double last_s = 0.0;
+    for (const auto& e : result.engagements) {
+      rerun.all_engaged = rerun.all_engaged && e.engaged;
+      if (e.engaged) last_s = std::max(last_s, e.engaged_at_s);
+    }
+    if (rerun.all_engaged) rerun.after_end_s = last_s - own_end_s;
+  } catch (const config::InputError&) {
+    rerun.all_engaged = false;
+  }
+  return rerun;
+}
+
+}  // namespace
+
 ValidationResult RunValidation(const std::vector<TuningCase>& cases, const DesignVector& vector,
                                const std::vector<double>& tuned_x, const sim::TuneWeights& weights,
                                const std::vector<sim::StateLoopMargins>& margins_baseline,
@@ -97,6 +126,12 @@ ValidationResult RunValidation(const std::vector<TuningCase>& cases, const Desig
     tuned.push_back(v.tuned.score);
     if (EngagementGrade(v.tuned.score) < EngagementGrade(v.baseline.score)) r.regressions.push_back(v.name);
   }
+  std::vector<std::size_t> lost;
+  for (std::size_t i = 0; i < r.cases.size(); ++i)
+    if (r.cases[i].baseline.score.all_engaged && !r.cases[i].tuned.score.all_engaged) lost.push_back(i);
+  r.lost_reruns.resize(lost.size());
+  ParallelFor(
+      lost.size(), [&](std::size_t k) { r.lost_reruns[k] = RerunLonger(cases[lost[k]], vector, tuned_x); }, threads);
   r.baseline_aggregate = Aggregate(baseline, margins_baseline);
   r.tuned_aggregate = Aggregate(tuned, margins_tuned);
   auto mean = [](const std::vector<CaseScore>& s) {

@@ -2,6 +2,7 @@
 // Held-out validation: baseline and tuned controller on every built-in scenario (each with its own
 // settings, only the tuned leaves applied) and on draws the tuner never saw.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,18 @@ struct ValidationFigure {
   TraceExcerpt baseline, tuned;
 };
 
+/// A case in which the tuned controller lost an engagement the baseline made, run again with the
+/// tuned controller for longer: does the gear engage late, or never?
+struct LostCaseRerun {
+  std::string name;
+  double duration_s = 0.0;            // the rerun's end: the case's own plus kLostCaseExtension_s
+  bool all_engaged = false;           // every requested gear engaged by then
+  std::optional<double> after_end_s;  // when it did: the last engagement, after the case's own end
+};
+
+/// How much longer a lost case is rerun: the 0.6 s each gear of the chapter-5 schedule gets.
+inline constexpr double kLostCaseExtension_s = 0.6;
+
 /// The whole held-out validation of one operating point.
 struct ValidationResult {
   std::vector<ValidationCase> cases;  // built-in scenarios, then draws
@@ -45,7 +58,8 @@ struct ValidationResult {
   double baseline_mean_objective = 0.0, tuned_mean_objective = 0.0;
   // Cases where the tuned controller does worse than the baseline by EngagementGrade, by name.
   std::vector<std::string> regressions;
-  std::vector<ValidationFigure> figures;  // `normal` and the worst case
+  std::vector<LostCaseRerun> lost_reruns;  // the regressions with an engagement lost, in that order
+  std::vector<ValidationFigure> figures;   // `normal` and the worst case
 };
 
 /// One acceptance criterion of a tuned controller on the validation set (issue 12, "what must hold").

@@ -268,11 +268,18 @@ Json ValidationJson(const TunePointResult& p, const config::Config& base) {
   for (const auto& f : v.figures)
     figures.push_back({{"case", f.case_name}, {"why", f.why}, {"baseline", TraceJson(f.baseline)},
                        {"tuned", TraceJson(f.tuned)}});
+  Json lost_reruns = Json::array();
+  for (const auto& l : v.lost_reruns)
+    lost_reruns.push_back({{"case", l.name},
+                           {"duration_s", l.duration_s},
+                           {"all_engaged", l.all_engaged},
+                           {"after_end_s", l.after_end_s ? Json(*l.after_end_s) : Json(nullptr)}});
   return {{"validation_draws", count},
           {"draws", std::move(draws)},
           {"baseline", ValidationSideJson(v, false)},
           {"tuned", ValidationSideJson(v, true)},
           {"regressions", v.regressions},
+          {"lost_reruns", std::move(lost_reruns)},
           {"criteria", std::move(criteria)},
           {"figures", std::move(figures)}};
 }

@@ -51,6 +51,17 @@ void AddCriteria(html::HtmlPage& page, const Json& v) {
     page.Paragraph("Cases where the tuned controller does worse than the baseline (engaged → not, clean → unclean): " +
                    names + ". `dctsync tune` exits 1.");
   }
+  if (v.contains("lost_reruns") && !v.at("lost_reruns").empty()) {
+    std::vector<std::vector<Cell>> reruns;
+    for (const auto& l : v.at("lost_reruns")) {
+      const Json& after = l.at("after_end_s");
+      reruns.push_back({l.at("case").get<std::string>(), Cell(CellText(l.at("duration_s")), "num"),
+                        Cell(l.at("all_engaged").get<bool>() ? "yes" : "no", l.at("all_engaged").get<bool>() ? "pass" : "fail"),
+                        Cell(after.is_null() ? "—" : CellText(Json(1e3 * after.get<double>())), "num")});
+    }
+    page.Paragraph("The cases with a lost engagement, run again with the tuned controller for longer: late, or never?");
+    page.Table({"case", "run to (s)", "every gear engaged", "last engagement after the case's end (ms)"}, reruns);
+  }
 }
 
 void AddSummary(html::HtmlPage& page, const Json& v) {

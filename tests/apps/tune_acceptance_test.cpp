@@ -54,6 +54,14 @@ TEST(TuneAcceptance, DefaultTuneOnTheHeldOutCases) {
     baseline_sum += baseline[i]["objective"].get<double>();
     tuned_sum += tuned[i]["objective"].get<double>();
   }
+  // Each lost case, run again for longer by the tuner: late or never.
+  for (const auto& l : v["lost_reruns"])
+    std::cout << "  " << l["case"].get<std::string>() << " run to " << l["duration_s"].get<double>() << " s: "
+              << (l["all_engaged"].get<bool>() ? "engages " + std::to_string(1e3 * l["after_end_s"].get<double>()) +
+                                                     " ms after the case's end"
+                                               : std::string("a gear never engages"))
+              << "\n";
+  EXPECT_EQ(v["lost_reruns"].size(), static_cast<std::size_t>(lost));
   EXPECT_EQ(draws, 200);
   EXPECT_EQ(run.status, lost > 0 ? 1 : 0) << run.err;  // exit 1 names every lost case
   for (const char* metric : {"worst_sync_time_s", "worst_engagement_time_s"})

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "optimize/tuning/default_design_vector.hpp"
+#include "sim/closed_loop/closed_loop.hpp"
 #include "sim/config/config_loader.hpp"
 #include "sim/scenarios/builtin_scenarios.hpp"
 
@@ -76,6 +77,36 @@ std::map<std::string, bool> Verdicts(const ValidationResult& v) {
   std::map<std::string, bool> out;
   for (const auto& c : ValidationCriteria(v, 6.0, 45.0)) out[c.name] = c.pass;
   return out;
+}
+
+// A case that ends between the baseline's and a slower tuned controller's second engagement is a
+// lost case; run again for longer it engages, as late as a direct run of the longer case says.
+TEST(HeldOutValidation, ALostEngagementIsRerunLongerToTellLateFromNever) {
+  config::Config base = Resolve(std::nullopt, {});
+  const DesignVector vector = DefaultVector(base);
+  std::vector<double> slow = vector.start();  // the slowest engaging ramp: every gear engages later
+  for (std::size_t i = 0; i < slow.size(); ++i)
+    if (vector.variables()[i].path == "controller.state_machine.ramp_rate_m_per_s") slow[i] = vector.variables()[i].lower;
+  const config::Config normal = Resolve("normal", {});
+  const auto last_engaged_at_s = [](const config::Config& c) {
+    return sim::closed_loop::RunClosedLoop(c).engagements.back().engaged_at_s;
+  };
+  const double baseline_s = last_engaged_at_s(normal);
+  const double tuned_s = last_engaged_at_s(WithTunedLeaves(vector, normal, slow));
+  ASSERT_GT(tuned_s, baseline_s + 2e-3);
+  TuningCase short_case{"short_normal", normal, false, {}};
+  short_case.config.scenario.duration_s = 0.5 * (baseline_s + tuned_s);
+  const auto r = RunValidation({short_case}, vector, slow, base.tune.weights, {}, {}, 2);
+  ASSERT_EQ(r.regressions, std::vector<std::string>{"short_normal"});
+  ASSERT_EQ(r.lost_reruns.size(), 1u);
+  const LostCaseRerun& rerun = r.lost_reruns[0];
+  EXPECT_EQ(rerun.name, "short_normal");
+  EXPECT_DOUBLE_EQ(rerun.duration_s, short_case.config.scenario.duration_s + kLostCaseExtension_s);
+  EXPECT_TRUE(rerun.all_engaged);
+  ASSERT_TRUE(rerun.after_end_s.has_value());
+  EXPECT_NEAR(*rerun.after_end_s, tuned_s - short_case.config.scenario.duration_s, 1e-9);
+  // The baseline against itself loses nothing, so nothing is rerun.
+  EXPECT_TRUE(RunValidation({short_case}, vector, vector.start(), base.tune.weights, {}, {}, 2).lost_reruns.empty());
 }
 
 TEST(HeldOutValidation, CriteriaFollowTheirDefinitions) {
