@@ -3,14 +3,14 @@
 // the tuner's own verdicts. The run is bounded by evaluations, not by the wall clock
 // (tune.max_time_s raised), so it gives the same result on every machine. Asserted: the
 // validation set is complete, every transport margin is kept, the tuned controller is no worse
-// on the worst sync time, engagement time and sleeve speed at sync, and the exit status says
-// whether it lost a case the baseline engages. Issue 12's criteria that do not hold are printed,
-// not asserted (issue 12 stays open): engaging every case the baseline engages (3 of 211 lost,
-// detent_wrong and two draws, whose negative gear engages 1-37 ms after the run's end, 2026-12-18;
-// 44 without the case generation), clean engagements (the thesis controller clashes in every
-// case: the slip regrows under the drag before the dog teeth), the worst end-stop speed (0.819
-// against 0.811 m/s) and a 20 % better mean objective (28.1 %; 17.8-28.8 % over eight seeds,
-// README).
+// on the worst sync time, engagement time and sleeve speed at sync, its mean objective is at least
+// 20 % better (28.1 %, 2026-12-18; 17.8-28.8 % over eight seeds, README: the sleeve speed at sync
+// held in all eight), every lost case was rerun longer, and the exit status says whether it lost a
+// case the baseline engages. Issue 12's criteria that do not hold are printed, not asserted (issue
+// 12 stays open): engaging every case the baseline engages (3 of 211 lost, detent_wrong and two
+// draws, whose negative gear engages 1-37 ms after the run's end; 44 without the case
+// generation), clean engagements (the thesis controller clashes in every case: the slip regrows
+// under the drag before the dog teeth) and the worst end-stop speed (0.819 against 0.811 m/s).
 // (Release only: the sanitizer pass of scripts/test.sh excludes TuneAcceptance.)
 
 #include <gtest/gtest.h>
@@ -66,11 +66,8 @@ TEST(TuneAcceptance, DefaultTuneOnTheHeldOutCases) {
   EXPECT_EQ(run.status, lost > 0 ? 1 : 0) << run.err;  // exit 1 names every lost case
   for (const char* metric : {"worst_sync_time_s", "worst_engagement_time_s"})
     EXPECT_LE(Worst(tuned, metric), Worst(baseline, metric)) << metric;
-  // Not held reliably, so reported: the default tune's held-out worst cases follow 1e-6 changes of its
-  // constraints (2026-12-17, three runs of the merged tree: worst sleeve speed at sync 1.029, 0.816 and
-  // 0.796 m/s against the baseline's 0.952), like its lost cases above.
-  if (Worst(tuned, "worst_sleeve_speed_at_sync_m_per_s") > Worst(baseline, "worst_sleeve_speed_at_sync_m_per_s"))
-    std::cout << "not yet held: worst sleeve speed at sync above the baseline's\n";
+  EXPECT_LE(Worst(tuned, "worst_sleeve_speed_at_sync_m_per_s"), Worst(baseline, "worst_sleeve_speed_at_sync_m_per_s"));
+  EXPECT_LE(tuned_sum, 0.8 * baseline_sum);  // issue 12: the mean objective at least 20 % better
   EXPECT_GE(tune["tuned"]["aggregate"]["min_gain_margin_dB"].get<double>(), 6.0);
   EXPECT_GE(tune["tuned"]["aggregate"]["min_phase_margin_deg"].get<double>(), 45.0);
   for (const char* metric : {"worst_sync_time_s", "worst_engagement_time_s", "worst_sleeve_speed_at_sync_m_per_s",
