@@ -4,8 +4,8 @@
 // (tune.max_time_s raised), so it gives the same result on every machine. Asserted: the
 // validation set is complete, every transport margin is kept, the tuned controller is no worse
 // on the worst sync time, engagement time and sleeve speed at sync, its mean objective is at least
-// 20 % better (28.1 %, 2026-12-18; 17.8-28.8 % over eight seeds, README: the sleeve speed at sync
-// held in all eight), every lost case was rerun longer, and the exit status says whether it lost a
+// 20 % better (28.1 %, 2026-12-18; over twelve seeds from 32.8 % worse to 28.8 % better, README;
+// the sleeve speed at sync held in all twelve), every lost case was rerun longer, and the exit status says whether it lost a
 // case the baseline engages. Issue 12's criteria that do not hold are printed, not asserted (issue
 // 12 stays open): engaging every case the baseline engages (3 of 211 lost, detent_wrong and two
 // draws, whose negative gear engages 1-37 ms after the run's end; 44 without the case
