@@ -128,9 +128,11 @@ void RegisterTuneCommand(CLI::App& app, CommandBody& selected) {
                     << ": the tuned controller does worse than the baseline there";
           for (const auto& l : v.lost_reruns)
             if (l.name == name)
-              std::cerr << (l.after_end_s ? " (run to " + config::FormatNumber(l.duration_s) + " s, its last gear engages " +
-                                                config::FormatNumber(std::round(1e4 * *l.after_end_s) / 10.0) + " ms after the case's end)"
-                                          : " (run to " + config::FormatNumber(l.duration_s) + " s, a gear still does not engage)");
+              std::cerr << "; run to " << config::FormatNumber(l.duration_s) << " s, "
+                        << (l.after_end_s ? "its last gear engages " +
+                                                config::FormatNumber(std::round(1e4 * *l.after_end_s) / 10.0) +
+                                                " ms after the case's end"
+                                          : std::string("a gear still does not engage"));
           std::cerr << " (see tune.json validation)\n";
         }
         regressed = regressed || !v.regressions.empty();
