@@ -63,7 +63,10 @@ TEST(TuneAcceptance, DefaultTuneOnTheHeldOutCases) {
               << "\n";
   EXPECT_EQ(v["lost_reruns"].size(), static_cast<std::size_t>(lost));
   EXPECT_EQ(draws, 200);
-  EXPECT_EQ(run.status, lost > 0 ? 1 : 0) << run.err;  // exit 1 names every lost case
+  // Exit 1 names every lost case; it also says when the tuned point breaks a constraint of its tuning set.
+  bool usable = true;
+  for (const auto& point : tune["operating_points"]) usable = usable && point["tuned_usable"].get<bool>();
+  EXPECT_EQ(run.status, lost > 0 || !usable ? 1 : 0) << run.err;
   for (const char* metric : {"worst_sync_time_s", "worst_engagement_time_s"})
     EXPECT_LE(Worst(tuned, metric), Worst(baseline, metric)) << metric;
   EXPECT_LE(Worst(tuned, "worst_sleeve_speed_at_sync_m_per_s"), Worst(baseline, "worst_sleeve_speed_at_sync_m_per_s"));
