@@ -56,22 +56,8 @@ TraceExcerpt Excerpt(const std::function<config::Config()>& build) {
   return e;
 }
 
-}  // namespace
-
-int EngagementGrade(const CaseScore& score) {
-  if (!score.all_engaged) return 0;
-  return score.all_engaged_cleanly ? 2 : 1;
-}
-
-config::Config WithTunedLeaves(const DesignVector& vector, const config::Config& case_config,
-                               const std::vector<double>& x) {
-  config::Config config = case_config;
-  for (const auto& v : vector.variables())
-    if (v.path.rfind("controller.transport.", 0) == 0) config.controller.transport.derive_from_model = false;
-  return vector.ApplyTo(config, x);
-}
-
-namespace {
+// The baseline engaged every gear of the case and the tuned controller did not.
+bool LostEngagement(const ValidationCase& c) { return c.baseline.score.all_engaged && !c.tuned.score.all_engaged; }
 
 // The tuned controller on a case `kLostCaseExtension_s` longer than the case's own.
 LostCaseRerun RerunLonger(const TuningCase& c, const DesignVector& vector, const std::vector<double>& tuned_x) {
@@ -91,12 +77,25 @@ LostCaseRerun RerunLonger(const TuningCase& c, const DesignVector& vector, const
     }
     if (rerun.all_engaged) rerun.after_end_s = last_s - own_end_s;
   } catch (const config::InputError&) {
-    rerun.all_engaged = false;
+    // the configuration breaks a rule: not engaged (all_engaged stays false)
   }
   return rerun;
 }
 
 }  // namespace
+
+int EngagementGrade(const CaseScore& score) {
+  if (!score.all_engaged) return 0;
+  return score.all_engaged_cleanly ? 2 : 1;
+}
+
+config::Config WithTunedLeaves(const DesignVector& vector, const config::Config& case_config,
+                               const std::vector<double>& x) {
+  config::Config config = case_config;
+  for (const auto& v : vector.variables())
+    if (v.path.rfind("controller.transport.", 0) == 0) config.controller.transport.derive_from_model = false;
+  return vector.ApplyTo(config, x);
+}
 
 ValidationResult RunValidation(const std::vector<TuningCase>& cases, const DesignVector& vector,
                                const std::vector<double>& tuned_x, const sim::TuneWeights& weights,
@@ -128,7 +127,7 @@ ValidationResult RunValidation(const std::vector<TuningCase>& cases, const Desig
   }
   std::vector<std::size_t> lost;
   for (std::size_t i = 0; i < r.cases.size(); ++i)
-    if (r.cases[i].baseline.score.all_engaged && !r.cases[i].tuned.score.all_engaged) lost.push_back(i);
+    if (LostEngagement(r.cases[i])) lost.push_back(i);
   r.lost_reruns.resize(lost.size());
   ParallelFor(
       lost.size(), [&](std::size_t k) { r.lost_reruns[k] = RerunLonger(cases[lost[k]], vector, tuned_x); }, threads);
@@ -175,7 +174,7 @@ std::vector<ValidationCriterion> ValidationCriteria(const ValidationResult& v, d
   std::vector<std::string> lost, unclean_scenarios;
   int draws = 0, clean_draws = 0;
   for (const auto& c : v.cases) {
-    if (c.baseline.score.all_engaged && !c.tuned.score.all_engaged) lost.push_back(c.name);
+    if (LostEngagement(c)) lost.push_back(c.name);
     if (c.monte_carlo) {
       ++draws;
       clean_draws += c.tuned.score.all_engaged_cleanly ? 1 : 0;

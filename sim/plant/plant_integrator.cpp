@@ -156,10 +156,10 @@ double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const Gu
   auto search = [&](int slope_guard, auto in_group) {
     IllinoisBracket b{0.0, dt, d0[slope_guard], d1[slope_guard]};
     // The guard and its slope at the bracket's ends (b's values are the slopes, scaled by the Illinois rule).
-    double value_lo = g0[slope_guard], slope_lo = d0[slope_guard], value_hi = g1[slope_guard], slope_hi = d1[slope_guard];
+    GuardEnds ends{g0[slope_guard], d0[slope_guard], g1[slope_guard], d1[slope_guard]};
     for (int iteration = 0; iteration < kHiddenIterations && b.hi - b.lo > kHiddenResolution * dt; ++iteration) {
       const double width = b.hi - b.lo;
-      const double peak = b.lo + width * CubicHermite(width, value_lo, slope_lo, value_hi, slope_hi).Peak();
+      const double peak = b.lo + width * ends.Cubic(width).Peak();
       const double t = b.Next(0.5 * kHiddenResolution * dt, peak);
       Step(s, k1, t, x, e);
       Guards(s, x, e, g);
@@ -169,8 +169,7 @@ double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const Gu
           return;
         }
       GuardSlopes(s, x, e, d);
-      (d[slope_guard] <= 0.0 ? value_hi : value_lo) = g[slope_guard];
-      (d[slope_guard] <= 0.0 ? slope_hi : slope_lo) = d[slope_guard];
+      ends.Set(d[slope_guard] <= 0.0, g[slope_guard], d[slope_guard]);
       b.Update(t, d[slope_guard], d[slope_guard] <= 0.0);
     }
   };
@@ -194,22 +193,21 @@ Plant::Located Plant::Locate(const PlantState& s, const Evaluation& k1, double d
   const double g_start = g_lo;
   IllinoisBracket b{0.0, dt, g_lo, g_hi};
   const bool sloped = d_lo != 0.0 || d_hi != 0.0;
-  double value_lo = g_lo, slope_lo = d_lo, value_hi = g_hi, slope_hi = d_hi;  // the guard at the bracket's ends
+  GuardEnds ends{g_lo, d_lo, g_hi, d_hi};  // the guard at the bracket's ends
   Located at;
   Kinematics x;
   Evaluation e;
   GuardValues g, d{};  // d stays 0 for a guard without a slope
   for (int iteration = 0; iteration < 100 && b.hi - b.lo > kLocateTolerance_s; ++iteration) {
     const double width = b.hi - b.lo;
-    const double guess = sloped ? b.lo + width * CubicHermite(width, value_lo, slope_lo, value_hi, slope_hi).Root()
+    const double guess = sloped ? b.lo + width * ends.Cubic(width).Root()
                                 : IllinoisBracket::kNoGuess;
     const double tau = b.Next(0.5 * kLocateTolerance_s, guess);
     Step(s, k1, tau, x, e);
     Guards(s, x, e, g);
     if (sloped) GuardSlopes(s, x, e, d);
     const bool fired = Fires(g_start, g[guard]);
-    (fired ? value_hi : value_lo) = g[guard];
-    (fired ? slope_hi : slope_lo) = d[guard];
+    ends.Set(fired, g[guard], d[guard]);
     b.Update(tau, g[guard], fired);
     if (fired) {
       at.inside = true;

@@ -130,6 +130,17 @@ class CubicHermite {
   double a_, b_, c_, d_;  // p(u) = a + b·u + c·u² + d·u³
 };
 
+// A guard's value and slope at both ends of a bracket, and the cubic Hermite through them.
+struct GuardEnds {
+  double value_lo, slope_lo, value_hi, slope_hi;
+  // Sets the end on the side of hi (`hi`) or of lo to `value` and `slope`.
+  void Set(bool hi, double value, double slope) {
+    (hi ? value_hi : value_lo) = value;
+    (hi ? slope_hi : slope_lo) = slope;
+  }
+  CubicHermite Cubic(double width) const { return CubicHermite(width, value_lo, slope_lo, value_hi, slope_hi); }
+};
+
 }  // namespace internal
 
 // Forces, torques and the rates of [x_f, v_f, x_s, v_s, ω_i, impulse] at one instant.
