@@ -20,6 +20,8 @@ class Hydraulics {
   static double PressureAfter(double pressure_Pa, double request_Pa, double decay) {
     return request_Pa + (pressure_Pa - request_Pa) * decay;
   }
+  /// Returns dp/dt of eq. 2.1 in Pa/s for a line at `pressure_Pa` following `request_Pa`.
+  double PressureRate(double pressure_Pa, double request_Pa) const { return (request_Pa - pressure_Pa) / time_constant_s_; }
   /// Returns the piston force A_1·p_1 − A_2·p_2 in N (eq. 2.2).
   double PistonForce(double p1_Pa, double p2_Pa) const { return area_1_m2_ * p1_Pa - area_2_m2_ * p2_Pa; }
 

@@ -151,13 +151,15 @@ class Plant {
   void GuardSlopes(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& d) const;
   // Returns a step length ≤ dt at which a guard that is negative at both ends of the step from `s`
   // (guards g0, slopes d0) to the end (g1, d1) but rises and falls inside it has reached zero (a double
-  // crossing the ends do not show); dt if none.
+  // crossing the ends do not show); dt if none. A bracket whose ends bound the guard below zero
+  // (GuardEnds::StaysBelowZero) ends the search without a trial.
   double HiddenCrossing(const PlantState& s, const Evaluation& k1, const GuardValues& g0, const GuardValues& d0,
                         double dt, const GuardValues& g1, const GuardValues& d1) const;
   // A step length at which a guard has fired, with the state, forces and guards there.
   struct Located;
   // Locates where `guard` (value g_lo and slope d_lo at the start, g_hi and d_hi at dt; a slope 0 where
-  // GuardSlopes gives none) fires inside the step of length dt from `s`.
+  // GuardSlopes gives none) fires inside the step of length dt from `s`, to kLocateTolerance_s (a
+  // fired trial whose linear extrapolation puts the root within it ends the search).
   Located Locate(const PlantState& s, const Evaluation& k1, double dt, int guard, double g_lo, double d_lo,
                  double g_hi, double d_hi) const;
   // Handles the located event of `guard` at s.x: one handler per contact kind below.

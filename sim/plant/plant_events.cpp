@@ -65,11 +65,20 @@ void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e
 }
 
 void Plant::GuardSlopes(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& d) const {
-  // The same guards as Guards sets (an inactive guard has no slope, so no double-crossing search).
+  // The same guards as Guards sets (an inactive guard has no slope, so no double-crossing search);
+  // the chamfer's separation has none in closed form.
   d.fill(0.0);
   const PlantModes& m = s.mode;
-  if (m.fork == ForkMode::kSliding) d[kForkStop] = -m.fork_direction * e.rate[1];
   const double position = x.sleeve_position_m, v = x.sleeve_velocity_m_per_s;
+  // dF_fs/dt: F_fs is linear in positions and velocities (the rates' velocities and accelerations).
+  const double coupling_rate = coupling_.Force(e.rate[0], e.rate[1], e.rate[2], e.rate[3]);
+  if (m.fork == ForkMode::kSliding) {
+    d[kForkStop] = -m.fork_direction * e.rate[1];
+  } else {
+    const double piston_rate = hydraulics_.PistonForce(hydraulics_.PressureRate(x.p1_Pa, s.p1_valve_request_Pa),
+                                                       hydraulics_.PressureRate(x.p2_Pa, s.p2_valve_request_Pa));
+    d[kForkBreakaway] = (e.fork_other_N >= 0.0 ? 1.0 : -1.0) * (piston_rate - coupling_rate);
+  }
   switch (m.sleeve) {
     case SleeveMode::kFree: {
       d[kEndStop] = SideOf(position) * v;
@@ -92,7 +101,13 @@ void Plant::GuardSlopes(const PlantState& s, const Kinematics& x, const Evaluati
       d[kDoggingRetreat] = -m.side * v;
       d[kGearLock] = m.side * v;
       return;
-    default:
+    case SleeveMode::kBlocked:
+      // The sleeve rests: of F_s,r only F_fs changes; the slip changes with dω_i/dt.
+      d[kSynchronized] = -m.slip_sign_at_block * e.rate[4];
+      d[kBlockRelease] = -m.side * coupling_rate;
+      return;
+    case SleeveMode::kAtEndStop:
+      d[kEndStopRelease] = -m.side * coupling_rate;
       return;
   }
 }

@@ -144,6 +144,10 @@ void Plant::StepFree(const PlantState& s, const Evaluation& k1, double dt, doubl
 double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const GuardValues& g0, const GuardValues& d0,
                              double dt, const GuardValues& g1, const GuardValues& d1) const {
   GuardValues g, d;
+  auto sleeve_position_guard = [](int i) {
+    return i == kSyncPositive || i == kSyncNegative || i == kDoggingEntry || i == kDoggingRetreat || i == kGearLock ||
+           i == kGearUnlock || i == kEndStop || i == kDetentBreakpoint;
+  };
   // Guards negative at both ends that rise at the start and fall at the end have a maximum inside.
   std::array<bool, kGuardCount> rises_and_falls{};
   for (int i = 0; i < kGuardCount; ++i) rises_and_falls[i] = g0[i] < 0.0 && g1[i] < 0.0 && d0[i] > 0.0 && d1[i] < 0.0;
@@ -152,13 +156,14 @@ double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const Gu
   double shortest = dt;
   // Illinois search for the root of guard `slope_guard`'s slope, its trials at the maximum of the cubic
   // through the guard's values and slopes at the bracket's ends, returning early where any of `group`
-  // has reached zero. The sleeve-position guards (slope ±v_s) share their maximum, where v_s = 0.
+  // has reached zero, or once the bracket shows the guard staying below zero.
   auto search = [&](int slope_guard, auto in_group) {
     IllinoisBracket b{0.0, dt, d0[slope_guard], d1[slope_guard]};
     // The guard and its slope at the bracket's ends (b's values are the slopes, scaled by the Illinois rule).
     GuardEnds ends{g0[slope_guard], d0[slope_guard], g1[slope_guard], d1[slope_guard]};
     for (int iteration = 0; iteration < kHiddenIterations && b.hi - b.lo > kHiddenResolution * dt; ++iteration) {
       const double width = b.hi - b.lo;
+      if (ends.StaysBelowZero(width)) return;
       const double peak = b.lo + width * ends.Cubic(width).Peak();
       const double t = b.Next(0.5 * kHiddenResolution * dt, peak);
       Step(s, k1, t, x, e);
@@ -173,12 +178,15 @@ double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const Gu
       b.Update(t, d[slope_guard], d[slope_guard] <= 0.0);
     }
   };
-  if (rises_and_falls[kForkStop]) search(kForkStop, [](int i) { return i == kForkStop; });
-  for (int i = 0; i < kGuardCount; ++i)
-    if (i != kForkStop && rises_and_falls[i]) {
-      search(i, [&](int j) { return j != kForkStop && rises_and_falls[j]; });
-      break;
-    }
+  // The sleeve-position guards (slope ±v_s) share their maximum, where v_s = 0, and those rising
+  // together differ by constants: the highest decides for them all. Every other guard is searched alone.
+  int highest = -1;
+  for (int i = 0; i < kGuardCount; ++i) {
+    if (!rises_and_falls[i]) continue;
+    if (!sleeve_position_guard(i)) search(i, [i](int j) { return j == i; });
+    else if (highest < 0 || g0[i] > g0[highest]) highest = i;
+  }
+  if (highest >= 0) search(highest, [&](int j) { return sleeve_position_guard(j) && rises_and_falls[j]; });
   return shortest;
 }
 
@@ -200,7 +208,8 @@ Plant::Located Plant::Locate(const PlantState& s, const Evaluation& k1, double d
   GuardValues g, d{};  // d stays 0 for a guard without a slope
   for (int iteration = 0; iteration < 100 && b.hi - b.lo > kLocateTolerance_s; ++iteration) {
     const double width = b.hi - b.lo;
-    const double guess = sloped ? b.lo + width * ends.Cubic(width).Root()
+    // Aimed half a tolerance beyond the cubic's root, so that a converged guess fires and ends the search.
+    const double guess = sloped ? b.lo + width * ends.Cubic(width).Root() + 0.5 * kLocateTolerance_s
                                 : IllinoisBracket::kNoGuess;
     const double tau = b.Next(0.5 * kLocateTolerance_s, guess);
     Step(s, k1, tau, x, e);
@@ -214,6 +223,7 @@ Plant::Located Plant::Locate(const PlantState& s, const Evaluation& k1, double d
       at.x = x;
       at.e = e;
       at.g = g;
+      if (WithinToleranceOfRoot(g[guard], d[guard])) break;
     }
   }
   at.dt = b.hi;
@@ -268,15 +278,29 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     double tau = dt;
     int first = -1;  // the guard that fires first
     Located earliest;
-    for (int i = 0; i < kGuardCount; ++i)
-      if (Fires(g0[i], g1[i])) {
-        Located at = Locate(s, k1, dt, i, g0[i], d0[i], g1[i], d1[i]);
-        if (first < 0 || at.dt < tau) {
-          tau = at.dt;
-          first = i;
-          earliest = at;
-        }
+    GuardValues d_earliest;  // the slopes at the earliest located instant, once a later guard needs them
+    bool have_slopes = false;
+    auto keep_if_earlier = [&](int guard, const Located& at) {
+      if (first >= 0 && at.dt >= tau) return;
+      tau = at.dt;
+      first = guard;
+      earliest = at;
+      have_slopes = false;
+    };
+    for (int i = 0; i < kGuardCount; ++i) {
+      if (!Fires(g0[i], g1[i])) continue;
+      if (first < 0 || !earliest.inside) {
+        keep_if_earlier(i, Locate(s, k1, dt, i, g0[i], d0[i], g1[i], d1[i]));
+        continue;
       }
+      // Another guard comes first only if it has fired by the earliest located instant, and shares that
+      // instant if it fired within the location tolerance before it; else it is located before it.
+      if (!Fires(g0[i], earliest.g[i])) continue;
+      if (!have_slopes) GuardSlopes(s, earliest.x, earliest.e, d_earliest);
+      have_slopes = true;
+      if (WithinToleranceOfRoot(earliest.g[i], d_earliest[i])) continue;
+      keep_if_earlier(i, Locate(s, k1, tau, i, g0[i], d0[i], earliest.g[i], d_earliest[i]));
+    }
     const bool fired = first >= 0;
     if (fired && tau < dt) {
       x1 = earliest.x;

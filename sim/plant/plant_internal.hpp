@@ -36,6 +36,10 @@ constexpr double kHiddenResolution = 0x1.0p-20;
 // released exactly at its boundary and is pushed back into it).
 inline bool Fires(double g_start, double g_end) { return (g_start < 0.0 && g_end >= 0.0) || (g_start == 0.0 && g_end > 0.0); }
 
+// True when a guard that has fired with value g ≥ 0 and slope d crossed zero less than the location
+// tolerance ago (its linear extrapolation back; the curvature's share is of order (g/d)², negligible).
+inline bool WithinToleranceOfRoot(double g, double d) { return d > 0.0 && g <= d * kLocateTolerance_s; }
+
 inline int SideOf(double position_m) { return position_m >= 0.0 ? 1 : -1; }
 inline std::size_t Index(int side) { return side > 0 ? 0 : 1; }
 inline Gear GearOf(int side) { return side > 0 ? Gear::kPositive : Gear::kNegative; }
@@ -101,6 +105,8 @@ class CubicHermite {
   double Root() const {
     return Crossing([this](double u) { return Value(u); }, [this](double u) { return Slope(u); }, a_, Value(1.0));
   }
+  // True when the cubic curves downwards on all of [0, 1].
+  bool Concave() const { return Curvature(0.0) < 0.0 && Curvature(1.0) < 0.0; }
   // Returns u of the maximum in [0, 1] (for s0 > 0 > s1).
   double Peak() const {
     return Crossing([this](double u) { return -Slope(u); }, [this](double u) { return -Curvature(u); }, -b_,
@@ -139,6 +145,13 @@ struct GuardEnds {
     (hi ? slope_hi : slope_lo) = slope;
   }
   CubicHermite Cubic(double width) const { return CubicHermite(width, value_lo, slope_lo, value_hi, slope_hi); }
+  // True when a guard rising at lo (slope_lo > 0) and falling at hi (slope_hi ≤ 0), a bracket `width`
+  // apart, stays below zero between them as a concave function must: its tangents at both ends meet
+  // below zero, and the cubic through the ends is concave too (the curvature the ends imply).
+  bool StaysBelowZero(double width) const {
+    const double meet = (value_hi - value_lo - slope_hi * width) / (slope_lo - slope_hi);
+    return value_lo + slope_lo * meet < 0.0 && Cubic(width).Concave();
+  }
 };
 
 }  // namespace internal
