@@ -1,9 +1,11 @@
 // The root finders of the plant's event location (sim/plant/plant_internal.hpp): the cubic Hermite
 // interpolant's root and maximum against cubics whose roots are known (the interpolant of a cubic is
-// the cubic itself), and the bracket's trial points near its ends.
+// the cubic itself), the bracket's trial points near its ends, the bound that ends a double-crossing
+// search and the test that ends a location.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/plant/plant_internal.hpp"
@@ -86,6 +88,45 @@ TEST(IllinoisBracket, AGuessCreepingAlongAFlatFunctionGivesWayToTheMidpoint) {
   c.Update(c.Next(1e-13, 0.4), -0.001, false);
   c.Update(c.Next(1e-13, 0.401), -1e-6, false);
   EXPECT_DOUBLE_EQ(c.Next(1e-13, 0.401001), 0.401001);
+}
+
+TEST(GuardEnds, AConcaveGuardIsBoundBelowZeroByItsTangents) {
+  // The parabola g(t) = m − c·(t − t*)² on [0, h] peaks at m: its tangents at both ends meet above m,
+  // at m + c·(t* − 0)(h − t*) (for these numbers), so the bound holds exactly when that is below zero.
+  const double h = 3e-3, peak_at = 1.2e-3, c = 4e3;
+  auto ends = [&](double m) {
+    auto g = [&](double t) { return m - c * (t - peak_at) * (t - peak_at); };
+    auto d = [&](double t) { return -2.0 * c * (t - peak_at); };
+    return GuardEnds{g(0.0), d(0.0), g(h), d(h)};
+  };
+  const double tangent_excess = c * peak_at * (h - peak_at);  // 8.64e-3
+  EXPECT_TRUE(ends(-1e-4 - tangent_excess).StaysBelowZero(h));
+  EXPECT_FALSE(ends(1e-4 - tangent_excess).StaysBelowZero(h));  // peak below zero, but the bound cannot tell
+  EXPECT_FALSE(ends(1e-4).StaysBelowZero(h));                   // the guard crosses zero twice
+}
+
+TEST(GuardEnds, AGuardWithAConvexStretchIsNotBound) {
+  // g(t) = −1 + 3·t·e^(−2t) − 0.2·t on [0, 3] (a transient, then a slow decline that flattens): rises
+  // at 0 and falls at 3; its cubic through the ends curves upwards at 3, so no tangent bound is claimed.
+  auto g = [](double t) { return -1.0 + 3.0 * t * std::exp(-2.0 * t) - 0.2 * t; };
+  auto d = [](double t) { return 3.0 * std::exp(-2.0 * t) * (1.0 - 2.0 * t) - 0.2; };
+  const GuardEnds ends{g(0.0), d(0.0), g(3.0), d(3.0)};
+  ASSERT_GT(d(0.0), 0.0);
+  ASSERT_LT(d(3.0), 0.0);
+  // Its tangents meet below its maximum (≈ −0.540 near t = 0.45), so they alone would bound it wrongly.
+  const double meet = (g(3.0) - g(0.0) - d(3.0) * 3.0) / (d(0.0) - d(3.0));
+  double maximum = g(0.0);
+  for (int i = 1; i <= 3000; ++i) maximum = std::max(maximum, g(i * 1e-3));
+  ASSERT_LT(g(0.0) + d(0.0) * meet, maximum);
+  EXPECT_FALSE(ends.Cubic(3.0).Concave());
+  EXPECT_FALSE(ends.StaysBelowZero(3.0));
+}
+
+TEST(EventLocation, AFiredGuardIsWithinToleranceWhenItsLinearExtrapolationSaysSo) {
+  // Slope 2 (per s): fired by 2·kLocateTolerance_s·0.9 is within, by 2·kLocateTolerance_s·1.1 not.
+  EXPECT_TRUE(WithinToleranceOfRoot(2.0 * kLocateTolerance_s * 0.9, 2.0));
+  EXPECT_FALSE(WithinToleranceOfRoot(2.0 * kLocateTolerance_s * 1.1, 2.0));
+  EXPECT_FALSE(WithinToleranceOfRoot(0.0, -1.0));  // falling: the crossing was not from below
 }
 
 }  // namespace
