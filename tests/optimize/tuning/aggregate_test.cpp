@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <string>
 
 namespace dctsync::optimize {
 namespace {
@@ -33,11 +35,22 @@ CensoredEngagement Engagement(bool engaged, double t_eng, double t_sync, double 
   return e;
 }
 
+// A stable loop with K = 1 N/m and the given margins (a margin not found: nullopt).
+sim::StateLoopMargins Margins(const std::string& state, std::optional<double> gain_margin_dB, double phase_margin_deg) {
+  sim::StateLoopMargins m;
+  m.state = state;
+  m.K_N_per_m = 1.0;
+  m.stable = true;
+  m.gain_margin_dB = gain_margin_dB;
+  m.phase_margin_deg = phase_margin_deg;
+  return m;
+}
+
 TEST(Aggregate, WorstCasesOverEveryEngagementAndInfinityForAMissingOne) {
   CaseScore a{true, true, 1.0, {Engagement(true, 0.3, 0.2, 0.05, 0.3), Engagement(true, 0.25, 0.15, 0.08, 0.2)}, false, "positive: not clean"};
   CaseScore b{true, false, 9.0, {Engagement(false, 0.6, 0.4, 0.02, 0.0)}, false, "positive: not engaged"};
-  sim::StateLoopMargins m1{"before_sync", 1.0, 0.0, 0.0, true, 9.0, 50.0};
-  sim::StateLoopMargins m2{"engaging", 1.0, 0.0, 0.0, true, std::nullopt, 47.0};
+  const sim::StateLoopMargins m1 = Margins("before_sync", 9.0, 50.0);
+  const sim::StateLoopMargins m2 = Margins("engaging", std::nullopt, 47.0);
   const AggregateMetrics all = Aggregate({a}, {m1, m2});
   EXPECT_TRUE(all.all_engaged);
   EXPECT_DOUBLE_EQ(all.worst_engagement_time_s, 0.3);
