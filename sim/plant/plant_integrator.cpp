@@ -143,7 +143,6 @@ void Plant::StepFree(const PlantState& s, const Evaluation& k1, double dt, doubl
 
 double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const GuardValues& g0, const GuardValues& d0,
                              double dt, const GuardValues& g1, const GuardValues& d1) const {
-  GuardValues g, d;
   auto sleeve_position_guard = [](int i) {
     return i == kSyncPositive || i == kSyncNegative || i == kDoggingEntry || i == kDoggingRetreat || i == kGearLock ||
            i == kGearUnlock || i == kEndStop || i == kDetentBreakpoint;
@@ -151,13 +150,14 @@ double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const Gu
   // Guards negative at both ends that rise at the start and fall at the end have a maximum inside.
   std::array<bool, kGuardCount> rises_and_falls{};
   for (int i = 0; i < kGuardCount; ++i) rises_and_falls[i] = g0[i] < 0.0 && g1[i] < 0.0 && d0[i] > 0.0 && d1[i] < 0.0;
-  Kinematics x;
-  Evaluation e;
   double shortest = dt;
   // Illinois search for the root of guard `slope_guard`'s slope, its trials at the maximum of the cubic
   // through the guard's values and slopes at the bracket's ends, returning early where any of `group`
   // has reached zero, or once the bracket shows the guard staying below zero.
   auto search = [&](int slope_guard, auto in_group) {
+    Kinematics x;
+    Evaluation e;
+    GuardValues g, d;
     IllinoisBracket b{0.0, dt, d0[slope_guard], d1[slope_guard]};
     // The guard and its slope at the bracket's ends (b's values are the slopes, scaled by the Illinois rule).
     GuardEnds ends{g0[slope_guard], d0[slope_guard], g1[slope_guard], d1[slope_guard]};
@@ -250,6 +250,7 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
   // located events chatter (a Zeno sequence) and time no longer advances.
   const double span_steps = std::max(0.0, t_end_s - s.x.t_s) / simulation_.max_step_s;
   const std::uint64_t step_budget = s.steps + static_cast<std::uint64_t>(16.0 * span_steps) + kStallSteps;
+  Located earliest;  // set in a step once a guard has fired there (read only then)
   while (s.x.t_s < t_end_s) {
     if (s.steps > step_budget) return {AdvanceStatus::kStalled, "the integrator stalled: located events chatter"};
     ApplyArrivedRequests(s);
@@ -276,8 +277,7 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
       GuardSlopes(s, x1, e1, d1);
     }
     double tau = dt;
-    int first = -1;  // the guard that fires first
-    Located earliest;
+    int first = -1;  // the guard that fires first, located as `earliest`
     GuardValues d_earliest;  // the slopes at the earliest located instant, once a later guard needs them
     bool have_slopes = false;
     auto keep_if_earlier = [&](int guard, const Located& at) {
