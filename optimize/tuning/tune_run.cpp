@@ -8,6 +8,7 @@
 
 #include "optimize/parallel/parallel_map.hpp"
 #include "optimize/solver/optimizer.hpp"
+#include "optimize/solver/random.hpp"
 #include "optimize/tuning/case_generation.hpp"
 #include "optimize/tuning/default_design_vector.hpp"
 #include "sim/config/format.hpp"
@@ -216,9 +217,11 @@ Options RoundOptions(const Options& full, double share, int evaluations_spent, d
   return o;
 }
 
-TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolver& resolve,
-                                   const std::vector<std::string>& point, const TuneProgressCallback& progress,
-                                   TuneProgress state, int& evaluations) {
+// One tune of an operating point: the solves of the case generation, the line scan and the Pareto
+// front (no validation).
+TunePointResult TuneMember(const config::Config& base, const CaseResolver& resolve,
+                           const std::vector<std::string>& point, const TuneProgressCallback& progress,
+                           TuneProgress state, int& evaluations) {
   const auto started = std::chrono::steady_clock::now();
   const auto seconds_since_start = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -287,9 +290,71 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
   evaluations += base.tune.line_scan_points;
   if (base.tune.pareto_points > 0)
     r.pareto = ParetoFront(r.baseline_config, cases, r.variables, problem.goal(), r.tuned_x, full, threads, evaluations);
-  r.validation = RunValidation(BuildValidationCases(r.baseline_config, resolve, point), problem.vector(),
-                               r.tuned.valid ? r.tuned_x : r.baseline_x, problem.goal().weights, r.baseline.margins,
-                               r.tuned.valid ? r.tuned.margins : r.baseline.margins, threads);
+  return r;
+}
+
+// Baseline and the tuned point of `r` (the baseline's where the tuned one is invalid) on `cases`.
+ValidationResult Judge(const TunePointResult& r, const std::vector<TuningCase>& cases, int threads) {
+  const bool valid = r.tuned.valid;
+  return RunValidation(cases, DesignVector(r.variables, r.baseline_config, "tune.variables"),
+                       valid ? r.tuned_x : r.baseline_x, GoalOf(r.baseline_config.tune).weights, r.baseline.margins,
+                       valid ? r.tuned.margins : r.baseline.margins, threads);
+}
+
+// Member k's seed: `seed` itself for the first, a derived one for every other.
+std::uint64_t MemberSeed(std::uint64_t seed, int k) {
+  constexpr std::uint64_t kEnsembleStream = 0x656e'7365'0000'0000ULL;
+  return k == 0 ? seed : DeriveSeed(seed, kEnsembleStream + static_cast<std::uint64_t>(k));
+}
+
+// The tune.ensemble tunes of an operating point, the one that does best on the selection draws
+// (usable first, then the fewest engagements lost to the baseline, then the mean objective), and
+// its held-out validation.
+TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolver& resolve,
+                                   const std::vector<std::string>& point, const TuneProgressCallback& progress,
+                                   TuneProgress state, int& evaluations) {
+  const int members = base.tune.ensemble;
+  const int threads = ResolveThreadCount(base.tune.threads);
+  const config::Config at_point = resolve(std::nullopt, point);
+  const std::vector<TuningCase> selection = members > 1 ? BuildSelectionCases(at_point, resolve, point)
+                                                        : std::vector<TuningCase>{};
+  state.members = members;
+  std::optional<TunePointResult> chosen;
+  std::vector<EnsembleMember> ensemble;
+  std::size_t best = 0;
+  auto better = [](const EnsembleMember& a, const EnsembleMember& b) {
+    if (a.usable != b.usable) return a.usable;
+    if (a.selection_lost != b.selection_lost) return a.selection_lost < b.selection_lost;
+    return a.selection_mean_objective < b.selection_mean_objective;
+  };
+  for (int k = 0; k < members; ++k) {
+    config::Config member_base = base;
+    member_base.seed = MemberSeed(base.seed, k);
+    member_base.tune.max_time_s = base.tune.max_time_s / members;
+    std::vector<std::string> member_point = point;
+    if (k > 0) member_point.push_back("seed=" + std::to_string(member_base.seed));
+    state.member = k;
+    const int before = evaluations;
+    TunePointResult r = TuneMember(member_base, resolve, member_point, progress, state, evaluations);
+    EnsembleMember m{member_base.seed, r.tuned_usable, r.tuned.objective, evaluations - before, 0, 0.0, 0.0, false};
+    if (!selection.empty()) {
+      const ValidationResult v = Judge(r, selection, threads);
+      m.selection_lost = static_cast<int>(std::count_if(v.cases.begin(), v.cases.end(), LostEngagement));
+      m.selection_mean_objective = v.tuned_mean_objective;
+      m.selection_baseline_mean_objective = v.baseline_mean_objective;
+    }
+    const bool best_so_far = ensemble.empty() || better(m, ensemble[best]);
+    ensemble.push_back(m);
+    if (best_so_far) {
+      best = ensemble.size() - 1;
+      chosen = std::move(r);
+    }
+  }
+  ensemble[best].chosen = true;
+  TunePointResult r = std::move(*chosen);
+  r.operating_point = point;
+  r.ensemble = std::move(ensemble);
+  r.validation = Judge(r, BuildValidationCases(at_point, resolve, point), threads);
   return r;
 }
 

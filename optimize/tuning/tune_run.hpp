@@ -3,6 +3,7 @@
 // design vector over the tuning set, scan the objective along the line baseline → tuned, and
 // optionally trace the Pareto front engagement time vs end-stop speed.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,18 @@ struct ParetoPoint {
   TuningEvaluation evaluation;
 };
 
+/// One tune of the ensemble (tune.ensemble) and how it did on the selection draws.
+struct EnsembleMember {
+  std::uint64_t seed = 0;              // its tuning draws', solvers' and scenarios' contact draws' seed
+  bool usable = false;                 // every constraint of its final tuning set met
+  double tuning_objective = 0.0;       // on its final tuning set
+  int evaluations = 0;                 // its solves' and screening's
+  int selection_lost = 0;              // selection draws the baseline engages and it does not
+  double selection_mean_objective = 0.0;           // its mean case objective on the selection draws
+  double selection_baseline_mean_objective = 0.0;  // the baseline's there
+  bool chosen = false;
+};
+
 /// The result of tuning one operating point.
 struct TunePointResult {
   std::vector<std::string> operating_point;  // the "PATH=VALUE" overrides of this point (empty: the base)
@@ -67,6 +80,7 @@ struct TunePointResult {
   std::vector<LineScanPoint> line_scan;
   std::vector<ParetoPoint> pareto;
   ValidationResult validation;  // held out: built-in scenarios and tune.validation_draws draws
+  std::vector<EnsembleMember> ensemble;  // every tune of the ensemble, in order; the chosen one's details above
 };
 
 /// The whole `dctsync tune` result.
@@ -82,6 +96,7 @@ struct TuneResult {
 struct TuneProgress {
   Progress solver;             // the solver's own progress (evaluations, best objective, elapsed)
   int point = 0, points = 1;   // operating point index and count
+  int member = 0, members = 1;  // tune of the ensemble and their count
   int round = 0, rounds = 1;   // solve of the case generation, and the most there may be
   int tuning_cases = 0;        // the tuning set's size in this solve
   int evaluations_before = 0;  // spent by this point's earlier solves

@@ -48,4 +48,9 @@ std::vector<TuningCase> BuildValidationCases(const config::Config& base, const C
   return cases;
 }
 
+std::vector<TuningCase> BuildSelectionCases(const config::Config& base, const CaseResolver& resolve,
+                                            const std::vector<std::string>& extra_sets) {
+  return DrawnCases(resolve(std::nullopt, extra_sets), DrawStream::kSelection, base.tune.selection_draws, "selection_");
+}
+
 }  // namespace dctsync::optimize

@@ -50,4 +50,9 @@ std::vector<TuningCase> BuildScreeningCases(const config::Config& base, const Ca
 std::vector<TuningCase> BuildValidationCases(const config::Config& base, const CaseResolver& resolve,
                                              const std::vector<std::string>& extra_sets);
 
+/// Returns the ensemble's selection set: tune.selection_draws draws of the selection stream on the
+/// base scenario (neither tuned on nor validated on).
+std::vector<TuningCase> BuildSelectionCases(const config::Config& base, const CaseResolver& resolve,
+                                            const std::vector<std::string>& extra_sets);
+
 }  // namespace dctsync::optimize

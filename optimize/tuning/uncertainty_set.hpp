@@ -36,8 +36,12 @@ struct UncertaintyDraw {
   std::vector<double> values;
 };
 
-/// Independent streams of draws: the tuning set's and the held-out validation's.
-enum class DrawStream : std::uint64_t { kTuning = 0x7475'6e65'0000'0000ULL, kValidation = 0x7661'6c69'0000'0000ULL };
+/// Independent streams of draws: the tuning set's, the held-out validation's and the ensemble's selection.
+enum class DrawStream : std::uint64_t {
+  kTuning = 0x7475'6e65'0000'0000ULL,
+  kValidation = 0x7661'6c69'0000'0000ULL,
+  kSelection = 0x7365'6c65'0000'0000ULL,
+};
 
 /// Returns draw `index` of `stream` from DeriveSeed(seed, stream + index): each value uniform in its range.
 UncertaintyDraw Draw(const std::vector<UncertainParameter>& set, std::uint64_t seed, DrawStream stream, int index);

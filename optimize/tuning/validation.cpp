@@ -56,9 +56,6 @@ TraceExcerpt Excerpt(const std::function<config::Config()>& build) {
   return e;
 }
 
-// The baseline engaged every gear of the case and the tuned controller did not.
-bool LostEngagement(const ValidationCase& c) { return c.baseline.score.all_engaged && !c.tuned.score.all_engaged; }
-
 // The tuned controller on a case `kLostCaseExtension_s` longer than the case's own.
 LostCaseRerun RerunLonger(const TuningCase& c, const DesignVector& vector, const std::vector<double>& tuned_x) {
   LostCaseRerun rerun;
@@ -83,6 +80,8 @@ LostCaseRerun RerunLonger(const TuningCase& c, const DesignVector& vector, const
 }
 
 }  // namespace
+
+bool LostEngagement(const ValidationCase& c) { return c.baseline.score.all_engaged && !c.tuned.score.all_engaged; }
 
 int EngagementGrade(const CaseScore& score) {
   if (!score.all_engaged) return 0;

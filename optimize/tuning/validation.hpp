@@ -62,6 +62,9 @@ struct ValidationResult {
   std::vector<ValidationFigure> figures;   // `normal` and the worst case
 };
 
+/// True when the baseline engaged every gear of the case and the tuned controller did not.
+bool LostEngagement(const ValidationCase& c);
+
 /// One acceptance criterion of a tuned controller on the validation set (issue 12, "what must hold").
 struct ValidationCriterion {
   std::string name;

@@ -103,6 +103,17 @@ struct TuneParams {
   double monte_carlo_factor_high = 1.5;  // the physical ranges of REFERENCE.md
   // Held-out draws (an independent stream of `seed`), run after the solve with every built-in scenario.
   int validation_draws = 200;
+  // An ensemble of `ensemble` tunes, each from its own seed (its tuning and screening draws, the
+  // solvers' draws, the scenarios' contact draws; the first from `seed` itself). Each tuned point is
+  // run on `selection_draws` draws of a third stream of `seed`, independent of the tuning and the
+  // validation draws; kept is the first usable one with the fewest engagements lost to the baseline
+  // there, then the best mean objective there; only it is validated. One tune's outcome follows its
+  // path (2026-12-18, twelve seeds: 0–14 held-out cases lost, 8 of 12 usable); choosing the best of
+  // four this way, emulated over every four of those twelve tunes, averaged 2.9 lost cases instead
+  // of 4.5 and a usable result every time (README, Tuning). Members share tune.max_time_s evenly;
+  // tune.max_evaluations is each member's.
+  int ensemble = 4;
+  int selection_draws = 60;
   // Case generation (optimize/tuning/case_generation.hpp): after each solve the tuned point is
   // screened on `screening_draws` further draws of the tuning stream; up to `cases_added_per_round`
   // on which it loses to the baseline join the tuning set and the solve resumes, at most
@@ -159,6 +170,8 @@ struct TuneParams {
     v.Number("monte_carlo_factor_low", s.monte_carlo_factor_low, Rule::Positive());
     v.Number("monte_carlo_factor_high", s.monte_carlo_factor_high, Rule::Positive());
     v.Integer("validation_draws", s.validation_draws, Rule::Between(0, 100000));
+    v.Integer("ensemble", s.ensemble, Rule::Between(1, 64));
+    v.Integer("selection_draws", s.selection_draws, Rule::Between(0, 100000));
     v.Integer("generation_rounds", s.generation_rounds, Rule::Between(0, 20));
     v.Text("refine_solver", s.refine_solver);
     v.Integer("screening_draws", s.screening_draws, Rule::Between(0, 100000));
