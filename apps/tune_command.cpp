@@ -37,7 +37,8 @@ struct TuneFlags {
   }
 };
 
-// Shows the operating point, the solve of the case generation, evaluations, best objective, the
+// Shows the operating point, the tune of the ensemble, the solve of the case generation, its evaluations
+// and time (each tune's budget: `budget` evaluations, `time_limit_s`), best objective, the
 // best point's worst case (and its first unclean engagement), elapsed time and an estimate of the
 // rest on one stderr line, at most twice a second.
 optimize::TuneProgressCallback StderrProgress(int budget, double time_limit_s) {
@@ -56,10 +57,10 @@ optimize::TuneProgressCallback StderrProgress(int budget, double time_limit_s) {
                                   : t.worst_case + " " + config::FormatNumber(t.worst_case_objective) +
                                         (t.unclean.empty() ? ", all clean" : ", unclean: " + t.unclean);
     std::fprintf(stderr,
-                 "\rdctsync tune: point %d/%d, solve %d/%d on %d cases, %d/%d evaluations, best %s, worst case %s, "
-                 "%.0f s, ~%.0f s left\033[K",
-                 t.point + 1, t.points, t.round + 1, t.rounds, t.tuning_cases, evaluations, budget, best.c_str(),
-                 worst.c_str(), elapsed_s, std::max(0.0, left_s));
+                 "\rdctsync tune: point %d/%d, tune %d/%d, solve %d/%d on %d cases, %d/%d evaluations, best %s, "
+                 "worst case %s, %.0f s, ~%.0f s left\033[K",
+                 t.point + 1, t.points, t.member + 1, t.members, t.round + 1, t.rounds, t.tuning_cases, evaluations,
+                 budget, best.c_str(), worst.c_str(), elapsed_s, std::max(0.0, left_s));
     return true;
   };
 }
@@ -92,7 +93,7 @@ void RegisterTuneCommand(CLI::App& app, CommandBody& selected) {
         return LoadConfig(at, scenario).config;
       };
       const auto progress = ShowProgress(*options)
-                                ? StderrProgress(base.tune.max_evaluations, base.tune.max_time_s)
+                                ? StderrProgress(base.tune.max_evaluations / base.tune.ensemble, base.tune.max_time_s / base.tune.ensemble)
                                 : optimize::TuneProgressCallback{};
       const auto result = optimize::RunTune(base, resolve, progress);
       if (progress) std::cerr << "\n";

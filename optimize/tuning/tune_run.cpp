@@ -322,15 +322,11 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
   std::optional<TunePointResult> chosen;
   std::vector<EnsembleMember> ensemble;
   std::size_t best = 0;
-  auto better = [](const EnsembleMember& a, const EnsembleMember& b) {
-    if (a.usable != b.usable) return a.usable;
-    if (a.selection_lost != b.selection_lost) return a.selection_lost < b.selection_lost;
-    return a.selection_mean_objective < b.selection_mean_objective;
-  };
   for (int k = 0; k < members; ++k) {
     config::Config member_base = base;
     member_base.seed = MemberSeed(base.seed, k);
     member_base.tune.max_time_s = base.tune.max_time_s / members;
+    member_base.tune.max_evaluations = std::max(1, base.tune.max_evaluations / members);
     std::vector<std::string> member_point = point;
     if (k > 0) member_point.push_back("seed=" + std::to_string(member_base.seed));
     state.member = k;
@@ -343,7 +339,7 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
       m.selection_mean_objective = v.tuned_mean_objective;
       m.selection_baseline_mean_objective = v.baseline_mean_objective;
     }
-    const bool best_so_far = ensemble.empty() || better(m, ensemble[best]);
+    const bool best_so_far = ensemble.empty() || BetterEnsembleMember(m, ensemble[best]);
     ensemble.push_back(m);
     if (best_so_far) {
       best = ensemble.size() - 1;
@@ -359,6 +355,12 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
 }
 
 }  // namespace
+
+bool BetterEnsembleMember(const EnsembleMember& a, const EnsembleMember& b) {
+  if (a.usable != b.usable) return a.usable;
+  if (a.selection_lost != b.selection_lost) return a.selection_lost < b.selection_lost;
+  return a.selection_mean_objective < b.selection_mean_objective;
+}
 
 bool TuneResult::AllUsable() const {
   return std::all_of(points.begin(), points.end(), [](const TunePointResult& p) { return p.tuned_usable; });

@@ -50,12 +50,16 @@ struct EnsembleMember {
   std::uint64_t seed = 0;              // its tuning draws', solvers' and scenarios' contact draws' seed
   bool usable = false;                 // every constraint of its final tuning set met
   double tuning_objective = 0.0;       // on its final tuning set
-  int evaluations = 0;                 // its solves' and screening's
+  int evaluations = 0;                 // its own: solves, screening, line scan
   int selection_lost = 0;              // selection draws the baseline engages and it does not
   double selection_mean_objective = 0.0;           // its mean case objective on the selection draws
   double selection_baseline_mean_objective = 0.0;  // the baseline's there
   bool chosen = false;
 };
+
+/// True when `a` is to be kept over `b`: usable first, then fewer engagements lost on the selection
+/// draws, then a lower mean objective there (a tie keeps `b`, the earlier one).
+bool BetterEnsembleMember(const EnsembleMember& a, const EnsembleMember& b);
 
 /// The result of tuning one operating point.
 struct TunePointResult {

@@ -190,6 +190,26 @@ void AddPareto(HtmlPage& page, const Json& point) {
              rows);
 }
 
+// The tunes of the ensemble and how each did on the selection draws; the chosen one is reported below.
+void AddEnsemble(HtmlPage& page, const Json& point) {
+  if (!point.contains("ensemble") || point.at("ensemble").size() < 2) return;
+  page.Paragraph("Ensemble: " + std::to_string(point.at("ensemble").size()) +
+                 " tunes from their own seeds, each run on the selection draws (a stream neither tuned on nor "
+                 "validated on). Kept: the first usable one with the fewest engagements lost to the baseline there, "
+                 "then the best mean objective there; everything below is that tune's.");
+  std::vector<std::vector<Cell>> rows;
+  int tune = 0;
+  for (const auto& m : point.at("ensemble"))
+    rows.push_back({Cell(std::to_string(++tune), "num"), ValueCell("", m.at("seed")), Cell(CellText(m.at("usable"))),
+                    ValueCell("", m.at("tuning_objective")), ValueCell("", m.at("evaluations")),
+                    ValueCell("", m.at("selection_lost")), ValueCell("", m.at("selection_mean_objective")),
+                    ValueCell("", m.at("selection_baseline_mean_objective")),
+                    Cell(m.at("chosen").get<bool>() ? "kept" : "—", m.at("chosen").get<bool>() ? "pass" : "")});
+  page.Table({"tune", "seed", "usable", "objective (own tuning set)", "evaluations", "lost on selection",
+              "mean objective on selection", "baseline's there", "kept"},
+             rows);
+}
+
 // The solves of the case generation: how the tuning set grew and why.
 void AddGeneration(HtmlPage& page, const Json& point) {
   if (!point.contains("generation") || point.at("generation").size() < 2) return;
@@ -233,6 +253,7 @@ void AddTuneSections(HtmlPage& page, const Json& tune, int level) {
                  " s over " + std::to_string(tune.at("operating_points").size()) + " operating point(s).");
   for (const auto& point : tune.at("operating_points")) {
     page.Heading("Tuning at " + PointHeading(point), level);
+    AddEnsemble(page, point);
     AddRun(page, point);
     AddGeneration(page, point);
     AddAggregates(page, point);

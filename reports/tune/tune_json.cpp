@@ -206,6 +206,20 @@ Json LineScanJson(const std::vector<optimize::LineScanPoint>& scan) {
   return out;
 }
 
+Json EnsembleJson(const std::vector<optimize::EnsembleMember>& members) {
+  Json out = Json::array();
+  for (const auto& m : members)
+    out.push_back({{"seed", m.seed},
+                   {"usable", m.usable},
+                   {"tuning_objective", NumberOrNull(m.tuning_objective)},
+                   {"evaluations", m.evaluations},
+                   {"selection_lost", m.selection_lost},
+                   {"selection_mean_objective", NumberOrNull(m.selection_mean_objective)},
+                   {"selection_baseline_mean_objective", NumberOrNull(m.selection_baseline_mean_objective)},
+                   {"chosen", m.chosen}});
+  return out;
+}
+
 Json GenerationJson(const std::vector<optimize::GenerationRound>& rounds) {
   Json out = Json::array();
   for (const auto& g : rounds)
@@ -292,6 +306,7 @@ Json PointJson(const TunePointResult& p, const config::Config& base) {
           {"message", p.summary.message},
           {"tuned_usable", p.tuned_usable},
           {"summary", SummaryJson(p.summary)},
+          {"ensemble", EnsembleJson(p.ensemble)},
           {"generation", GenerationJson(p.generation)},
           {"variables", VariablesJson(p)},
           {"constraints", ConstraintsJson(p)},

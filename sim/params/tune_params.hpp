@@ -86,7 +86,8 @@ struct TuneParams {
   // Ipopt's finite-difference gradients were defeated by the small jumps of the sampled metrics
   // (closing note of issue 5). The local methods stop in the first of many shallow minima.
   std::string solver = "nlopt:GN_CRS2_LM";
-  int max_evaluations = 5000;
+  // Shared evenly by the tunes of the ensemble (`ensemble`): 5000 each by default.
+  int max_evaluations = 20000;
   double max_time_s = 240.0;
   int multi_start = 1;
   // Restarts of a converged local search from its best point while they improve (the sampled
@@ -110,8 +111,8 @@ struct TuneParams {
   // there, then the best mean objective there; only it is validated. One tune's outcome follows its
   // path (2026-12-18, twelve seeds: 0–14 held-out cases lost, 8 of 12 usable); choosing the best of
   // four this way, emulated over every four of those twelve tunes, averaged 2.9 lost cases instead
-  // of 4.5 and a usable result every time (README, Tuning). Members share tune.max_time_s evenly;
-  // tune.max_evaluations is each member's.
+  // of 4.5 and a usable result every time (README, Tuning). The tunes share tune.max_evaluations
+  // and tune.max_time_s evenly.
   int ensemble = 4;
   int selection_draws = 60;
   // Case generation (optimize/tuning/case_generation.hpp): after each solve the tuned point is

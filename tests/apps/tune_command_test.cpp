@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "optimize/tuning/tune_run.hpp"
 #include "tests/apps/run_dctsync.hpp"
 
 namespace dctsync::testing {
@@ -18,7 +19,8 @@ namespace {
 // draws; 3 validation draws.
 std::vector<std::string> Small(std::vector<std::string> args) {
   for (const char* s : {"tune.scenarios=[\"normal\"]", "tune.monte_carlo_draws=1", "tune.screening_draws=4",
-                        "tune.line_scan_points=3", "tune.validation_draws=3"}) {
+                        "tune.line_scan_points=3", "tune.validation_draws=3", "tune.ensemble=2",
+                        "tune.selection_draws=3"}) {
     args.push_back("--set");
     args.push_back(s);
   }
@@ -81,7 +83,8 @@ TEST(TuneCommand, EveryBackEndFinishesAndWritesTheGainTables) {
                             "mean_engagement_time_s", "min_gain_margin_dB", "min_phase_margin_deg"})
       EXPECT_TRUE(tune["tuned"]["aggregate"].contains(key)) << solver << " " << key;
     EXPECT_TRUE(tune["tuned"]["parameters"].contains("controller.sync.f_max_N"));
-    EXPECT_LE(tune["evaluations"].get<int>(), 30 + 10) << solver;  // budget + baseline, tuned and line scan
+    // The budget, and per tune of the ensemble its baseline, tuned point and line scan.
+    EXPECT_LE(tune["evaluations"].get<int>(), 30 + 2 * 10) << solver;
     const std::string csv = ReadText(out + "/gain_table.csv");
     EXPECT_NE(csv.find("before_sync.K_N_per_m.baseline"), std::string::npos);
     EXPECT_NE(ReadText(out + "/gain_table.md").find("f_max"), std::string::npos);
@@ -176,6 +179,54 @@ TEST(TuneCommand, SameSeedSameResultOnOneAndTwoThreads) {
   }
   EXPECT_EQ(results[0]["seed"], 17);
   EXPECT_EQ(results[0], results[1]) << results[0].dump().substr(0, 400);
+}
+
+// The ensemble: tune.ensemble tunes, the first from `seed` itself, the others from their own seeds;
+// exactly one kept, and none of the others is better by the rule; the report is the kept one's.
+TEST(TuneCommand, TheEnsembleKeepsTheTuneThatDoesBestOnTheSelectionDraws) {
+  const std::string out = MakeTempFolder("dctsync_tune_ensemble");
+  std::vector<std::string> args = Small({"tune", "--max-evals", "45", "--seed", "5", "--out", out});
+  args.insert(args.end(), {"--set", "tune.ensemble=3"});  // after Small's own ensemble
+  const auto run = RunDctsync(args);
+  ASSERT_TRUE(run.status == 0 || run.status == 1) << run.err;
+  const auto tune = nlohmann::json::parse(ReadText(out + "/tune.json"));
+  const auto& point = tune["operating_points"][0];
+  const auto& members = point["ensemble"];
+  ASSERT_EQ(members.size(), 3u);
+  EXPECT_EQ(members[0]["seed"], 5);
+  std::set<std::uint64_t> seeds;
+  int kept = -1, spent = 0;
+  for (int i = 0; i < 3; ++i) {
+    const auto& m = members[static_cast<std::size_t>(i)];
+    seeds.insert(m["seed"].get<std::uint64_t>());
+    spent += m["evaluations"].get<int>();
+    EXPECT_LE(m["selection_lost"].get<int>(), 3);  // of tune.selection_draws = 3
+    if (m["chosen"].get<bool>()) {
+      EXPECT_EQ(kept, -1) << "two tunes kept";
+      kept = i;
+    }
+  }
+  EXPECT_EQ(seeds.size(), 3u);
+  ASSERT_GE(kept, 0);
+  auto as_member = [](const nlohmann::json& m) {
+    optimize::EnsembleMember e;
+    e.usable = m["usable"].get<bool>();
+    e.selection_lost = m["selection_lost"].get<int>();
+    e.selection_mean_objective = m["selection_mean_objective"].get<double>();
+    return e;
+  };
+  const auto chosen = as_member(members[static_cast<std::size_t>(kept)]);
+  for (int i = 0; i < 3; ++i)
+    if (i != kept) {
+      const auto other = as_member(members[static_cast<std::size_t>(i)]);
+      EXPECT_FALSE(optimize::BetterEnsembleMember(other, chosen)) << "tune " << i << " is better than the kept " << kept;
+      if (i < kept) EXPECT_TRUE(optimize::BetterEnsembleMember(chosen, other));  // a tie keeps the earlier one
+    }
+  EXPECT_EQ(point["tuned_usable"], members[static_cast<std::size_t>(kept)]["usable"]);
+  EXPECT_DOUBLE_EQ(point["tuned"]["objective"].get<double>(), members[static_cast<std::size_t>(kept)]["tuning_objective"].get<double>());
+  EXPECT_EQ(tune["evaluations"].get<int>(), spent);
+  // The held-out validation is the one of `seed`, whichever tune is kept.
+  EXPECT_EQ(point["validation"]["validation_draws"], 3);
 }
 
 }  // namespace

@@ -147,5 +147,24 @@ TEST(TuningCases, ValidationIsEveryBuiltinScenarioThenIndependentDraws) {
   EXPECT_NE(cases.back().draw.values, tuning.back().draw.values);
 }
 
+TEST(TuningCases, TheSelectionDrawsAreNeitherTuningNorValidationDraws) {
+  config::Config base = Resolve(std::nullopt, {});
+  base.tune.selection_draws = 4;
+  const auto selection = BuildSelectionCases(base, Resolve, {"scenario.oil_temperature_C=40"});
+  ASSERT_EQ(selection.size(), 4u);
+  EXPECT_EQ(selection.front().name, "selection_1");
+  const auto set = UncertaintySetOf(base);
+  for (int i = 0; i < 4; ++i) {
+    const auto& c = selection[static_cast<std::size_t>(i)];
+    EXPECT_TRUE(c.monte_carlo);
+    EXPECT_DOUBLE_EQ(c.config.scenario.oil_temperature_C, 40.0);
+    EXPECT_EQ(c.draw.values, Draw(set, base.seed, DrawStream::kSelection, i).values);
+    for (int k = 0; k < 50; ++k) {
+      EXPECT_NE(c.draw.values, Draw(set, base.seed, DrawStream::kTuning, k).values);
+      EXPECT_NE(c.draw.values, Draw(set, base.seed, DrawStream::kValidation, k).values);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dctsync::optimize
