@@ -109,10 +109,9 @@ struct TuneParams {
   // run on `selection_draws` draws of a third stream of `seed`, independent of the tuning and the
   // validation draws; kept is the first usable one with the fewest engagements lost to the baseline
   // there, then the best mean objective there; only it is validated. One tune's outcome follows its
-  // path (2026-12-18, twelve seeds: 0–14 held-out cases lost, 8 of 12 usable); choosing the best of
-  // four this way, emulated over every four of those twelve tunes, averaged 2.9 lost cases instead
-  // of 4.5 and a usable result every time (README, Tuning). The tunes share tune.max_evaluations
-  // and tune.max_time_s evenly.
+  // path; over twelve seeds (2026-12-18, README, Tuning) one tune lost 54 held-out cases in total,
+  // −19.3 % mean objective, 8 of 12 usable; the ensemble of four 26, −21.8 %, 11 of 12. The tunes
+  // share tune.max_evaluations and tune.max_time_s evenly.
   int ensemble = 4;
   int selection_draws = 60;
   // Case generation (optimize/tuning/case_generation.hpp): after each solve the tuned point is

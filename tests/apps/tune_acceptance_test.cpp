@@ -2,15 +2,14 @@
 // tune.validation_draws draws the tuner never saw), recomputed here from the cases, not read from
 // the tuner's own verdicts. The run is bounded by evaluations, not by the wall clock
 // (tune.max_time_s raised), so it gives the same result on every machine. Asserted: the
-// validation set is complete, every transport margin is kept, the tuned controller is no worse
-// on the worst sync time, engagement time and sleeve speed at sync, its mean objective is at least
-// 20 % better (28.1 %, 2026-12-18; over twelve seeds from 32.8 % worse to 28.8 % better, README;
-// the sleeve speed at sync held in all twelve), every lost case was rerun longer, and the exit status says whether it lost a
-// case the baseline engages. Issue 12's criteria that do not hold are printed, not asserted (issue
-// 12 stays open): engaging every case the baseline engages (3 of 211 lost, detent_wrong and two
-// draws, whose negative gear engages 1-37 ms after the run's end; 44 without the case
-// generation), clean engagements (the thesis controller clashes in every case: the slip regrows
-// under the drag before the dog teeth) and the worst end-stop speed (0.819 against 0.811 m/s).
+// validation set is complete, every transport margin is kept, the tuned controller engages every
+// case the baseline engages (the ensemble's tune of the default seed: none lost, 2026-12-18; a
+// single tune lost 0–14 over twelve seeds, README) and is usable, it is no worse on the worst sync
+// time, engagement time and sleeve speed at sync, its mean objective is at least 20 % better
+// (26.0 %), every lost case was rerun longer, and the exit status says whether it lost a case the
+// baseline engages. Issue 12's criteria that do not hold are printed, not asserted (issue 12 stays
+// open): clean engagements (the thesis controller clashes in every case: the slip regrows under the
+// drag before the dog teeth) and the worst end-stop speed (0.964 against 0.811 m/s).
 // (Release only: the sanitizer pass of scripts/test.sh excludes TuneAcceptance.)
 
 #include <gtest/gtest.h>
@@ -46,7 +45,7 @@ TEST(TuneAcceptance, DefaultTuneOnTheHeldOutCases) {
     const std::string name = tuned[i]["name"];
     if (baseline[i]["all_engaged"].get<bool>() && !tuned[i]["all_engaged"].get<bool>()) {
       ++lost;
-      std::cout << "not yet held: the tuned controller does not engage " << name << "\n";
+      std::cout << "the tuned controller does not engage " << name << "\n";
     }
     const bool draw = name.rfind("validation_", 0) == 0;
     draws += draw ? 1 : 0;
@@ -67,6 +66,8 @@ TEST(TuneAcceptance, DefaultTuneOnTheHeldOutCases) {
   bool usable = true;
   for (const auto& point : tune["operating_points"]) usable = usable && point["tuned_usable"].get<bool>();
   EXPECT_EQ(run.status, lost > 0 || !usable ? 1 : 0) << run.err;
+  EXPECT_EQ(lost, 0);  // issue 12: every case the baseline engages, the tuned controller engages too
+  EXPECT_TRUE(usable);
   for (const char* metric : {"worst_sync_time_s", "worst_engagement_time_s"})
     EXPECT_LE(Worst(tuned, metric), Worst(baseline, metric)) << metric;
   EXPECT_LE(Worst(tuned, "worst_sleeve_speed_at_sync_m_per_s"), Worst(baseline, "worst_sleeve_speed_at_sync_m_per_s"));
