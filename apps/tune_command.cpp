@@ -76,7 +76,9 @@ void RegisterTuneCommand(CLI::App& app, CommandBody& selected) {
   std::string algorithms;
   for (const auto& name : optimize::SupportedAlgorithms()) algorithms += (algorithms.empty() ? "" : ", ") + name;
   command->add_option("--solver", flags->solver, "Optimizer (tune.solver): " + algorithms)->type_name("NAME");
-  command->add_option("--max-evals", flags->max_evaluations, "Evaluation budget (tune.max_evaluations)")->type_name("N");
+  command->add_option("--max-evals", flags->max_evaluations,
+                      "Evaluation budget, shared by the ensemble's tunes (tune.max_evaluations)")
+      ->type_name("N");
   command->add_option("--seed", flags->seed, "The seed of every random draw (seed)")->type_name("S");
   command->add_option("--pareto", flags->pareto_points,
                       "Points of the front engagement time vs end-stop speed (tune.pareto_points)")
