@@ -13,9 +13,10 @@ evaluations=${2:-1500}
 exe=build/release/apps/dctsync
 for feedback in measured smith kalman; do
   status=0
-  # Evaluation-bound, not time-bound, so that every option gets the same budget on any machine.
+  # Evaluation-bound, not time-bound, so that every option gets the same budget on any machine; one
+  # tune each (no ensemble), as the study's figures in the README were measured.
   "$exe" tune --out "$out/$feedback" --set controller.transport.feedback="$feedback" \
-    --set tune.max_evaluations="$evaluations" --set tune.max_time_s=36000 || status=$?
+    --set tune.max_evaluations="$evaluations" --set tune.max_time_s=36000 --set tune.ensemble=1 || status=$?
   if [[ $status -gt 1 ]]; then echo "delay_compensation_study: tune of $feedback failed ($status)" >&2; exit "$status"; fi
 done
 "$exe" report --out "$out"
