@@ -293,12 +293,24 @@ TunePointResult TuneMember(const config::Config& base, const CaseResolver& resol
   return r;
 }
 
-// Baseline and the tuned point of `r` (the baseline's where the tuned one is invalid) on `cases`.
-ValidationResult Judge(const TunePointResult& r, const std::vector<TuningCase>& cases, int threads) {
-  const bool valid = r.tuned.valid;
-  return RunValidation(cases, DesignVector(r.variables, r.baseline_config, "tune.variables"),
-                       valid ? r.tuned_x : r.baseline_x, GoalOf(r.baseline_config.tune).weights, r.baseline.margins,
-                       valid ? r.tuned.margins : r.baseline.margins, threads);
+// The point `r` reports: the tuned one, or the baseline where the tuned one is invalid.
+const std::vector<double>& ReportedX(const TunePointResult& r) { return r.tuned.valid ? r.tuned_x : r.baseline_x; }
+
+DesignVector VectorOf(const TunePointResult& r) { return DesignVector(r.variables, r.baseline_config, "tune.variables"); }
+
+// Sets `m`'s engagements lost to the baseline and both mean objectives on the selection draws, the
+// tuned runs of `r` against `baseline`, the baseline's runs there (made once for every member).
+void Select(const TunePointResult& r, const std::vector<TuningCase>& selection, const std::vector<CaseOutcome>& baseline,
+            const sim::TuneWeights& weights, int threads, EnsembleMember& m) {
+  const std::vector<CaseOutcome> tuned = RunTuned(selection, VectorOf(r), ReportedX(r), weights, threads);
+  std::vector<CaseScore> tuned_scores, baseline_scores;
+  for (std::size_t i = 0; i < tuned.size(); ++i) {
+    m.selection_lost += LostEngagement(baseline[i].score, tuned[i].score) ? 1 : 0;
+    tuned_scores.push_back(tuned[i].score);
+    baseline_scores.push_back(baseline[i].score);
+  }
+  m.selection_mean_objective = MeanObjective(tuned_scores);
+  m.selection_baseline_mean_objective = MeanObjective(baseline_scores);
 }
 
 // Member k's seed: `seed` itself for the first, a derived one for every other.
@@ -318,6 +330,8 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
   const config::Config at_point = resolve(std::nullopt, point);
   const std::vector<TuningCase> selection = members > 1 ? BuildSelectionCases(at_point, resolve, point)
                                                         : std::vector<TuningCase>{};
+  const sim::TuneWeights weights = GoalOf(at_point.tune).weights;
+  const std::vector<CaseOutcome> selection_baseline = RunBaseline(selection, weights, threads);
   state.members = members;
   std::optional<TunePointResult> chosen;
   std::vector<EnsembleMember> ensemble;
@@ -333,12 +347,7 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
     const int before = evaluations;
     TunePointResult r = TuneMember(member_base, resolve, member_point, progress, state, evaluations);
     EnsembleMember m{member_base.seed, r.tuned_usable, r.tuned.objective, evaluations - before, 0, 0.0, 0.0, false};
-    if (!selection.empty()) {
-      const ValidationResult v = Judge(r, selection, threads);
-      m.selection_lost = static_cast<int>(std::count_if(v.cases.begin(), v.cases.end(), LostEngagement));
-      m.selection_mean_objective = v.tuned_mean_objective;
-      m.selection_baseline_mean_objective = v.baseline_mean_objective;
-    }
+    if (!selection.empty()) Select(r, selection, selection_baseline, weights, threads, m);
     const bool best_so_far = ensemble.empty() || BetterEnsembleMember(m, ensemble[best]);
     ensemble.push_back(m);
     if (best_so_far) {
@@ -350,7 +359,8 @@ TunePointResult TuneOperatingPoint(const config::Config& base, const CaseResolve
   TunePointResult r = std::move(*chosen);
   r.operating_point = point;
   r.ensemble = std::move(ensemble);
-  r.validation = Judge(r, BuildValidationCases(at_point, resolve, point), threads);
+  r.validation = RunValidation(BuildValidationCases(at_point, resolve, point), VectorOf(r), ReportedX(r), weights,
+                               r.baseline.margins, r.tuned.valid ? r.tuned.margins : r.baseline.margins, threads);
   return r;
 }
 

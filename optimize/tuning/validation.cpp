@@ -81,7 +81,38 @@ LostCaseRerun RerunLonger(const TuningCase& c, const DesignVector& vector, const
 
 }  // namespace
 
-bool LostEngagement(const ValidationCase& c) { return c.baseline.score.all_engaged && !c.tuned.score.all_engaged; }
+bool LostEngagement(const CaseScore& baseline, const CaseScore& tuned) { return baseline.all_engaged && !tuned.all_engaged; }
+
+namespace {
+
+// Every case with the configuration `build` makes of it, on `threads` threads.
+template <class Build>
+std::vector<CaseOutcome> RunEach(const std::vector<TuningCase>& cases, Build build, const sim::TuneWeights& weights,
+                                 int threads) {
+  std::vector<CaseOutcome> out(cases.size());
+  ParallelFor(
+      cases.size(), [&](std::size_t i) { out[i] = Simulate(cases[i].name, [&] { return build(cases[i]); }, weights); },
+      threads);
+  return out;
+}
+
+}  // namespace
+
+std::vector<CaseOutcome> RunBaseline(const std::vector<TuningCase>& cases, const sim::TuneWeights& weights, int threads) {
+  return RunEach(cases, [](const TuningCase& c) { return c.config; }, weights, threads);
+}
+
+std::vector<CaseOutcome> RunTuned(const std::vector<TuningCase>& cases, const DesignVector& vector,
+                                  const std::vector<double>& tuned_x, const sim::TuneWeights& weights, int threads) {
+  return RunEach(cases, [&](const TuningCase& c) { return WithTunedLeaves(vector, c.config, tuned_x); }, weights,
+                 threads);
+}
+
+double MeanObjective(const std::vector<CaseScore>& scores) {
+  double sum = 0.0;
+  for (const auto& s : scores) sum += s.objective;
+  return scores.empty() ? 0.0 : sum / static_cast<double>(scores.size());
+}
 
 int EngagementGrade(const CaseScore& score) {
   if (!score.all_engaged) return 0;
@@ -101,23 +132,11 @@ ValidationResult RunValidation(const std::vector<TuningCase>& cases, const Desig
                                const std::vector<sim::StateLoopMargins>& margins_baseline,
                                const std::vector<sim::StateLoopMargins>& margins_tuned, int threads) {
   ValidationResult r;
-  r.cases.resize(cases.size());
-  // Task 2i runs case i with the baseline, task 2i + 1 with the tuned controller.
-  ParallelFor(
-      2 * cases.size(),
-      [&](std::size_t task) {
-        const TuningCase& c = cases[task / 2];
-        ValidationCase& v = r.cases[task / 2];
-        if (task % 2 == 0) {
-          v.name = c.name;
-          v.monte_carlo = c.monte_carlo;
-          v.draw = c.draw;
-          v.baseline = Simulate(c.name, [&] { return c.config; }, weights);
-        } else {
-          v.tuned = Simulate(c.name, [&] { return WithTunedLeaves(vector, c.config, tuned_x); }, weights);
-        }
-      },
-      threads);
+  std::vector<CaseOutcome> baseline_runs = RunBaseline(cases, weights, threads);
+  std::vector<CaseOutcome> tuned_runs = RunTuned(cases, vector, tuned_x, weights, threads);
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    r.cases.push_back({cases[i].name, cases[i].monte_carlo, cases[i].draw, std::move(baseline_runs[i]),
+                       std::move(tuned_runs[i])});
   std::vector<CaseScore> baseline, tuned;
   for (const auto& v : r.cases) {
     baseline.push_back(v.baseline.score);
@@ -126,19 +145,14 @@ ValidationResult RunValidation(const std::vector<TuningCase>& cases, const Desig
   }
   std::vector<std::size_t> lost;
   for (std::size_t i = 0; i < r.cases.size(); ++i)
-    if (LostEngagement(r.cases[i])) lost.push_back(i);
+    if (LostEngagement(r.cases[i].baseline.score, r.cases[i].tuned.score)) lost.push_back(i);
   r.lost_reruns.resize(lost.size());
   ParallelFor(
       lost.size(), [&](std::size_t k) { r.lost_reruns[k] = RerunLonger(cases[lost[k]], vector, tuned_x); }, threads);
   r.baseline_aggregate = Aggregate(baseline, margins_baseline);
   r.tuned_aggregate = Aggregate(tuned, margins_tuned);
-  auto mean = [](const std::vector<CaseScore>& s) {
-    double sum = 0.0;
-    for (const auto& c : s) sum += c.objective;
-    return s.empty() ? 0.0 : sum / static_cast<double>(s.size());
-  };
-  r.baseline_mean_objective = mean(baseline);
-  r.tuned_mean_objective = mean(tuned);
+  r.baseline_mean_objective = MeanObjective(baseline);
+  r.tuned_mean_objective = MeanObjective(tuned);
 
   // The figures: `normal` and the case the tuned controller does worst on (the first of equals).
   std::vector<std::pair<std::size_t, std::string>> shown;
@@ -173,7 +187,7 @@ std::vector<ValidationCriterion> ValidationCriteria(const ValidationResult& v, d
   std::vector<std::string> lost, unclean_scenarios;
   int draws = 0, clean_draws = 0;
   for (const auto& c : v.cases) {
-    if (LostEngagement(c)) lost.push_back(c.name);
+    if (LostEngagement(c.baseline.score, c.tuned.score)) lost.push_back(c.name);
     if (c.monte_carlo) {
       ++draws;
       clean_draws += c.tuned.score.all_engaged_cleanly ? 1 : 0;

@@ -62,8 +62,19 @@ struct ValidationResult {
   std::vector<ValidationFigure> figures;   // `normal` and the worst case
 };
 
-/// True when the baseline engaged every gear of the case and the tuned controller did not.
-bool LostEngagement(const ValidationCase& c);
+/// True when the baseline engaged every gear of a case and the tuned controller did not.
+bool LostEngagement(const CaseScore& baseline, const CaseScore& tuned);
+
+/// Runs every case with its own configuration (the baseline), scored with `weights`, on `threads`
+/// threads (results in case order, independent of the count).
+std::vector<CaseOutcome> RunBaseline(const std::vector<TuningCase>& cases, const sim::TuneWeights& weights, int threads);
+
+/// Runs every case with the design vector's leaves set to `tuned_x` (WithTunedLeaves), as RunBaseline.
+std::vector<CaseOutcome> RunTuned(const std::vector<TuningCase>& cases, const DesignVector& vector,
+                                  const std::vector<double>& tuned_x, const sim::TuneWeights& weights, int threads);
+
+/// Returns the mean case objective of `scores` (0 when there are none).
+double MeanObjective(const std::vector<CaseScore>& scores);
 
 /// One acceptance criterion of a tuned controller on the validation set (issue 12, "what must hold").
 struct ValidationCriterion {

@@ -216,12 +216,14 @@ TEST(TuneCommand, TheEnsembleKeepsTheTuneThatDoesBestOnTheSelectionDraws) {
     return e;
   };
   const auto chosen = as_member(members[static_cast<std::size_t>(kept)]);
-  for (int i = 0; i < 3; ++i)
-    if (i != kept) {
-      const auto other = as_member(members[static_cast<std::size_t>(i)]);
-      EXPECT_FALSE(optimize::BetterEnsembleMember(other, chosen)) << "tune " << i << " is better than the kept " << kept;
-      if (i < kept) EXPECT_TRUE(optimize::BetterEnsembleMember(chosen, other));  // a tie keeps the earlier one
+  for (int i = 0; i < 3; ++i) {
+    if (i == kept) continue;
+    const auto other = as_member(members[static_cast<std::size_t>(i)]);
+    EXPECT_FALSE(optimize::BetterEnsembleMember(other, chosen)) << "tune " << i << " is better than the kept " << kept;
+    if (i < kept) {
+      EXPECT_TRUE(optimize::BetterEnsembleMember(chosen, other));  // a tie keeps the earlier one
     }
+  }
   EXPECT_EQ(point["tuned_usable"], members[static_cast<std::size_t>(kept)]["usable"]);
   EXPECT_DOUBLE_EQ(point["tuned"]["objective"].get<double>(), members[static_cast<std::size_t>(kept)]["tuning_objective"].get<double>());
   EXPECT_EQ(tune["evaluations"].get<int>(), spent);
