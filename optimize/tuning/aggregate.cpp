@@ -66,4 +66,13 @@ AggregateMetrics Aggregate(const std::vector<CaseScore>& scores, const std::vect
   return a;
 }
 
+std::array<WorstCaseMetric, 4> NoWorseMetrics(const AggregateMetrics& a) {
+  using R = ScoreReferences;
+  return {{{"worst_sync_time_s", a.censored_worst_sync_time_s, R::kSyncTime_s},
+           {"worst_engagement_time_s", a.censored_worst_engagement_time_s, R::kEngagementTime_s},
+           {"worst_sleeve_speed_at_sync_m_per_s", a.worst_sleeve_speed_at_sync_m_per_s, R::kSleeveSpeedAtSync_m_per_s},
+           {"worst_sleeve_speed_at_end_stop_m_per_s", a.worst_sleeve_speed_at_end_stop_m_per_s,
+            R::kEndStopSpeed_m_per_s}}};
+}
+
 }  // namespace dctsync::optimize

@@ -2,6 +2,7 @@
 // Combining the cases of the tuning set: the objective's aggregation (mean, worst, CVaR) and the
 // aggregate metrics of tune.json.
 
+#include <array>
 #include <vector>
 
 #include "optimize/tuning/case_score.hpp"
@@ -45,5 +46,16 @@ struct AggregateMetrics {
 
 /// Returns the aggregate metrics of `scores` and the transport loops' `margins`.
 AggregateMetrics Aggregate(const std::vector<CaseScore>& scores, const std::vector<sim::StateLoopMargins>& margins);
+
+/// A worst-case metric that the tuned controller may not make worse than the baseline's.
+struct WorstCaseMetric {
+  const char* name;  // as tune.json's validation criteria name it ("worst_sync_time_s", ...)
+  double value;
+  double scale;      // its ScoreReferences value
+};
+
+/// Returns the no-worse-than-baseline metrics of `a`: the censored worst sync and engagement times
+/// and the worst sleeve speeds at sync and at the end stop, in that order.
+std::array<WorstCaseMetric, 4> NoWorseMetrics(const AggregateMetrics& a);
 
 }  // namespace dctsync::optimize

@@ -117,13 +117,8 @@ std::vector<double> TuningProblem::Constraints(const config::Config& config, con
     g.insert(g.end(), {left, slip, throw_back, peak});
   }
   if (const auto& b = goal_.no_worse_than) {
-    const auto& a = e.aggregate;
-    g.push_back((a.censored_worst_sync_time_s - b->censored_worst_sync_time_s) / R::kSyncTime_s);
-    g.push_back((a.censored_worst_engagement_time_s - b->censored_worst_engagement_time_s) / R::kEngagementTime_s);
-    g.push_back((a.worst_sleeve_speed_at_sync_m_per_s - b->worst_sleeve_speed_at_sync_m_per_s) /
-                R::kSleeveSpeedAtSync_m_per_s);
-    g.push_back((a.worst_sleeve_speed_at_end_stop_m_per_s - b->worst_sleeve_speed_at_end_stop_m_per_s) /
-                R::kEndStopSpeed_m_per_s);
+    const auto tuned = NoWorseMetrics(e.aggregate), bound = NoWorseMetrics(*b);
+    for (std::size_t k = 0; k < tuned.size(); ++k) g.push_back((tuned[k].value - bound[k].value) / tuned[k].scale);
   }
   if (const auto& cap = goal_.end_stop_speed_cap_m_per_s)
     g.push_back((e.aggregate.worst_sleeve_speed_at_end_stop_m_per_s - *cap) / R::kEndStopSpeed_m_per_s);

@@ -205,22 +205,16 @@ std::vector<ValidationCriterion> ValidationCriteria(const ValidationResult& v, d
   const double share = draws > 0 ? static_cast<double>(clean_draws) / draws : 1.0;
   out.push_back({"clean_in_95_pct_of_draws", share >= kMinCleanDrawShare,
                  std::to_string(clean_draws) + " of " + std::to_string(draws) + " draws clean"});
-  const auto& b = v.baseline_aggregate;
-  const auto& t = v.tuned_aggregate;
-  const std::pair<const char*, std::pair<double, double>> worst[] = {
-      {"worst_sync_time_s", {b.censored_worst_sync_time_s, t.censored_worst_sync_time_s}},
-      {"worst_engagement_time_s", {b.censored_worst_engagement_time_s, t.censored_worst_engagement_time_s}},
-      {"worst_sleeve_speed_at_sync_m_per_s", {b.worst_sleeve_speed_at_sync_m_per_s, t.worst_sleeve_speed_at_sync_m_per_s}},
-      {"worst_sleeve_speed_at_end_stop_m_per_s",
-       {b.worst_sleeve_speed_at_end_stop_m_per_s, t.worst_sleeve_speed_at_end_stop_m_per_s}}};
-  for (const auto& [name, values] : worst)
-    out.push_back({std::string("no_worse.") + name, values.second <= values.first,
-                   "baseline " + FormatNumber(values.first) + ", tuned " + FormatNumber(values.second)});
+  const auto baseline = NoWorseMetrics(v.baseline_aggregate), tuned = NoWorseMetrics(v.tuned_aggregate);
+  for (std::size_t k = 0; k < tuned.size(); ++k)
+    out.push_back({std::string("no_worse.") + tuned[k].name, tuned[k].value <= baseline[k].value,
+                   "baseline " + FormatNumber(baseline[k].value) + ", tuned " + FormatNumber(tuned[k].value)});
   const double improvement = 1.0 - v.tuned_mean_objective / v.baseline_mean_objective;
   out.push_back({"mean_objective_20_pct_better",
                  v.tuned_mean_objective <= (1.0 - kMinMeanImprovement) * v.baseline_mean_objective,
                  "baseline " + FormatNumber(v.baseline_mean_objective) + ", tuned " +
                      FormatNumber(v.tuned_mean_objective) + " (" + FormatNumber(100.0 * improvement) + " % better)"});
+  const AggregateMetrics& t = v.tuned_aggregate;
   out.push_back({"margins", t.all_loops_stable && t.min_gain_margin_dB >= min_gain_margin_dB &&
                                 t.min_phase_margin_deg >= min_phase_margin_deg,
                  "GM " + FormatNumber(t.min_gain_margin_dB) + " dB, PM " + FormatNumber(t.min_phase_margin_deg) + " deg"});

@@ -116,7 +116,9 @@ TEST(TransportMargins, SharedPlantSamplesGiveTheDirectLoopsMargins) {
                                  std::pair{margins[i].phase_margin_deg, direct.phase_margin_deg},
                                  std::pair{margins[i].delay_margin_s, direct.delay_margin_s}}) {
         ASSERT_EQ(a.has_value(), b.has_value());
-        if (a) EXPECT_LE(std::abs(*a - *b), 1e-12 * std::abs(*b));
+        if (a) {
+          EXPECT_LE(std::abs(*a - *b), 1e-12 * std::abs(*b));
+        }
       }
     }
   }

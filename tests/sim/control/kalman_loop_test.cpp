@@ -89,8 +89,11 @@ void ExpectSeparation(double delay_s) {
   for (std::size_t i = 0; i < computed.size(); ++i)
     EXPECT_LT(std::abs(computed[i] - predicted[i]), 1e-9 * largest) << "z^" << i << " delay " << delay_s;
   // The nonzero ones, far from the cluster at 0, also one by one.
-  for (const auto& z : expected)
-    if (std::abs(z) > 0.1) EXPECT_LT(Nearest(loop.closed_loop_poles, z), 1e-6) << z;
+  for (const auto& z : expected) {
+    if (std::abs(z) > 0.1) {
+      EXPECT_LT(Nearest(loop.closed_loop_poles, z), 1e-6) << z;
+    }
+  }
   EXPECT_TRUE(loop.closed_loop_stable);
 }
 
