@@ -202,6 +202,7 @@ ClosedLoopResult ClosedLoop::Run(const ClosedLoopOptions& options) {
     result.trace->Record(plant_, state_);
   }
   plant::TraceRecorder* recorder = result.trace ? &*result.trace : nullptr;
+  control_.ReportPrediction(recorder != nullptr);  // the trace is the only reader of an unused prediction
   // Per-sample diagnostics during synchronization, attributed to the request interval they fall in.
   const std::vector<metrics::EngagementWindow> windows = metrics::RequestWindows(config_.scenario);
   result.engagements = metrics::Summarize({}, windows, config_.simulation.clean_engagement);

@@ -28,6 +28,9 @@ class ControlSoftware {
   ControlOutputs Step(const ControlInputs& in);
   /// Returns to the initial state (neutral, empty histories).
   void Reset();
+  /// Sets whether the thesis prediction is computed for position_prediction_m where the control
+  /// does not use it (Observer::ReportPrediction); on from construction.
+  void ReportPrediction(bool on) { observer_.ReportPrediction(on); }
 
   double sample_time_s() const { return params_.sample_time_s; }
   double oil_temperature_C() const { return oil_temperature_C_; }

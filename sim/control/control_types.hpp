@@ -68,7 +68,7 @@ struct ControlOutputs {
   double slip_rad_per_s = 0.0;                 // ω_i − RotSpeedReference (erratum 5)
   double controller_force_N = 0.0;             // u_t or u_s
   double position_feedback_m = 0.0;            // y1 or its prediction (prediction_for_feedback)
-  double position_prediction_m = 0.0;          // eqs. 4.2–4.5 over T_ad + T_cd
+  double position_prediction_m = 0.0;          // eqs. 4.2–4.5 over T_ad + T_cd (NaN when not reported)
   double velocity_estimate_m_per_s = 0.0;      // eq. 4.5
   double detent_estimate_N = 0.0;
   double friction_estimate_N = 0.0;            // static/Coulomb, eq. 2.3

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sim/model/transport_model.hpp"
 
@@ -32,6 +33,10 @@ std::size_t HorizonSamples(const PlantParams& nominal, const ControllerParams& p
 Observer::Observer(const PlantParams& nominal, const ControllerParams& params)
     : params_(params), model_(MakeForkModel(nominal, params)), requests_(HorizonSamples(nominal, params)) {
   drag_ = FitDragModel(nominal.shafts.drag, params.observer.drag_fit);
+  const bool predictor_feeds_detent =
+      params.transport.feedback == TransportFeedback::kSmith || params.transport.feedback == TransportFeedback::kKalman;
+  prediction_used_ = params.observer.prediction_for_feedback ||
+                     (params.observer.prediction_for_detent && !predictor_feeds_detent);
   // Both predictors look T_ad + T_cd ahead: from the request computed now to the force it makes.
   const double delay_s = nominal.hydraulics.delay_s + params.control_delay_samples * params.sample_time_s;
   if (params.transport.Uses(TransportFeedback::kSmith))
@@ -48,7 +53,9 @@ ObserverOutputs Observer::Estimate(double y1, double y2, double temperature_C) {
   has_last_y1_ = true;
 
   const ForkMotion measured{y1, out.velocity_estimate_m_per_s};
-  out.prediction = PredictForkMotion(model_, measured, requests_);
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  out.prediction = prediction_used_ || report_prediction_ ? PredictForkMotion(model_, measured, requests_)
+                                                          : ForkMotion{kNaN, kNaN};
   out.measured_feedback_m = params_.observer.prediction_for_feedback ? out.prediction.position_m : y1;
   const ForkMotion smith = smith_ ? ForkMotion{y1 + smith_->Correction(), out.velocity_estimate_m_per_s} : measured;
   const ForkMotion kalman = kalman_ ? kalman_->Estimate(y1) : measured;

@@ -29,7 +29,7 @@ ForkMotion PredictForkMotion(const ForkModel& model, ForkMotion start, const Rin
 /// Observer outputs of one sample (table 4.3).
 struct ObserverOutputs {
   double velocity_estimate_m_per_s = 0.0;  // eq. 4.5
-  ForkMotion prediction;                   // at k + (T_ad + T_cd)/T_s (eqs. 4.2–4.4)
+  ForkMotion prediction;                   // at k + (T_ad + T_cd)/T_s (eqs. 4.2–4.4); NaN when not reported
   // The position each transport feedback gives the PID: y1 (the thesis prediction with
   // prediction_for_feedback), y1 with the Smith correction, the Kalman prediction; a predictor no
   // state uses is not built and gives y1.
@@ -66,6 +66,10 @@ class Observer {
   void Record(double p1_req_Pa, double p2_req_Pa, double controller_force_N, ControllerSwitch controller_switch);
   /// Forgets the stored requests and measurements; keeps the fitted drag model (no allocation).
   void Reset();
+  /// Sets whether Estimate computes the thesis prediction (eqs. 4.2–4.5) where no estimate uses it,
+  /// for the diagnostics (the trace's position_prediction_m); on from construction. Off, such a
+  /// sample's `prediction` is NaN.
+  void ReportPrediction(bool on) { report_prediction_ = on; }
 
   /// Number of stored requests the prediction iterates over: T_cd/T_s + round(T_ad/T_s).
   int horizon_samples() const { return static_cast<int>(requests_.capacity()); }
@@ -83,6 +87,8 @@ class Observer {
   double last_y1_ = 0.0;
   bool has_last_y1_ = false;
   double last_controller_force_N_ = 0.0;
+  bool prediction_used_ = false;  // the feedback or the detent estimation reads the thesis prediction
+  bool report_prediction_ = true;
   // k(τ), m(τ) of eq. 4.6 at the last oil temperature seen (the quartics change only with it).
   double drag_temperature_C_ = std::numeric_limits<double>::quiet_NaN();
   double drag_k_N_m_s_ = 0.0;

@@ -76,6 +76,22 @@ TEST_P(EveryScenario, KeepsThePhysicalInvariants) {
   }
 }
 
+// Untraced, the control software skips what only the trace reads: the thesis prediction wherever
+// neither the feedback nor the detent estimation uses it (every scenario but `prediction`). The run
+// is the same, event by event.
+TEST_P(EveryScenario, RunsTheSameWithoutATrace) {
+  const ClosedLoopResult& traced = TracedRun(GetParam());
+  const ClosedLoopResult plain = RunClosedLoop(ScenarioConfig(GetParam()));
+  EXPECT_FALSE(plain.trace);
+  EXPECT_EQ(plain.integration_steps, traced.integration_steps);
+  ASSERT_EQ(plain.events.size(), traced.events.size());
+  for (std::size_t i = 0; i < plain.events.size(); ++i) {
+    EXPECT_EQ(plain.events[i].kind, traced.events[i].kind) << i;
+    EXPECT_EQ(plain.events[i].t_s, traced.events[i].t_s) << i;
+    EXPECT_EQ(plain.events[i].value, traced.events[i].value) << i;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(BuiltinScenarios, EveryScenario, ::testing::ValuesIn([] {
                            std::vector<std::string> names;
                            for (const auto& s : BuiltinScenarios()) names.push_back(s.name);

@@ -103,6 +103,34 @@ TEST(Observer, UsesStoredRequestsAndSwitches) {
   EXPECT_NEAR(table.Estimate(0.5, 200.0, 60.0).detent_estimate_N, -3.5, 1e-12);
 }
 
+// Not reported and unused, the prediction is not computed (NaN); whatever is reported, an
+// estimate that reads the prediction gets the same one, and the other estimates do not change.
+TEST(Observer, AnUnreportedPredictionIsComputedOnlyWhereAnEstimateUsesIt) {
+  PlantParams plant;
+  for (const bool used : {false, true}) {
+    ControllerParams params;
+    params.observer.prediction_for_detent = params.observer.prediction_for_feedback = used;
+    Observer reported(plant, params), quiet(plant, params);
+    quiet.ReportPrediction(false);
+    for (Observer* o : {&reported, &quiet})
+      for (int i = 0; i < 3; ++i) o->Record(10.0e5, 0.0, 5.0, ControllerSwitch::kNone);
+    reported.Estimate(1.0e-3, 200.0, 60.0);
+    quiet.Estimate(1.0e-3, 200.0, 60.0);
+    const ObserverOutputs a = reported.Estimate(1.5e-3, 200.0, 60.0), b = quiet.Estimate(1.5e-3, 200.0, 60.0);
+    EXPECT_GT(a.prediction.position_m, 1.5e-3) << used;
+    if (used) {
+      EXPECT_EQ(b.prediction.position_m, a.prediction.position_m);
+      EXPECT_EQ(b.prediction.velocity_m_per_s, a.prediction.velocity_m_per_s);
+    } else {
+      EXPECT_TRUE(std::isnan(b.prediction.position_m));
+      EXPECT_TRUE(std::isnan(b.prediction.velocity_m_per_s));
+    }
+    EXPECT_EQ(b.measured_feedback_m, a.measured_feedback_m) << used;
+    EXPECT_EQ(b.detent_estimate_N, a.detent_estimate_N) << used;
+    EXPECT_EQ(b.friction_estimate_N, a.friction_estimate_N) << used;
+  }
+}
+
 // At standstill the static-friction estimate opposes the controller's force u (eq. 2.3 with the
 // detent compensated): u = +3 N against a detent pulling back −30 N at 2 mm still gives −3 N, so the
 // compensation adds to the push; Reset forgets the history but keeps the drag model.
