@@ -33,10 +33,9 @@ std::size_t HorizonSamples(const PlantParams& nominal, const ControllerParams& p
 Observer::Observer(const PlantParams& nominal, const ControllerParams& params)
     : params_(params), model_(MakeForkModel(nominal, params)), requests_(HorizonSamples(nominal, params)) {
   drag_ = FitDragModel(nominal.shafts.drag, params.observer.drag_fit);
-  const bool predictor_feeds_detent =
-      params.transport.feedback == TransportFeedback::kSmith || params.transport.feedback == TransportFeedback::kKalman;
+  // With a predictor as the transport feedback, prediction_for_detent reads that predictor (Estimate).
   prediction_used_ = params.observer.prediction_for_feedback ||
-                     (params.observer.prediction_for_detent && !predictor_feeds_detent);
+                     (params.observer.prediction_for_detent && params.transport.feedback == TransportFeedback::kMeasured);
   // Both predictors look T_ad + T_cd ahead: from the request computed now to the force it makes.
   const double delay_s = nominal.hydraulics.delay_s + params.control_delay_samples * params.sample_time_s;
   if (params.transport.Uses(TransportFeedback::kSmith))
