@@ -33,10 +33,13 @@ void DetentTable::Check(const config::Checker& c) const {
 }
 
 double DetentTable::ForceAt(double position_m) const {
+  const auto upper = std::upper_bound(positions_m.begin(), positions_m.end(), position_m);
+  return ForceAt(position_m, static_cast<std::size_t>(upper - positions_m.begin()));
+}
+
+double DetentTable::ForceAt(double position_m, std::size_t i) const {
   if (position_m <= positions_m.front()) return forces_N.front();
   if (position_m >= positions_m.back()) return forces_N.back();
-  const auto upper = std::upper_bound(positions_m.begin(), positions_m.end(), position_m);
-  const std::size_t i = static_cast<std::size_t>(upper - positions_m.begin());
   const double w = (position_m - positions_m[i - 1]) / (positions_m[i] - positions_m[i - 1]);
   return forces_N[i - 1] + w * (forces_N[i] - forces_N[i - 1]);
 }

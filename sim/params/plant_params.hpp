@@ -7,6 +7,7 @@
 // thesis leaves most plant parameters out; these were chosen so that the published figures are
 // reproduced, and `dctsync reproduce` measures how well).
 
+#include <cstddef>
 #include <vector>
 
 #include "sim/config/fields.hpp"
@@ -134,6 +135,8 @@ struct DetentTable {
   void Check(const config::Checker& c) const;
   /// Returns the detent force at sleeve position `position_m` (linear interpolation, held flat outside).
   double ForceAt(double position_m) const;
+  /// Returns ForceAt(position_m) given `upper`, the number of table positions ≤ position_m.
+  double ForceAt(double position_m, std::size_t upper) const;
 };
 
 /// Dogging between the sleeve and gear-wheel teeth (eqs. 2.11–2.12).

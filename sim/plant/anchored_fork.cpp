@@ -29,26 +29,51 @@ AnchoredFork::AnchoredFork(const ForkParams& fork, const CouplingParams& couplin
   delta_squared_ = real_part_per_s_ * real_part_per_s_ - k / m;
 }
 
-AnchoredFork::Motion AnchoredFork::After(double t, double decay, double x0, double v0, double sleeve_m,
-                                         int direction, double piston_constant_N, double piston_decaying_N) const {
-  const double k = stiffness_N_per_m_, s = real_part_per_s_;
+AnchoredFork::Kernel AnchoredFork::KernelOf(double t, double decay) const {
+  const double s = real_part_per_s_;
+  Kernel k{t, decay, 1.0, t};
+  if (delta_squared_ > 0.0) {
+    // Overdamped, roots s ∓ δ: e^(st)·cosh(δt) and e^(st)·sinh(δt)/δ from two exponentials, the
+    // difference through expm1 where it would cancel.
+    const double delta = std::sqrt(delta_squared_), slow = std::exp((s - delta) * t);
+    if (2.0 * delta * t <= 1.0) {
+      const double grown = std::expm1(2.0 * delta * t);
+      k.envelope_c = slow * (1.0 + 0.5 * grown);
+      k.envelope_s = slow * grown / (2.0 * delta);
+    } else {
+      const double fast = std::exp((s + delta) * t);
+      k.envelope_c = 0.5 * (fast + slow);
+      k.envelope_s = (fast - slow) / (2.0 * delta);
+    }
+    return k;
+  }
+  const double envelope = std::exp(s * t);
+  k.envelope_c = envelope;
+  k.envelope_s = envelope * t;
+  if (delta_squared_ < 0.0) {
+    const double omega = std::sqrt(-delta_squared_);
+    k.envelope_c = envelope * std::cos(omega * t);
+    k.envelope_s = envelope * std::sin(omega * t) / omega;
+  }
+  return k;
+}
+
+AnchoredFork::Kernel AnchoredFork::Doubled(const Kernel& half, double decay) const {
+  // C(2t) = C² + δ²·S², S(2t) = 2·C·S in all three cases (cosh, cos and the critical 1, t).
+  const double c = half.envelope_c, s = half.envelope_s;
+  return {2.0 * half.t_s, decay, c * c + delta_squared_ * s * s, 2.0 * c * s};
+}
+
+AnchoredFork::Motion AnchoredFork::After(const Kernel& kernel, double x0, double v0, double sleeve_m, int direction,
+                                         double piston_constant_N, double piston_decaying_N) const {
+  const double k = stiffness_N_per_m_, s = real_part_per_s_, t = kernel.t_s, decay = kernel.decay;
   const double offset = (piston_constant_N - direction * coulomb_N_) / k;  // equilibrium x_eq − l_s
   const double w = piston_decaying_N * particular_per_N_;
   // Homogeneous part h = e^(st)·(C(t)·h0 + S(t)·(ḣ0 − s·h0)), with C' = δ²·S and S' = C.
   const double h0 = x0 - sleeve_m - offset - w, hd0 = v0 + w / time_constant_s_;
-  double c_t = 1.0, s_t = t;
-  if (delta_squared_ > 0.0) {
-    const double delta = std::sqrt(delta_squared_);
-    c_t = std::cosh(delta * t);
-    s_t = std::sinh(delta * t) / delta;
-  } else if (delta_squared_ < 0.0) {
-    const double omega = std::sqrt(-delta_squared_);
-    c_t = std::cos(omega * t);
-    s_t = std::sin(omega * t) / omega;
-  }
-  const double envelope = std::exp(s * t), beta = hd0 - s * h0;
-  const double h = envelope * (c_t * h0 + s_t * beta);
-  const double hd = envelope * (s * (c_t * h0 + s_t * beta) + delta_squared_ * s_t * h0 + c_t * beta);
+  const double beta = hd0 - s * h0;
+  const double h = kernel.envelope_c * h0 + kernel.envelope_s * beta;
+  const double hd = s * h + delta_squared_ * kernel.envelope_s * h0 + kernel.envelope_c * beta;
   // The position advances by its increment, as an integrator's does. A fork that would move by less
   // than a few roundings of its position is at rest on its equilibrium and is left as it is: RK4's
   // increments round away there too, while the closed form would snap it onto x_eq's double (which

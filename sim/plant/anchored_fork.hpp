@@ -28,9 +28,23 @@ class AnchoredFork {
   /// Returns false when 1/a_h is (nearly) a root of the fork's characteristic polynomial, where W is ill-conditioned.
   bool available() const { return available_; }
 
-  /// Returns the fork `t_s` after (x0, v0) with the sleeve at `sleeve_m`, sliding direction `direction`, the
-  /// constant piston force `piston_constant_N`, the lagging part `piston_decaying_N` and `decay` = e^(−t/a_h).
-  Motion After(double t_s, double decay, double x0_m, double v0_m_per_s, double sleeve_m, int direction,
+  /// The factors of the closed form that depend on the step length t alone (see Kernel()).
+  struct Kernel {
+    double t_s = 0.0;
+    double decay = 1.0;       // e^(−t/a_h)
+    double envelope_c = 1.0;  // e^(st)·C(t): C = cosh(δt), cos(ωt) or 1
+    double envelope_s = 0.0;  // e^(st)·S(t): S = sinh(δt)/δ, sin(ωt)/ω or t
+  };
+
+  /// Returns the kernel of a step of `t_s` seconds whose valve decay is `decay` = e^(−t/a_h).
+  Kernel KernelOf(double t_s, double decay) const;
+  /// Returns the kernel of twice `half`'s length (`decay` over that length) by the double-angle
+  /// identities, without a transcendental function.
+  Kernel Doubled(const Kernel& half, double decay) const;
+
+  /// Returns the fork a step `k` after (x0, v0) with the sleeve at `sleeve_m`, sliding direction
+  /// `direction`, the constant piston force `piston_constant_N` and its lagging part `piston_decaying_N`.
+  Motion After(const Kernel& k, double x0_m, double v0_m_per_s, double sleeve_m, int direction,
                double piston_constant_N, double piston_decaying_N) const;
 
  private:

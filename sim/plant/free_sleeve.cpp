@@ -118,7 +118,7 @@ FreeSleeve::FreeSleeve(const ForkParams& fork, const CouplingParams& coupling, c
       damping_N_s_per_m_(coupling.damping_N_s_per_m),
       coulomb_N_(fork.coulomb_friction_N),
       lag_rate_per_s_(1.0 / hydraulics.valve_time_constant_s),
-      breakpoints_m_(detent.positions_m) {
+      segment_(detent.positions_m) {
   const double inf = std::numeric_limits<double>::infinity();
   const std::vector<double>& p = detent.positions_m;
   const std::vector<double>& f = detent.forces_N;
@@ -147,11 +147,6 @@ FreeSleeve::FreeSleeve(const ForkParams& fork, const CouplingParams& coupling, c
     all_sliding_available_ = all_sliding_available_ && sliding_.back().available;
     all_stuck_available_ = all_stuck_available_ && stuck_.back().available;
   }
-}
-
-std::size_t FreeSleeve::Segment(double position_m) const {
-  return static_cast<std::size_t>(std::upper_bound(breakpoints_m_.begin(), breakpoints_m_.end(), position_m) -
-                                  breakpoints_m_.begin());
 }
 
 bool FreeSleeve::available(std::size_t segment, bool fork_sliding) const {

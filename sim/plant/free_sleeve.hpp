@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "sim/params/plant_params.hpp"
+#include "sim/plant/segment_index.hpp"
 
 namespace dctsync::sim::plant {
 
@@ -37,7 +38,7 @@ class FreeSleeve {
              const DetentTable& detent, const HydraulicsParams& hydraulics);
 
   /// Returns the detent segment holding `position_m`: [lower, upper) bounds, ±inf beyond the table.
-  std::size_t Segment(double position_m) const;
+  std::size_t Segment(double position_m) const { return segment_(position_m); }
   double lower_m(std::size_t segment) const { return segments_[segment].lower_m; }
   double upper_m(std::size_t segment) const { return segments_[segment].upper_m; }
 
@@ -87,7 +88,7 @@ class FreeSleeve {
   double damping_N_s_per_m_;
   double coulomb_N_;
   double lag_rate_per_s_;  // 1/a_h
-  std::vector<double> breakpoints_m_;
+  SegmentIndex segment_;
   std::vector<Segment_> segments_;
   std::vector<Modes<4>> sliding_;  // [l_f, v_f, l_s, v_s]
   std::vector<Modes<2>> stuck_;    // [l_s, v_s]

@@ -93,13 +93,16 @@ void Plant::CommandPressures(PlantState& s, double t_s, double p1_request_Pa, do
   s.pending.push_back(request);
 }
 
-void Plant::ApplyArrivedRequests(PlantState& s) {
+bool Plant::ApplyArrivedRequests(PlantState& s) {
   const double tolerance = 1e-12 * std::max(1.0, std::abs(s.x.t_s));
+  bool applied = false;
   while (s.pending_head < s.pending.size() && s.pending[s.pending_head].arrival_s <= s.x.t_s + tolerance) {
     s.p1_valve_request_Pa = s.pending[s.pending_head].p1_Pa;
     s.p2_valve_request_Pa = s.pending[s.pending_head].p2_Pa;
     ++s.pending_head;
+    applied = true;
   }
+  return applied;
 }
 
 Plant::Evaluation Plant::Evaluate(const PlantModes& m, const Kinematics& x) const {

@@ -132,8 +132,8 @@ class Plant {
   void Step(const PlantState& s, const Evaluation& k1, double dt, Kinematics& out, Evaluation& out_eval) const;
   // The RK4 step of Step from `s` to `end` (pressures of `mid` and `end` already set).
   void StepRk4(const PlantState& s, const Evaluation& k1, double dt, const Kinematics& mid, Kinematics& end) const;
-  // The AnchoredFork motion `t_s` after `s` (valve decay `decay` over t_s).
-  AnchoredFork::Motion AnchoredMotion(const PlantState& s, double t_s, double decay) const;
+  // The AnchoredFork motion a step `kernel` after `s`.
+  AnchoredFork::Motion AnchoredMotion(const PlantState& s, const AnchoredFork::Kernel& kernel) const;
   // The largest |F_s,s| strictly inside an Anchored blocked step of length dt from `s` (0 if F_s,s is monotone).
   double PeakSyncForce(const PlantState& s, double dt) const;
   // The closed-form step of Step for an Anchored mode, given the valve decays over dt/2 and dt.
@@ -179,7 +179,8 @@ class Plant {
   void Jolt(PlantState& s, double input_speed_rad_per_s) const;
   void Log(std::vector<PlantEvent>* events, PlantEventKind kind, const Kinematics& x, int side, double value) const;
   bool Healthy(const Kinematics& x) const;
-  static void ApplyArrivedRequests(PlantState& s);
+  // Moves the valve requests that have arrived by the state's time to the valves; true if any did.
+  static bool ApplyArrivedRequests(PlantState& s);
 
   Hydraulics hydraulics_;
   Fork fork_;

@@ -62,12 +62,12 @@ void Plant::StepRk4(const PlantState& s, const Evaluation& k1, double dt, const 
   set(end, r, dt);
 }
 
-AnchoredFork::Motion Plant::AnchoredMotion(const PlantState& s, double t, double decay) const {
+AnchoredFork::Motion Plant::AnchoredMotion(const PlantState& s, const AnchoredFork::Kernel& kernel) const {
   const Kinematics& x = s.x;
   const double constant_N = hydraulics_.PistonForce(s.p1_valve_request_Pa, s.p2_valve_request_Pa);
   const double decaying_N =
       hydraulics_.PistonForce(x.p1_Pa - s.p1_valve_request_Pa, x.p2_Pa - s.p2_valve_request_Pa);
-  return anchored_fork_.After(t, decay, x.fork_position_m, x.fork_velocity_m_per_s, x.sleeve_position_m,
+  return anchored_fork_.After(kernel, x.fork_position_m, x.fork_velocity_m_per_s, x.sleeve_position_m,
                               s.mode.fork_direction, constant_N, decaying_N);
 }
 
@@ -77,7 +77,7 @@ double Plant::PeakSyncForce(const PlantState& s, double dt) const {
   // Returns σ·dF_s,r/dt at t and sets `force` to F_s,r (the sleeve rests: its friction is zero, its detent constant).
   auto rise = [&](double t, double& force) {
     const double decay = hydraulics_.Decay(t);
-    const AnchoredFork::Motion f = AnchoredMotion(s, t, decay);
+    const AnchoredFork::Motion f = AnchoredMotion(s, anchored_fork_.KernelOf(t, decay));
     const double coupling = coupling_.Force(f.position_m, f.velocity_m_per_s, x.sleeve_position_m, 0.0);
     const double piston = hydraulics_.PistonForce(Hydraulics::PressureAfter(x.p1_Pa, s.p1_valve_request_Pa, decay),
                                                   Hydraulics::PressureAfter(x.p2_Pa, s.p2_valve_request_Pa, decay));
@@ -100,7 +100,9 @@ void Plant::StepAnchored(const PlantState& s, const Evaluation& k1, double dt, d
                          Kinematics& end) const {
   const Kinematics& x = s.x;
   const PlantModes& m = s.mode;
-  const AnchoredFork::Motion half = AnchoredMotion(s, 0.5 * dt, half_decay), full = AnchoredMotion(s, dt, full_decay);
+  const AnchoredFork::Kernel half_kernel = anchored_fork_.KernelOf(0.5 * dt, half_decay);
+  const AnchoredFork::Motion half = AnchoredMotion(s, half_kernel);
+  const AnchoredFork::Motion full = AnchoredMotion(s, anchored_fork_.Doubled(half_kernel, full_decay));
   end.fork_position_m = full.position_m;
   end.fork_velocity_m_per_s = full.velocity_m_per_s;
   if (m.locked_gear != Gear::kNeutral) return;
@@ -148,9 +150,15 @@ double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const Gu
            i == kGearUnlock || i == kEndStop || i == kDetentBreakpoint;
   };
   // Guards negative at both ends that rise at the start and fall at the end have a maximum inside.
+  // (Bitwise &, not &&: the comparisons of all guards run side by side, without a branch each.)
   std::array<bool, kGuardCount> rises_and_falls{};
-  for (int i = 0; i < kGuardCount; ++i) rises_and_falls[i] = g0[i] < 0.0 && g1[i] < 0.0 && d0[i] > 0.0 && d1[i] < 0.0;
+  bool any = false;
+  for (int i = 0; i < kGuardCount; ++i) {
+    rises_and_falls[i] = (g0[i] < 0.0) & (g1[i] < 0.0) & (d0[i] > 0.0) & (d1[i] < 0.0);
+    any |= rises_and_falls[i];
+  }
   double shortest = dt;
+  if (!any) return shortest;
   // Illinois search for the root of guard `slope_guard`'s slope, its trials at the maximum of the cubic
   // through the guard's values and slopes at the bracket's ends, returning early where any of `group`
   // has reached zero, or once the bracket shows the guard staying below zero.
@@ -164,7 +172,7 @@ double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const Gu
     for (int iteration = 0; iteration < kHiddenIterations && b.hi - b.lo > kHiddenResolution * dt; ++iteration) {
       const double width = b.hi - b.lo;
       if (ends.StaysBelowZero(width)) return;
-      const double peak = b.lo + width * ends.Cubic(width).Peak();
+      const double peak = b.lo + width * ends.Cubic(width).Peak(0.1 * kHiddenResolution * dt / width);
       const double t = b.Next(0.5 * kHiddenResolution * dt, peak);
       Step(s, k1, t, x, e);
       Guards(s, x, e, g);
@@ -209,7 +217,7 @@ Plant::Located Plant::Locate(const PlantState& s, const Evaluation& k1, double d
   for (int iteration = 0; iteration < 100 && b.hi - b.lo > kLocateTolerance_s; ++iteration) {
     const double width = b.hi - b.lo;
     // Aimed half a tolerance beyond the cubic's root, so that a converged guess fires and ends the search.
-    const double guess = sloped ? b.lo + width * ends.Cubic(width).Root() + 0.5 * kLocateTolerance_s
+    const double guess = sloped ? b.lo + width * ends.Cubic(width).Root(0.1 * kLocateTolerance_s / width) + 0.5 * kLocateTolerance_s
                                 : IllinoisBracket::kNoGuess;
     const double tau = b.Next(0.5 * kLocateTolerance_s, guess);
     Step(s, k1, tau, x, e);
@@ -253,7 +261,8 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
   Located earliest;  // set in a step once a guard has fired there (read only then)
   while (s.x.t_s < t_end_s) {
     if (s.steps > step_budget) return {AdvanceStatus::kStalled, "the integrator stalled: located events chatter"};
-    ApplyArrivedRequests(s);
+    // A request reaching the valve changes the rate of the piston force, and so the start slopes.
+    if (ApplyArrivedRequests(s)) GuardSlopes(s, s.x, k1, d0);
     // Step lengths are exact (not t_next − t) so that full steps reuse the cached valve decay.
     double dt = Held(s.mode) || Anchored(s.mode) || ExactFree(s) ? kHeldStepFactor * simulation_.max_step_s
                                                                  : simulation_.max_step_s;

@@ -101,34 +101,42 @@ class CubicHermite {
  public:
   CubicHermite(double h, double f0, double s0, double f1, double s1)
       : a_(f0), b_(h * s0), c_(3.0 * (f1 - f0) - h * (2.0 * s0 + s1)), d_(2.0 * (f0 - f1) + h * (s0 + s1)) {}
-  // Returns u of a root in [0, 1] where the cubic rises through zero (for f0 ≤ 0 < f1).
-  double Root() const {
-    return Crossing([this](double u) { return Value(u); }, [this](double u) { return Slope(u); }, a_, Value(1.0));
+  // Returns u of a root in [0, 1] where the cubic rises through zero (for f0 ≤ 0 < f1), to `tolerance` in u.
+  double Root(double tolerance) const {
+    return Crossing([this](double u) { return Value(u); }, [this](double u) { return Slope(u); },
+                    [this](double u) { return Curvature(u); }, a_, Value(1.0), tolerance);
   }
   // True when the cubic curves downwards on all of [0, 1].
   bool Concave() const { return Curvature(0.0) < 0.0 && Curvature(1.0) < 0.0; }
-  // Returns u of the maximum in [0, 1] (for s0 > 0 > s1).
-  double Peak() const {
-    return Crossing([this](double u) { return -Slope(u); }, [this](double u) { return -Curvature(u); }, -b_,
-                    -Slope(1.0));
+  // Returns u of the maximum in [0, 1] (for s0 > 0 > s1), to `tolerance` in u.
+  double Peak(double tolerance) const {
+    return Crossing([this](double u) { return -Slope(u); }, [this](double u) { return -Curvature(u); },
+                    [this](double) { return -6.0 * d_; }, -b_, -Slope(1.0), tolerance);
   }
 
  private:
   double Value(double u) const { return a_ + u * (b_ + u * (c_ + u * d_)); }
   double Slope(double u) const { return b_ + u * (2.0 * c_ + 3.0 * u * d_); }
   double Curvature(double u) const { return 2.0 * c_ + 6.0 * u * d_; }
-  // Safeguarded Newton on f (f(0) = f_0 ≤ 0 < f(1) = f_1, slope df) from the chord's root, to a
-  // step or bracket below kTolerance (a guess for the next trial needs no more).
-  template <class F, class DF>
-  static double Crossing(F f, DF df, double f_0, double f_1) {
-    constexpr double kTolerance = 1e-10;
-    double lo = 0.0, hi = 1.0, u = f_0 / (f_0 - f_1);
+  // Safeguarded Halley iteration on f (f(0) = f_0 ≤ 0 < f(1) = f_1, first and second derivatives df,
+  // d2f) from the chord's root, to a step or bracket below `tolerance` (the caller's location
+  // tolerance in u: a guess for the next trial needs no more). Cubic convergence: about half of
+  // Newton's iterations from the chord, each bound by the latency of its division.
+  template <class F, class DF, class D2F>
+  static double Crossing(F f, DF df, D2F d2f, double f_0, double f_1, double tolerance) {
+    // (From a zero start, f_0 = 0, the chord's root is the start itself, not the root sought: the midpoint.)
+    double lo = 0.0, hi = 1.0, u = f_0 < 0.0 ? f_0 / (f_0 - f_1) : 0.5;
     for (int iteration = 0; iteration < 40; ++iteration) {
       const double value = f(u), slope = df(u);
+      if (value == 0.0) return u;
       (value > 0.0 ? hi : lo) = u;
-      double next = slope != 0.0 ? u - value / slope : 0.5 * (lo + hi);
+      const double denominator = slope * slope - 0.5 * value * d2f(u);
+      double next = u - value * slope / denominator;
+      // Converged: the step is below the tolerance and stays in the bracket (ends included: a root
+      // within rounding of an end lands on it).
+      if (std::abs(next - u) <= tolerance && next >= lo && next <= hi) return next;
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      if (std::abs(next - u) <= kTolerance || hi - lo <= kTolerance) return next;
+      if (hi - lo <= tolerance) return next;
       u = next;
     }
     return u;

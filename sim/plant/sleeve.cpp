@@ -7,6 +7,7 @@ namespace dctsync::sim::plant {
 
 Sleeve::Sleeve(const SleeveParams& params, const DetentTable& detent)
     : detent_(detent),
+      detent_segment_(detent.positions_m),
       mass_kg_(params.mass_kg),
       friction_N_s_per_m_(params.dynamic_friction_N_s_per_m),
       sync_position_m_(params.sync_position_m),

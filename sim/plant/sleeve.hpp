@@ -10,6 +10,7 @@
 // penetration per m/s for every impact. A rebound slower than `contact_rest_speed_m_per_s` rests.
 
 #include "sim/params/plant_params.hpp"
+#include "sim/plant/segment_index.hpp"
 
 namespace dctsync::sim::plant {
 
@@ -20,7 +21,7 @@ class Sleeve {
   Sleeve(const SleeveParams& params, const DetentTable& detent);
 
   /// Returns the detent force F_s,det in N at sleeve position `position_m` (eq. 2.10).
-  double Detent(double position_m) const { return detent_.ForceAt(position_m); }
+  double Detent(double position_m) const { return detent_.ForceAt(position_m, detent_segment_(position_m)); }
   /// Returns the dynamic friction force F_s,df = −μ_s,df·l̇_s in N (eq. 2.8).
   double Friction(double velocity_m_per_s) const { return -friction_N_s_per_m_ * velocity_m_per_s; }
 
@@ -39,6 +40,7 @@ class Sleeve {
 
  private:
   DetentTable detent_;
+  SegmentIndex detent_segment_;
   double mass_kg_;
   double friction_N_s_per_m_;
   double sync_position_m_;

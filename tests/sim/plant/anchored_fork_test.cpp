@@ -44,11 +44,16 @@ void ExpectClosedFormMatches(const ForkParams& f, const CouplingParams& c, const
   const double t = 2.5e-3, sleeve = 3e-3, x0 = 3.1e-3, v0 = -0.05, constant_N = 150.0, decaying_N = -60.0;
   for (int direction : {1, -1}) {
     const Reference r = Integrate(f, c, h, t, x0, v0, sleeve, direction, constant_N, decaying_N);
-    const AnchoredFork::Motion m =
-        fork.After(t, std::exp(-t / h.valve_time_constant_s), x0, v0, sleeve, direction, constant_N, decaying_N);
-    EXPECT_NEAR(m.position_m, r.position_m, 1e-12);
-    EXPECT_NEAR(m.velocity_m_per_s, r.velocity_m_per_s, 1e-9);
-    EXPECT_NEAR(m.coupling_impulse_N_s, r.coupling_impulse_N_s, 1e-9);
+    // The kernel of the whole step, and the one doubled from half the step, as the plant builds it.
+    const AnchoredFork::Kernel direct = fork.KernelOf(t, std::exp(-t / h.valve_time_constant_s));
+    const AnchoredFork::Kernel doubled =
+        fork.Doubled(fork.KernelOf(0.5 * t, std::exp(-0.5 * t / h.valve_time_constant_s)), direct.decay);
+    for (const AnchoredFork::Kernel& k : {direct, doubled}) {
+      const AnchoredFork::Motion m = fork.After(k, x0, v0, sleeve, direction, constant_N, decaying_N);
+      EXPECT_NEAR(m.position_m, r.position_m, 1e-12);
+      EXPECT_NEAR(m.velocity_m_per_s, r.velocity_m_per_s, 1e-9);
+      EXPECT_NEAR(m.coupling_impulse_N_s, r.coupling_impulse_N_s, 1e-9);
+    }
   }
 }
 
@@ -58,6 +63,14 @@ TEST(AnchoredForkClosedForm, Underdamped) {
   CouplingParams c;
   c.damping_N_s_per_m = 100.0;  // ζ ≈ 0.29
   ExpectClosedFormMatches({}, c, {});
+}
+
+TEST(AnchoredForkClosedForm, CriticallyDamped) {
+  // C = c_fs + μ_a,vf = 2·√(k·m): δ = 0, the kernel is e^(st)·(1, t).
+  ForkParams f;
+  CouplingParams c;
+  c.damping_N_s_per_m = 2.0 * std::sqrt(c.stiffness_N_per_m * f.mass_kg) - f.viscous_friction_N_s_per_m;
+  ExpectClosedFormMatches(f, c, {});
 }
 
 TEST(AnchoredForkClosedForm, ResonantLagLeftToRk4) {

@@ -29,7 +29,7 @@ TEST(CubicHermite, RootOfACubicIsItsRootInTheInterval) {
   const Cubic q{-1e9, -1e-3, 1.3e-3, 4e-3};
   ASSERT_LT(q.Value(0.0), 0.0);
   ASSERT_GT(q.Value(h), 0.0);
-  EXPECT_NEAR(h * q.On(h).Root(), 1.3e-3, 1e-15);
+  EXPECT_NEAR(h * q.On(h).Root(1e-13), 1.3e-3, 1e-15);
 }
 
 TEST(CubicHermite, RootAfterADipBelowAZeroStart) {
@@ -38,7 +38,19 @@ TEST(CubicHermite, RootAfterADipBelowAZeroStart) {
   const double h = 1.0;
   const Cubic q{1.0, 0.0, -0.5, 0.7};
   ASSERT_LT(q.Slope(0.0), 0.0);
-  EXPECT_NEAR(q.On(h).Root(), 0.7, 1e-14);
+  EXPECT_NEAR(q.On(h).Root(1e-14), 0.7, 1e-14);
+}
+
+TEST(CubicHermite, RootNextToTheEndAndToACoarseTolerance) {
+  // A root 2.5e-9 before the end of the interval (a guard that fired just at the step's end): found
+  // to the tolerance asked, however close to the end.
+  const Cubic q{-1.0, -1.0, 1.0 - 2.5e-9, 3.0};
+  ASSERT_LT(q.Value(0.0), 0.0);
+  ASSERT_GT(q.Value(1.0), 0.0);
+  EXPECT_NEAR(q.On(1.0).Root(1e-15), 1.0 - 2.5e-9, 1e-15);
+  // A coarse tolerance gives a coarse answer, within it.
+  const Cubic r{-1e9, -1e-3, 1.3e-3, 4e-3};
+  EXPECT_NEAR(r.On(2e-3).Root(1e-3), 0.65, 1e-3);
 }
 
 TEST(CubicHermite, PeakOfACubicIsWhereItsSlopeVanishes) {
@@ -47,11 +59,11 @@ TEST(CubicHermite, PeakOfACubicIsWhereItsSlopeVanishes) {
   const Cubic q{-1.0, 0.2, 0.9, -0.4};
   ASSERT_GT(q.Slope(0.0), 0.0);
   ASSERT_LT(q.Slope(1.0), 0.0);
-  EXPECT_NEAR(q.On(1.0).Peak(), (1.4 + std::sqrt(5.08)) / 6.0, 1e-14);
+  EXPECT_NEAR(q.On(1.0).Peak(1e-14), (1.4 + std::sqrt(5.08)) / 6.0, 1e-14);
   // The same on a 3 ms interval (the scaling by h).
   const double h = 3e-3;
   const Cubic s{-1.0 / (h * h * h), 0.2 * h, 0.9 * h, -0.4 * h};
-  EXPECT_NEAR(s.On(h).Peak(), (1.4 + std::sqrt(5.08)) / 6.0, 1e-13);
+  EXPECT_NEAR(s.On(h).Peak(1e-14), (1.4 + std::sqrt(5.08)) / 6.0, 1e-13);
 }
 
 TEST(IllinoisBracket, TrialsKeepTheirDistanceFromTheEnds) {
