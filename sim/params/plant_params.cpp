@@ -73,10 +73,9 @@ double DragParams::ViscosityAt(double temperature_C) const {
 double DragCoefficients::TorqueAt(double speed_rad_per_s) const {
   const double w = std::abs(speed_rad_per_s);
   const double magnitude = static_N_m + viscous_N_m_s * w + churning * w * std::sqrt(w);
-  // tanh saturates to ±1 in double precision beyond 20 smoothing speeds; skip it there.
-  const double x = speed_rad_per_s / smoothing_speed_rad_per_s;
-  const double direction = std::abs(x) > 20.0 ? (x > 0.0 ? 1.0 : -1.0) : std::tanh(x);
-  return -direction * magnitude;
+  // tanh saturates to ±1 in double precision beyond 20 smoothing speeds; skip it (and its division) there.
+  if (w > 20.0 * smoothing_speed_rad_per_s) return speed_rad_per_s > 0.0 ? -magnitude : magnitude;
+  return -std::tanh(speed_rad_per_s / smoothing_speed_rad_per_s) * magnitude;
 }
 
 DragCoefficients DragParams::CoefficientsAt(double temperature_C) const {

@@ -117,13 +117,14 @@ void Plant::StepAnchored(const PlantState& s, const Evaluation& k1, double dt, d
 
 void Plant::AddShaftImpulse(const Kinematics& x, double drag_Nm, double dt, double half_sync, double full_sync,
                             Kinematics& end) const {
-  const double j = shafts_.inertia_kg_m2();
+  // (1/J_i once: the stages depend on each other, and a division in each would lengthen the chain.)
+  const double per_j = 1.0 / shafts_.inertia_kg_m2();
   const double d1 = drag_Nm;
-  const double d2 = shafts_.Drag(x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d1) / j);
-  const double d3 = shafts_.Drag(x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d2) / j);
-  const double d4 = shafts_.Drag(x.input_speed_rad_per_s + (full_sync + dt * d3) / j);
+  const double d2 = shafts_.Drag(x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d1) * per_j);
+  const double d3 = shafts_.Drag(x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d2) * per_j);
+  const double d4 = shafts_.Drag(x.input_speed_rad_per_s + (full_sync + dt * d3) * per_j);
   const double impulse = full_sync + dt * (d1 + 2.0 * (d2 + d3) + d4) / 6.0;
-  end.input_speed_rad_per_s = x.input_speed_rad_per_s + impulse / j;
+  end.input_speed_rad_per_s = x.input_speed_rad_per_s + impulse * per_j;
   end.shaft_impulse_N_m_s = x.shaft_impulse_N_m_s + impulse;
 }
 
