@@ -5,7 +5,7 @@
 namespace dctsync::sim::plant {
 
 Fork::Fork(const ForkParams& params)
-    : mass_kg_(params.mass_kg),
+    : per_mass_(1.0 / params.mass_kg),
       viscous_N_s_per_m_(params.viscous_friction_N_s_per_m),
       static_N_(std::max(params.static_friction_N, params.coulomb_friction_N)),
       coulomb_N_(params.coulomb_friction_N) {}
@@ -17,7 +17,7 @@ double Fork::Friction(const PlantModes& mode, double velocity_m_per_s, double ot
 
 double Fork::Acceleration(const PlantModes& mode, double velocity_m_per_s, double other_N) const {
   if (mode.fork == ForkMode::kStuck) return 0.0;
-  return (other_N + Friction(mode, velocity_m_per_s, other_N)) / mass_kg_;
+  return (other_N + Friction(mode, velocity_m_per_s, other_N)) * per_mass_;
 }
 
 }  // namespace dctsync::sim::plant

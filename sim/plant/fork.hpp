@@ -32,7 +32,7 @@ class Fork {
   double static_friction_N() const { return static_N_; }
 
  private:
-  double mass_kg_;
+  double per_mass_;  // 1/m_f (a product instead of a division per evaluation)
   double viscous_N_s_per_m_;
   double static_N_;  // breakaway force, max(f_static, f_coulomb)
   double coulomb_N_;

@@ -119,7 +119,7 @@ Plant::Evaluation Plant::Evaluate(const PlantModes& m, const Kinematics& x) cons
   double sleeve_accel = 0.0;
   switch (m.sleeve) {
     case SleeveMode::kFree:
-      sleeve_accel = e.sleeve_other_N / sleeve_.mass_kg();
+      sleeve_accel = sleeve_.Acceleration(e.sleeve_other_N);
       break;
     case SleeveMode::kBlocked:
       // Eq. 2.9: the blocker ring takes whatever pushes the sleeve outward.
@@ -147,7 +147,7 @@ Plant::Evaluation Plant::Evaluate(const PlantModes& m, const Kinematics& x) cons
             fork_.Acceleration(m, x.fork_velocity_m_per_s, e.fork_other_N),
             x.sleeve_velocity_m_per_s,
             sleeve_accel,
-            locked ? 0.0 : shaft_torque / shafts_.inertia_kg_m2(),
+            locked ? 0.0 : shafts_.AngularAcceleration(shaft_torque),
             locked ? 0.0 : shaft_torque};
   return e;
 }

@@ -16,7 +16,7 @@ std::array<double, 6> Plant::Rates(const PlantModes& m, const Evaluation& k1, co
   // fork is stuck) is that of k1; the same sums as Evaluate's, so the result is bitwise the same.
   if (m.locked_gear != Gear::kNeutral) return {};
   const double torque = k1.sync_torque_Nm + k1.dogging_torque_Nm + shafts_.Drag(y.input_speed_rad_per_s);
-  return {0.0, 0.0, 0.0, 0.0, torque / shafts_.inertia_kg_m2(), torque};
+  return {0.0, 0.0, 0.0, 0.0, shafts_.AngularAcceleration(torque), torque};
 }
 
 void Plant::Step(const PlantState& s, const Evaluation& k1, double dt, Kinematics& out, Evaluation& out_eval) const {
@@ -117,8 +117,8 @@ void Plant::StepAnchored(const PlantState& s, const Evaluation& k1, double dt, d
 
 void Plant::AddShaftImpulse(const Kinematics& x, double drag_Nm, double dt, double half_sync, double full_sync,
                             Kinematics& end) const {
-  // (1/J_i once: the stages depend on each other, and a division in each would lengthen the chain.)
-  const double per_j = 1.0 / shafts_.inertia_kg_m2();
+  // (1/J_i, not a division: the stages depend on each other, and a division in each would lengthen the chain.)
+  const double per_j = shafts_.inverse_inertia_per_kg_m2();
   const double d1 = drag_Nm;
   const double d2 = shafts_.Drag(x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d1) * per_j);
   const double d3 = shafts_.Drag(x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d2) * per_j);

@@ -22,11 +22,15 @@ class Shafts {
   /// Returns the truth drag torque in N m at input-shaft speed `input_speed_rad_per_s`.
   double Drag(double input_speed_rad_per_s) const { return drag_.TorqueAt(input_speed_rad_per_s); }
 
+  /// Returns dω_i/dt in rad/s² of the free input shaft under the net torque `torque_Nm`.
+  double AngularAcceleration(double torque_Nm) const { return torque_Nm * per_inertia_; }
   double inertia_kg_m2() const { return inertia_kg_m2_; }
+  double inverse_inertia_per_kg_m2() const { return per_inertia_; }
   double output_speed_rad_per_s() const { return output_speed_rad_per_s_; }
 
  private:
   double inertia_kg_m2_;
+  double per_inertia_;  // 1/J_i
   double output_speed_rad_per_s_;
   double reference_positive_;
   double reference_negative_;

@@ -9,6 +9,7 @@ Sleeve::Sleeve(const SleeveParams& params, const DetentTable& detent)
     : detent_(detent),
       detent_segment_(detent.positions_m),
       mass_kg_(params.mass_kg),
+      per_mass_(1.0 / params.mass_kg),
       friction_N_s_per_m_(params.dynamic_friction_N_s_per_m),
       sync_position_m_(params.sync_position_m),
       dogging_start_m_(params.dogging_start_m),

@@ -26,6 +26,8 @@ class Sleeve {
   double Friction(double velocity_m_per_s) const { return -friction_N_s_per_m_ * velocity_m_per_s; }
 
   double mass_kg() const { return mass_kg_; }
+  /// Returns the acceleration in m/s² of the free sleeve under the net force `force_N`.
+  double Acceleration(double force_N) const { return force_N * per_mass_; }
   double sync_position_m() const { return sync_position_m_; }
   double dogging_start_m() const { return dogging_start_m_; }
   double dogging_end_m() const { return dogging_end_m_; }
@@ -42,6 +44,7 @@ class Sleeve {
   DetentTable detent_;
   SegmentIndex detent_segment_;
   double mass_kg_;
+  double per_mass_;  // 1/m_s (a product instead of a division per evaluation)
   double friction_N_s_per_m_;
   double sync_position_m_;
   double dogging_start_m_;
