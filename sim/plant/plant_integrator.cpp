@@ -217,8 +217,10 @@ Plant::Located Plant::Locate(const PlantState& s, const Evaluation& k1, double d
   GuardValues g, d{};  // d stays 0 for a guard without a slope
   for (int iteration = 0; iteration < 100 && b.hi - b.lo > kLocateTolerance_s; ++iteration) {
     const double width = b.hi - b.lo;
-    // Aimed half a tolerance beyond the cubic's root, so that a converged guess fires and ends the search.
-    const double guess = sloped ? b.lo + width * ends.Cubic(width).Root(0.1 * kLocateTolerance_s / width) + 0.5 * kLocateTolerance_s
+    // Aimed half a tolerance beyond the cubic's root (found to a tenth of the tolerance), so that a
+    // converged guess fires and ends the search.
+    const double guess = sloped ? b.lo + width * ends.Cubic(width).Root(0.1 * kLocateTolerance_s / width) +
+                                      0.5 * kLocateTolerance_s
                                 : IllinoisBracket::kNoGuess;
     const double tau = b.Next(0.5 * kLocateTolerance_s, guess);
     Step(s, k1, tau, x, e);
