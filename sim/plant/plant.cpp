@@ -83,7 +83,13 @@ void Plant::CommandPressures(PlantState& s, double t_s, double p1_request_Pa, do
     s.p2_valve_request_Pa = request.p2_Pa;
     return;
   }
-  if (s.pending_head == s.pending.size()) {
+  // A request equal to the one the valve will hold at its arrival changes nothing there, and would
+  // only split a step (about a third of the requests of `normal`: the controller holding its output).
+  const bool none_pending = s.pending_head == s.pending.size();
+  const double p1_before_Pa = none_pending ? s.p1_valve_request_Pa : s.pending.back().p1_Pa;
+  const double p2_before_Pa = none_pending ? s.p2_valve_request_Pa : s.pending.back().p2_Pa;
+  if (request.p1_Pa == p1_before_Pa && request.p2_Pa == p2_before_Pa) return;
+  if (none_pending) {
     s.pending.clear();
     s.pending_head = 0;
   } else if (s.pending.size() == s.pending.capacity() && s.pending_head > 0) {
@@ -94,6 +100,7 @@ void Plant::CommandPressures(PlantState& s, double t_s, double p1_request_Pa, do
 }
 
 bool Plant::ApplyArrivedRequests(PlantState& s) {
+  if (s.pending_head == s.pending.size()) return false;
   const double tolerance = 1e-12 * std::max(1.0, std::abs(s.x.t_s));
   bool applied = false;
   while (s.pending_head < s.pending.size() && s.pending[s.pending_head].arrival_s <= s.x.t_s + tolerance) {

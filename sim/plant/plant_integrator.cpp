@@ -1,7 +1,9 @@
 // The plant integrator: one step in each mode (RK4, AnchoredFork, FreeSleeve), located events, Advance.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "sim/plant/plant.hpp"
 #include "sim/plant/plant_internal.hpp"
@@ -251,18 +253,29 @@ bool Plant::Healthy(const Kinematics& x) const {
 
 AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEvent>* events,
                               PlantRecorder* recorder) const {
-  Evaluation k1 = Evaluate(s.mode, s.x);
-  GuardValues g0, g1, d0, d1;  // guards and their slopes at the start and the end of the step
-  Guards(s, s.x, k1, g0);
-  GuardSlopes(s, s.x, k1, d0);
+  // The evaluation, the guards and their slopes at the start and at the end of the step; a step
+  // taken without an event swaps the two instead of copying the end to the start.
+  struct StepEnd {
+    Evaluation e;
+    GuardValues g, d;
+  };
+  std::array<StepEnd, 2> step_ends;
+  StepEnd* start = &step_ends[0];
+  StepEnd* end = &step_ends[1];
+  start->e = Evaluate(s.mode, s.x);
+  Guards(s, s.x, start->e, start->g);
+  GuardSlopes(s, s.x, start->e, start->d);
   Kinematics x1;
-  Evaluation e1;
   // Regular motion needs one step per max_step_s plus a few per located event; far more means the
   // located events chatter (a Zeno sequence) and time no longer advances.
   const double span_steps = std::max(0.0, t_end_s - s.x.t_s) / simulation_.max_step_s;
   const std::uint64_t step_budget = s.steps + static_cast<std::uint64_t>(16.0 * span_steps) + kStallSteps;
   Located earliest;  // set in a step once a guard has fired there (read only then)
   while (s.x.t_s < t_end_s) {
+    Evaluation& k1 = start->e;
+    GuardValues &g0 = start->g, &d0 = start->d;
+    Evaluation& e1 = end->e;
+    GuardValues &g1 = end->g, &d1 = end->d;
     if (s.steps > step_budget) return {AdvanceStatus::kStalled, "the integrator stalled: located events chatter"};
     // A request reaching the valve changes the rate of the piston force, and so the start slopes.
     if (ApplyArrivedRequests(s)) GuardSlopes(s, s.x, k1, d0);
@@ -338,10 +351,8 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     if (recorder) recorder->OnStep(*this, before, s);
     if (!Healthy(s.x)) return {AdvanceStatus::kDiverged, "the plant state became non-finite or left the bounds"};
     if (!fired) {
-      k1 = e1;
-      g0 = g1;
-      if (back_inside) GuardSlopes(s, s.x, k1, d0);  // the synchronizer's guard is active again
-      else d0 = d1;
+      std::swap(start, end);
+      if (back_inside) GuardSlopes(s, s.x, start->e, start->d);  // the synchronizer's guard is active again
       continue;
     }
     // The fork, the sleeve and the detent segment switch independently: one located instant may switch

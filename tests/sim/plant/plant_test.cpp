@@ -121,6 +121,31 @@ TEST(PlantClosedForm, PressureDelayAndLag) {
   EXPECT_NEAR(s.x.p1_Pa, p.hydraulics.max_pressure_Pa, 1.0);
 }
 
+// A request repeated while the valve follows (or will follow) the same one changes nothing at the
+// valve, and does not split a step at its arrival: the same pressures and the same steps as
+// requesting once.
+TEST(PlantClosedForm, RepeatedRequestChangesNothing) {
+  PlantParams p;
+  p.hydraulics.delay_s = 4.321e-3;
+  const Plant plant(p, PlantSetup{});
+  auto run = [&](bool repeat) {
+    PlantState s = plant.InitialState(200.0);
+    plant.Advance(s, 0.01);
+    plant.CommandPressures(s, 0.01, 7.0e5, 2.0e5);
+    for (const double t : {0.0125, 0.015, 0.0175, 0.02}) {
+      plant.Advance(s, t);
+      if (repeat || t == 0.02) plant.CommandPressures(s, t, t == 0.02 ? 3.0e5 : 7.0e5, 2.0e5);
+    }
+    plant.Advance(s, 0.03);
+    return s;
+  };
+  const PlantState once = run(false), repeated = run(true);
+  EXPECT_EQ(repeated.x.p1_Pa, once.x.p1_Pa);
+  EXPECT_EQ(repeated.x.p2_Pa, once.x.p2_Pa);
+  EXPECT_EQ(repeated.x.fork_position_m, once.x.fork_position_m);
+  EXPECT_EQ(repeated.steps, once.steps);
+}
+
 // (d) A force below f_static leaves a resting fork exactly still.
 TEST(PlantClosedForm, StaticFrictionHoldsExactly) {
   PlantParams p;
