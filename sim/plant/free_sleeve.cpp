@@ -1,5 +1,7 @@
 #include "sim/plant/free_sleeve.hpp"
 
+#include "sim/params/memo.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -15,6 +17,8 @@ using Complex = std::complex<double>;
 constexpr double kSeriesBound = 1e-2;
 // A segment whose eigenvector matrix is worse conditioned than this (nearly defective modes) is left to RK4.
 constexpr double kMaxCondition = 1e10;
+// Closed forms kept for this many distinct parameter sets (a tuning set's cases and more).
+constexpr std::size_t kKeptTables = 256;
 
 // Returns t·φ₁(x) for x = λt given e = eˣ and 1/λ (the series where |x| is small; then 1/λ is unused).
 template <class T>
@@ -110,18 +114,11 @@ std::array<double, N> FreeSleeve::Modes<N>::After(const std::array<double, N>& z
   return z;
 }
 
-FreeSleeve::FreeSleeve(const ForkParams& fork, const CouplingParams& coupling, const SleeveParams& sleeve,
-                       const DetentTable& detent, const HydraulicsParams& hydraulics)
-    : fork_mass_kg_(fork.mass_kg),
-      sleeve_mass_kg_(sleeve.mass_kg),
-      stiffness_N_per_m_(coupling.stiffness_N_per_m),
-      damping_N_s_per_m_(coupling.damping_N_s_per_m),
-      coulomb_N_(fork.coulomb_friction_N),
-      lag_rate_per_s_(1.0 / hydraulics.valve_time_constant_s),
-      segment_(detent.positions_m) {
+FreeSleeve::Tables FreeSleeve::Build(const Key& key) {
   const double inf = std::numeric_limits<double>::infinity();
-  const std::vector<double>& p = detent.positions_m;
-  const std::vector<double>& f = detent.forces_N;
+  const std::vector<double>& p = key.positions_m;
+  const std::vector<double>& f = key.forces_N;
+  Tables t;
   std::vector<double> slopes;
   for (std::size_t i = 0; i <= p.size(); ++i) {
     Segment_ s{};
@@ -132,38 +129,57 @@ FreeSleeve::FreeSleeve(const ForkParams& fork, const CouplingParams& coupling, c
     const auto known = std::find(slopes.begin(), slopes.end(), s.slope_N_per_m);
     s.modes = static_cast<std::size_t>(known - slopes.begin());
     if (known == slopes.end()) slopes.push_back(s.slope_N_per_m);
-    segments_.push_back(s);
+    t.segments.push_back(s);
   }
-  const double mf = fork_mass_kg_, ms = sleeve_mass_kg_, k = stiffness_N_per_m_, c = damping_N_s_per_m_;
-  const double mu_a = fork.viscous_friction_N_s_per_m, mu_s = sleeve.dynamic_friction_N_s_per_m;
+  const double mf = key.fork_mass_kg, ms = key.sleeve_mass_kg, k = key.stiffness_N_per_m, c = key.damping_N_s_per_m;
+  const double mu_a = key.fork_viscous_N_s_per_m, mu_s = key.sleeve_friction_N_s_per_m;
   for (const double sigma : slopes) {
     const double sliding[4][4] = {{0.0, 1.0, 0.0, 0.0},
                                   {-k / mf, -(c + mu_a) / mf, k / mf, c / mf},
                                   {0.0, 0.0, 0.0, 1.0},
                                   {k / ms, c / ms, (sigma - k) / ms, -(c + mu_s) / ms}};
     const double stuck[2][2] = {{0.0, 1.0}, {(sigma - k) / ms, -(c + mu_s) / ms}};
-    sliding_.push_back(Diagonalise<4>(sliding, lag_rate_per_s_));
-    stuck_.push_back(Diagonalise<2>(stuck, lag_rate_per_s_));
-    all_sliding_available_ = all_sliding_available_ && sliding_.back().available;
-    all_stuck_available_ = all_stuck_available_ && stuck_.back().available;
+    t.sliding.push_back(Diagonalise<4>(sliding, key.lag_rate_per_s));
+    t.stuck.push_back(Diagonalise<2>(stuck, key.lag_rate_per_s));
+    t.all_sliding_available = t.all_sliding_available && t.sliding.back().available;
+    t.all_stuck_available = t.all_stuck_available && t.stuck.back().available;
   }
+  return t;
+}
+
+FreeSleeve::FreeSleeve(const ForkParams& fork, const CouplingParams& coupling, const SleeveParams& sleeve,
+                       const DetentTable& detent, const HydraulicsParams& hydraulics)
+    : fork_mass_kg_(fork.mass_kg),
+      sleeve_mass_kg_(sleeve.mass_kg),
+      stiffness_N_per_m_(coupling.stiffness_N_per_m),
+      coulomb_N_(fork.coulomb_friction_N),
+      lag_rate_per_s_(1.0 / hydraulics.valve_time_constant_s),
+      segment_(detent.positions_m) {
+  // The closed forms depend on these parameters alone: built once per distinct set (every run of a
+  // tuning case after its first takes them from the memo; the eigendecompositions were most of a
+  // closed loop's construction).
+  static Memo<Key, Tables> built(kKeptTables);
+  tables_ = built.Get({fork.mass_kg, sleeve.mass_kg, coupling.stiffness_N_per_m, coupling.damping_N_s_per_m,
+                       fork.viscous_friction_N_s_per_m, sleeve.dynamic_friction_N_s_per_m, lag_rate_per_s_,
+                       detent.positions_m, detent.forces_N},
+                      Build);
 }
 
 bool FreeSleeve::available(std::size_t segment, bool fork_sliding) const {
-  const std::size_t m = segments_[segment].modes;
-  return fork_sliding ? sliding_[m].available : stuck_[m].available;
+  const std::size_t m = tables_->segments[segment].modes;
+  return fork_sliding ? tables_->sliding[m].available : tables_->stuck[m].available;
 }
 
 FreeSleeve::Motion FreeSleeve::After(std::size_t segment, int direction, double t, double decay, double fork_m,
                                      double fork_m_per_s, double sleeve_m, double sleeve_m_per_s,
                                      double piston_constant_N, double piston_decaying_N) const {
-  const Segment_& s = segments_[segment];
+  const Segment_& s = tables_->segments[segment];
   // The detent as σ·l_s + (F_lo − σ·l_lo); beyond the table σ = 0 and F_lo the end value.
   const double detent_offset_N = s.force_at_lower_N - (s.slope_N_per_m == 0.0 ? 0.0 : s.slope_N_per_m * s.lower_m);
   Motion out;
   if (direction == 0) {
     // The fork rests at fork_m: k_fs·l_f (its velocity is zero) is a constant force on the sleeve.
-    const std::array<double, 2> z = stuck_[s.modes].After(
+    const std::array<double, 2> z = tables_->stuck[s.modes].After(
         {sleeve_m, sleeve_m_per_s}, {0.0, (stiffness_N_per_m_ * fork_m + detent_offset_N) / sleeve_mass_kg_}, {0.0, 0.0},
         t, decay, lag_rate_per_s_);
     out.fork_position_m = fork_m;
@@ -172,7 +188,7 @@ FreeSleeve::Motion FreeSleeve::After(std::size_t segment, int direction, double 
     out.sleeve_velocity_m_per_s = z[1];
     return out;
   }
-  const std::array<double, 4> z = sliding_[s.modes].After(
+  const std::array<double, 4> z = tables_->sliding[s.modes].After(
       {fork_m, fork_m_per_s, sleeve_m, sleeve_m_per_s},
       {0.0, (piston_constant_N - direction * coulomb_N_) / fork_mass_kg_, 0.0, detent_offset_N / sleeve_mass_kg_},
       {0.0, piston_decaying_N / fork_mass_kg_, 0.0, 0.0}, t, decay, lag_rate_per_s_);

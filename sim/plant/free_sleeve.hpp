@@ -15,6 +15,7 @@
 #include <array>
 #include <complex>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "sim/params/plant_params.hpp"
@@ -39,13 +40,14 @@ class FreeSleeve {
 
   /// Returns the detent segment holding `position_m`: [lower, upper) bounds, ±inf beyond the table.
   std::size_t Segment(double position_m) const { return segment_(position_m); }
-  double lower_m(std::size_t segment) const { return segments_[segment].lower_m; }
-  double upper_m(std::size_t segment) const { return segments_[segment].upper_m; }
+  double lower_m(std::size_t segment) const { return tables_->segments[segment].lower_m; }
+  double upper_m(std::size_t segment) const { return tables_->segments[segment].upper_m; }
 
   /// Returns false when the modes of the segment holding `position_m` are (nearly) defective: the
   /// caller integrates numerically there.
   bool available_at(double position_m, bool fork_sliding) const {
-    return (fork_sliding ? all_sliding_available_ : all_stuck_available_) || available(Segment(position_m), fork_sliding);
+    return (fork_sliding ? tables_->all_sliding_available : tables_->all_stuck_available) ||
+           available(Segment(position_m), fork_sliding);
   }
 
   /// Returns the fork and sleeve `t_s` after the given state on `segment` (the sleeve must stay inside
@@ -77,23 +79,35 @@ class FreeSleeve {
     double upper_m;
     double force_at_lower_N;
     double slope_N_per_m;
-    std::size_t modes;  // index into sliding_ / stuck_ (one per distinct slope)
+    std::size_t modes;  // index into Tables::sliding / stuck (one per distinct slope)
   };
+
+  // What the closed forms depend on (the key of their memo).
+  struct Key {
+    double fork_mass_kg, sleeve_mass_kg, stiffness_N_per_m, damping_N_s_per_m;
+    double fork_viscous_N_s_per_m, sleeve_friction_N_s_per_m, lag_rate_per_s;
+    std::vector<double> positions_m, forces_N;
+    bool operator==(const Key&) const = default;
+  };
+  // The segments and the modes of each distinct slope.
+  struct Tables {
+    std::vector<Segment_> segments;
+    std::vector<Modes<4>> sliding;  // [l_f, v_f, l_s, v_s]
+    std::vector<Modes<2>> stuck;    // [l_s, v_s]
+    bool all_sliding_available = true;
+    bool all_stuck_available = true;
+  };
+  static Tables Build(const Key& key);
 
   bool available(std::size_t segment, bool fork_sliding) const;
 
   double fork_mass_kg_;
   double sleeve_mass_kg_;
   double stiffness_N_per_m_;
-  double damping_N_s_per_m_;
   double coulomb_N_;
   double lag_rate_per_s_;  // 1/a_h
   SegmentIndex segment_;
-  std::vector<Segment_> segments_;
-  std::vector<Modes<4>> sliding_;  // [l_f, v_f, l_s, v_s]
-  std::vector<Modes<2>> stuck_;    // [l_s, v_s]
-  bool all_sliding_available_ = true;
-  bool all_stuck_available_ = true;
+  std::shared_ptr<const Tables> tables_;
 };
 
 }  // namespace dctsync::sim::plant
