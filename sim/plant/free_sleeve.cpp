@@ -1,11 +1,11 @@
 #include "sim/plant/free_sleeve.hpp"
 
-#include "sim/params/memo.hpp"
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "sim/params/memo.hpp"
 
 namespace dctsync::sim::plant {
 
