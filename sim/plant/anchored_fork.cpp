@@ -64,6 +64,26 @@ AnchoredFork::Kernel AnchoredFork::Doubled(const Kernel& half, double decay) con
   return {2.0 * half.t_s, decay, c * c + delta_squared_ * s * s, 2.0 * c * s};
 }
 
+double AnchoredFork::HiddenReversal(double t, double x0, double v0, double sleeve_m, int direction,
+                                    double piston_constant_N, double piston_decaying_N) const {
+  if (delta_squared_ <= 0.0 || direction == 0) return t;  // the overdamped fork only
+  const double k = stiffness_N_per_m_, s = real_part_per_s_, delta = std::sqrt(delta_squared_);
+  const double offset = (piston_constant_N - direction * coulomb_N_) / k;
+  const double w = piston_decaying_N * particular_per_N_;
+  const double h0 = x0 - sleeve_m - offset - w, hd0 = v0 + w / time_constant_s_, beta = hd0 - s * h0;
+  // v(t) = A·e^(r₁t) + B·e^(r₂t) + C·e^(−t/a_h), r₁,₂ = s ∓ δ (After's velocity, expanded).
+  const double even = 0.5 * hd0, odd = (s * beta + delta_squared_ * h0) / (2.0 * delta);
+  const double a = even - odd, b = even + odd, c = -w / time_constant_s_;
+  const double alpha_1 = s - delta + 1.0 / time_constant_s_, alpha_2 = s + delta + 1.0 / time_constant_s_;
+  // The extremum of v(t)·e^(t/a_h): A·α₁·e^(α₁t) + B·α₂·e^(α₂t) = 0.
+  const double ratio = -b * alpha_2 / (a * alpha_1);
+  if (!(ratio > 0.0)) return t;
+  const double at = std::log(ratio) / (alpha_1 - alpha_2);
+  if (!(at > 0.0 && at < t)) return t;
+  const double velocity = a * std::exp((s - delta) * at) + b * std::exp((s + delta) * at) + c * std::exp(-at / time_constant_s_);
+  return direction * velocity < 0.0 && direction * v0 > 0.0 ? at : t;
+}
+
 AnchoredFork::Motion AnchoredFork::After(const Kernel& kernel, double x0, double v0, double sleeve_m, int direction,
                                          double piston_constant_N, double piston_decaying_N) const {
   const double k = stiffness_N_per_m_, s = real_part_per_s_, t = kernel.t_s, decay = kernel.decay;

@@ -42,6 +42,13 @@ class AnchoredFork {
   /// identities, without a transcendental function.
   Kernel Doubled(const Kernel& half, double decay) const;
 
+  /// Returns an instant in (0, `t_s`) at which the velocity of the fork starting at (x0, v0) has
+  /// reversed against `direction` (it is the velocity's extremum there), when the velocity passes
+  /// zero twice inside the step and so has the same sign at both ends; `t_s` otherwise. Exact for
+  /// the overdamped fork: v(t)·e^(t/a_h) is A·e^(α₁t) + B·e^(α₂t) + C with one extremum at most.
+  double HiddenReversal(double t_s, double x0_m, double v0_m_per_s, double sleeve_m, int direction,
+                        double piston_constant_N, double piston_decaying_N) const;
+
   /// Returns the fork a step `k` after (x0, v0) with the sleeve at `sleeve_m`, sliding direction
   /// `direction`, the constant piston force `piston_constant_N` and its lagging part `piston_decaying_N`.
   Motion After(const Kernel& k, double x0_m, double v0_m_per_s, double sleeve_m, int direction,

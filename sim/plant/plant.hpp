@@ -132,6 +132,15 @@ class Plant {
   void Step(const PlantState& s, const Evaluation& k1, double dt, Kinematics& out, Evaluation& out_eval) const;
   // The RK4 step of Step from `s` to `end` (pressures of `mid` and `end` already set).
   void StepRk4(const PlantState& s, const Evaluation& k1, double dt, const Kinematics& mid, Kinematics& end) const;
+  // The piston force's constant part (from the valve requests) and its part following the valve lag.
+  struct PistonForces {
+    double constant_N;
+    double decaying_N;
+  };
+  PistonForces PistonForcesOf(const PlantState& s) const;
+  // Returns where the fork of an Anchored step of length dt from `s` has reversed inside the step
+  // though its velocity has the same sign at both ends (AnchoredFork::HiddenReversal); dt otherwise.
+  double HiddenForkReversal(const PlantState& s, double dt) const;
   // The AnchoredFork motion a step `kernel` after `s`.
   AnchoredFork::Motion AnchoredMotion(const PlantState& s, const AnchoredFork::Kernel& kernel) const;
   // The largest |F_s,s| strictly inside an Anchored blocked step of length dt from `s` (0 if F_s,s is monotone).

@@ -64,13 +64,24 @@ void Plant::StepRk4(const PlantState& s, const Evaluation& k1, double dt, const 
   set(end, r, dt);
 }
 
+Plant::PistonForces Plant::PistonForcesOf(const PlantState& s) const {
+  return {hydraulics_.PistonForce(s.p1_valve_request_Pa, s.p2_valve_request_Pa),
+          hydraulics_.PistonForce(s.x.p1_Pa - s.p1_valve_request_Pa, s.x.p2_Pa - s.p2_valve_request_Pa)};
+}
+
 AnchoredFork::Motion Plant::AnchoredMotion(const PlantState& s, const AnchoredFork::Kernel& kernel) const {
   const Kinematics& x = s.x;
-  const double constant_N = hydraulics_.PistonForce(s.p1_valve_request_Pa, s.p2_valve_request_Pa);
-  const double decaying_N =
-      hydraulics_.PistonForce(x.p1_Pa - s.p1_valve_request_Pa, x.p2_Pa - s.p2_valve_request_Pa);
+  const PistonForces f = PistonForcesOf(s);
   return anchored_fork_.After(kernel, x.fork_position_m, x.fork_velocity_m_per_s, x.sleeve_position_m,
-                              s.mode.fork_direction, constant_N, decaying_N);
+                              s.mode.fork_direction, f.constant_N, f.decaying_N);
+}
+
+double Plant::HiddenForkReversal(const PlantState& s, double dt) const {
+  if (!Anchored(s.mode)) return dt;
+  const Kinematics& x = s.x;
+  const PistonForces f = PistonForcesOf(s);
+  return anchored_fork_.HiddenReversal(dt, x.fork_position_m, x.fork_velocity_m_per_s, x.sleeve_position_m,
+                                       s.mode.fork_direction, f.constant_N, f.decaying_N);
 }
 
 double Plant::PeakSyncForce(const PlantState& s, double dt) const {
@@ -132,13 +143,12 @@ void Plant::AddShaftImpulse(const Kinematics& x, double drag_Nm, double dt, doub
 
 void Plant::StepFree(const PlantState& s, const Evaluation& k1, double dt, double full_decay, Kinematics& end) const {
   const Kinematics& x = s.x;
-  const double constant_N = hydraulics_.PistonForce(s.p1_valve_request_Pa, s.p2_valve_request_Pa);
-  const double decaying_N =
-      hydraulics_.PistonForce(x.p1_Pa - s.p1_valve_request_Pa, x.p2_Pa - s.p2_valve_request_Pa);
+  const PistonForces f = PistonForcesOf(s);
   const int direction = s.mode.fork == ForkMode::kSliding ? s.mode.fork_direction : 0;
   const FreeSleeve::Motion m =
       free_sleeve_.After(free_sleeve_.Segment(x.sleeve_position_m), direction, dt, full_decay, x.fork_position_m,
-                         x.fork_velocity_m_per_s, x.sleeve_position_m, x.sleeve_velocity_m_per_s, constant_N, decaying_N);
+                         x.fork_velocity_m_per_s, x.sleeve_position_m, x.sleeve_velocity_m_per_s, f.constant_N,
+                         f.decaying_N);
   end.fork_position_m = m.fork_position_m;
   end.fork_velocity_m_per_s = m.fork_velocity_m_per_s;
   end.sleeve_position_m = m.sleeve_position_m;
@@ -294,7 +304,8 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     Step(s, k1, dt, x1, e1);
     Guards(s, x1, e1, g1);
     GuardSlopes(s, x1, e1, d1);
-    if (const double hidden = HiddenCrossing(s, k1, g0, d0, dt, g1, d1); hidden < dt) {
+    if (const double hidden = std::min(HiddenCrossing(s, k1, g0, d0, dt, g1, d1), HiddenForkReversal(s, dt));
+        hidden < dt) {
       dt = hidden;
       t_next = s.x.t_s + dt;
       Step(s, k1, dt, x1, e1);

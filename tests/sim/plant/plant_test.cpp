@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "sim/config/config_loader.hpp"
 #include "sim/metrics/engagement_metrics.hpp"
@@ -119,6 +121,49 @@ TEST(PlantClosedForm, PressureDelayAndLag) {
   plant.Advance(s, s.x.t_s + 0.1);
   EXPECT_LE(s.x.p1_Pa, p.hydraulics.max_pressure_Pa);
   EXPECT_NEAR(s.x.p1_Pa, p.hydraulics.max_pressure_Pa, 1.0);
+}
+
+// A fork sliding against the sleeve resting on the end stop, 2 µm beyond its equilibrium and still
+// creeping forward while the piston pressure rises slowly: the spring stops it within 15 µs, static
+// friction holds it, and the rising pressure would push it forward again within the same held step,
+// so its velocity in closed form has the same sign at both ends of the step. It must stick where the
+// reference integrator (RK4 at 1/16 of the step in every mode) sticks it, and stay as it does.
+TEST(PlantEvents, AForkReversingInsideAHeldStepSticks) {
+  for (const double request_Pa : {2.1e5, 2.15e5, 2.2e5}) {
+    auto run = [request_Pa](bool reference) {
+      PlantParams p;
+      PlantSetup setup;
+      if (reference) {
+        setup.simulation.max_step_s /= 16.0;
+        setup.simulation.free_motion = FreeMotion::kRk4;
+      }
+      const Plant plant(p, setup);
+      PlantState s = plant.InitialState(200.0);
+      s.mode.sleeve = SleeveMode::kAtEndStop;
+      s.mode.side = 1;
+      s.mode.fork = ForkMode::kSliding;
+      s.mode.fork_direction = 1;
+      s.x.sleeve_position_m = p.sleeve.end_stop_m;
+      s.x.p1_Pa = 2.0e5;
+      s.p1_valve_request_Pa = request_Pa;
+      s.x.fork_position_m = s.x.sleeve_position_m +
+                            (p.hydraulics.area_1_m2 * s.x.p1_Pa - p.fork.coulomb_friction_N) / p.coupling.stiffness_N_per_m +
+                            2e-6;
+      s.x.fork_velocity_m_per_s = 1e-4;
+      std::vector<PlantEvent> events;
+      plant.Advance(s, 3.0e-3, &events);
+      return std::make_pair(events, s);
+    };
+    const auto [production, end] = run(false);
+    const auto [reference, reference_end] = run(true);
+    const PlantEvent* expected = Find(reference, PlantEventKind::kForkStick);
+    ASSERT_NE(expected, nullptr) << request_Pa;
+    const PlantEvent* found = Find(production, PlantEventKind::kForkStick);
+    ASSERT_NE(found, nullptr) << request_Pa;
+    EXPECT_NEAR(found->t_s, expected->t_s, 1e-7) << request_Pa;
+    EXPECT_EQ(end.mode.fork, reference_end.mode.fork) << request_Pa;
+    EXPECT_NEAR(end.x.fork_position_m, reference_end.x.fork_position_m, 1e-9) << request_Pa;
+  }
 }
 
 // A request repeated while the valve follows (or will follow) the same one changes nothing at the
