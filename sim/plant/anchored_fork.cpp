@@ -27,6 +27,7 @@ AnchoredFork::AnchoredFork(const ForkParams& fork, const CouplingParams& couplin
   particular_per_N_ = 1.0 / resonance;
   real_part_per_s_ = -c / (2.0 * m);
   delta_squared_ = real_part_per_s_ * real_part_per_s_ - k / m;
+  delta_ = delta_squared_ > 0.0 ? std::sqrt(delta_squared_) : 0.0;
 }
 
 AnchoredFork::Kernel AnchoredFork::KernelOf(double t, double decay) const {
@@ -35,7 +36,7 @@ AnchoredFork::Kernel AnchoredFork::KernelOf(double t, double decay) const {
   if (delta_squared_ > 0.0) {
     // Overdamped, roots s ∓ δ: e^(st)·cosh(δt) and e^(st)·sinh(δt)/δ from two exponentials, the
     // difference through expm1 where it would cancel.
-    const double delta = std::sqrt(delta_squared_), slow = std::exp((s - delta) * t);
+    const double delta = delta_, slow = std::exp((s - delta) * t);
     if (2.0 * delta * t <= 1.0) {
       const double grown = std::expm1(2.0 * delta * t);
       k.envelope_c = slow * (1.0 + 0.5 * grown);
@@ -67,7 +68,7 @@ AnchoredFork::Kernel AnchoredFork::Doubled(const Kernel& half, double decay) con
 double AnchoredFork::HiddenReversal(double t, double x0, double v0, double sleeve_m, int direction,
                                     double piston_constant_N, double piston_decaying_N) const {
   if (delta_squared_ <= 0.0 || direction == 0) return t;  // the overdamped fork only
-  const double k = stiffness_N_per_m_, s = real_part_per_s_, delta = std::sqrt(delta_squared_);
+  const double k = stiffness_N_per_m_, s = real_part_per_s_, delta = delta_;
   const double offset = (piston_constant_N - direction * coulomb_N_) / k;
   const double w = piston_decaying_N * particular_per_N_;
   const double h0 = x0 - sleeve_m - offset - w, hd0 = v0 + w / time_constant_s_, beta = hd0 - s * h0;
@@ -75,6 +76,9 @@ double AnchoredFork::HiddenReversal(double t, double x0, double v0, double sleev
   const double even = 0.5 * hd0, odd = (s * beta + delta_squared_ * h0) / (2.0 * delta);
   const double a = even - odd, b = even + odd, c = -w / time_constant_s_;
   const double alpha_1 = s - delta + 1.0 / time_constant_s_, alpha_2 = s + delta + 1.0 / time_constant_s_;
+  // Two zeros with the same sign at both ends need a minimum of direction·v(t)·e^(t/a_h) inside, so
+  // that function falls at the start (most steps end here, without a transcendental function).
+  if (direction * (a * alpha_1 + b * alpha_2) >= 0.0) return t;
   // The extremum of v(t)·e^(t/a_h): A·α₁·e^(α₁t) + B·α₂·e^(α₂t) = 0.
   const double ratio = -b * alpha_2 / (a * alpha_1);
   if (!(ratio > 0.0)) return t;

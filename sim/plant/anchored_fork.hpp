@@ -64,6 +64,7 @@ class AnchoredFork {
   double particular_per_N_;  // W / F_1 = 1 / (m/a_h² − C/a_h + k)
   double real_part_per_s_;   // s = −C/(2m)
   double delta_squared_;     // δ² = s² − k/m; roots s ± δ
+  double delta_;             // δ where δ² > 0 (the overdamped fork), else 0
   bool available_;
 };
 
