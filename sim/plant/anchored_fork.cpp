@@ -84,7 +84,8 @@ double AnchoredFork::HiddenReversal(double t, double x0, double v0, double sleev
   if (!(ratio > 0.0)) return t;
   const double at = std::log(ratio) / (alpha_1 - alpha_2);
   if (!(at > 0.0 && at < t)) return t;
-  const double velocity = a * std::exp((s - delta) * at) + b * std::exp((s + delta) * at) + c * std::exp(-at / time_constant_s_);
+  const double velocity =
+      a * std::exp((s - delta) * at) + b * std::exp((s + delta) * at) + c * std::exp(-at / time_constant_s_);
   return direction * velocity < 0.0 && direction * v0 > 0.0 ? at : t;
 }
 

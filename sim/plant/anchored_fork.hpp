@@ -43,9 +43,10 @@ class AnchoredFork {
   Kernel Doubled(const Kernel& half, double decay) const;
 
   /// Returns an instant in (0, `t_s`) at which the velocity of the fork starting at (x0, v0) has
-  /// reversed against `direction` (it is the velocity's extremum there), when the velocity passes
-  /// zero twice inside the step and so has the same sign at both ends; `t_s` otherwise. Exact for
-  /// the overdamped fork: v(t)·e^(t/a_h) is A·e^(α₁t) + B·e^(α₂t) + C with one extremum at most.
+  /// reversed against `direction` (the extremum of v·e^(t/a_h)), when it reverses inside the step;
+  /// `t_s` otherwise. It finds the reversals no guard shows, where the velocity passes zero twice and
+  /// has the same sign at both ends. Exact for the overdamped fork, where v(t)·e^(t/a_h) is
+  /// A·e^(α₁t) + B·e^(α₂t) + C with one extremum at most; `t_s` for any other.
   double HiddenReversal(double t_s, double x0_m, double v0_m_per_s, double sleeve_m, int direction,
                         double piston_constant_N, double piston_decaying_N) const;
 
