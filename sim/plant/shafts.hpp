@@ -25,6 +25,7 @@ class Shafts {
   /// Returns dω_i/dt in rad/s² of the free input shaft under the net torque `torque_Nm`.
   double AngularAcceleration(double torque_Nm) const { return torque_Nm * per_inertia_; }
   double inertia_kg_m2() const { return inertia_kg_m2_; }
+  /// Returns 1/J_i in 1/(kg m²): the input shaft's speed change per unit angular impulse.
   double inverse_inertia_per_kg_m2() const { return per_inertia_; }
   double output_speed_rad_per_s() const { return output_speed_rad_per_s_; }
 
