@@ -65,13 +65,19 @@ AnchoredFork::Kernel AnchoredFork::Doubled(const Kernel& half, double decay) con
   return {2.0 * half.t_s, decay, c * c + delta_squared_ * s * s, 2.0 * c * s};
 }
 
+AnchoredFork::Start AnchoredFork::StartOf(double x0, double v0, double sleeve_m, int direction,
+                                          double piston_constant_N, double piston_decaying_N) const {
+  const double offset = (piston_constant_N - direction * coulomb_N_) / stiffness_N_per_m_;
+  const double w = piston_decaying_N * particular_per_N_;
+  const double h0 = x0 - sleeve_m - offset - w, hd0 = v0 + w / time_constant_s_;
+  return {offset, w, h0, hd0, hd0 - real_part_per_s_ * h0};
+}
+
 double AnchoredFork::HiddenReversal(double t, double x0, double v0, double sleeve_m, int direction,
                                     double piston_constant_N, double piston_decaying_N) const {
   if (delta_squared_ <= 0.0 || direction == 0) return t;  // the overdamped fork only
-  const double k = stiffness_N_per_m_, s = real_part_per_s_, delta = delta_;
-  const double offset = (piston_constant_N - direction * coulomb_N_) / k;
-  const double w = piston_decaying_N * particular_per_N_;
-  const double h0 = x0 - sleeve_m - offset - w, hd0 = v0 + w / time_constant_s_, beta = hd0 - s * h0;
+  const double s = real_part_per_s_, delta = delta_;
+  const auto [offset, w, h0, hd0, beta] = StartOf(x0, v0, sleeve_m, direction, piston_constant_N, piston_decaying_N);
   // v(t) = A·e^(r₁t) + B·e^(r₂t) + C·e^(−t/a_h), r₁,₂ = s ∓ δ (After's velocity, expanded).
   const double even = 0.5 * hd0, odd = (s * beta + delta_squared_ * h0) / (2.0 * delta);
   const double a = even - odd, b = even + odd, c = -w / time_constant_s_;
@@ -92,11 +98,8 @@ double AnchoredFork::HiddenReversal(double t, double x0, double v0, double sleev
 AnchoredFork::Motion AnchoredFork::After(const Kernel& kernel, double x0, double v0, double sleeve_m, int direction,
                                          double piston_constant_N, double piston_decaying_N) const {
   const double k = stiffness_N_per_m_, s = real_part_per_s_, t = kernel.t_s, decay = kernel.decay;
-  const double offset = (piston_constant_N - direction * coulomb_N_) / k;  // equilibrium x_eq − l_s
-  const double w = piston_decaying_N * particular_per_N_;
   // Homogeneous part h = e^(st)·(C(t)·h0 + S(t)·(ḣ0 − s·h0)), with C' = δ²·S and S' = C.
-  const double h0 = x0 - sleeve_m - offset - w, hd0 = v0 + w / time_constant_s_;
-  const double beta = hd0 - s * h0;
+  const auto [offset, w, h0, hd0, beta] = StartOf(x0, v0, sleeve_m, direction, piston_constant_N, piston_decaying_N);
   const double h = kernel.envelope_c * h0 + kernel.envelope_s * beta;
   const double hd = s * h + delta_squared_ * kernel.envelope_s * h0 + kernel.envelope_c * beta;
   // The position advances by its increment, as an integrator's does. A fork that would move by less

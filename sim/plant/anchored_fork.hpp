@@ -62,6 +62,14 @@ class AnchoredFork {
   double damping_N_s_per_m_;  // c_fs + μ_a,vf
   double coulomb_N_;
   double time_constant_s_;
+  // The closed form's constants for a start (x0, v0): the equilibrium offset x_eq − l_s, the lag's
+  // particular amplitude W, and the homogeneous part's h0, ḣ0 and β = ḣ0 − s·h0.
+  struct Start {
+    double offset_m, w_m, h0_m, hd0_m_per_s, beta_m_per_s;
+  };
+  Start StartOf(double x0_m, double v0_m_per_s, double sleeve_m, int direction, double piston_constant_N,
+                double piston_decaying_N) const;
+
   double particular_per_N_;  // W / F_1 = 1 / (m/a_h² − C/a_h + k)
   double real_part_per_s_;   // s = −C/(2m)
   double delta_squared_;     // δ² = s² − k/m; roots s ± δ

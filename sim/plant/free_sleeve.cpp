@@ -118,7 +118,7 @@ FreeSleeve::Tables FreeSleeve::Build(const Key& key) {
   const double inf = std::numeric_limits<double>::infinity();
   const std::vector<double>& p = key.positions_m;
   const std::vector<double>& f = key.forces_N;
-  Tables t;
+  Tables t{SegmentIndex(p), {}, {}, {}, true, true};
   std::vector<double> slopes;
   for (std::size_t i = 0; i <= p.size(); ++i) {
     Segment_ s{};
@@ -153,8 +153,7 @@ FreeSleeve::FreeSleeve(const ForkParams& fork, const CouplingParams& coupling, c
       sleeve_mass_kg_(sleeve.mass_kg),
       stiffness_N_per_m_(coupling.stiffness_N_per_m),
       coulomb_N_(fork.coulomb_friction_N),
-      lag_rate_per_s_(1.0 / hydraulics.valve_time_constant_s),
-      segment_(detent.positions_m) {
+      lag_rate_per_s_(1.0 / hydraulics.valve_time_constant_s) {
   // The closed forms depend on these parameters alone: built once per distinct set (every run of a
   // tuning case after its first takes them from the memo; the eigendecompositions were most of a
   // closed loop's construction).

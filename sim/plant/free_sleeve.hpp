@@ -39,7 +39,7 @@ class FreeSleeve {
              const DetentTable& detent, const HydraulicsParams& hydraulics);
 
   /// Returns the detent segment holding `position_m`: [lower, upper) bounds, ±inf beyond the table.
-  std::size_t Segment(double position_m) const { return segment_(position_m); }
+  std::size_t Segment(double position_m) const { return tables_->segment(position_m); }
   double lower_m(std::size_t segment) const { return tables_->segments[segment].lower_m; }
   double upper_m(std::size_t segment) const { return tables_->segments[segment].upper_m; }
 
@@ -91,6 +91,7 @@ class FreeSleeve {
   };
   // The segments and the modes of each distinct slope.
   struct Tables {
+    SegmentIndex segment;
     std::vector<Segment_> segments;
     std::vector<Modes<4>> sliding;  // [l_f, v_f, l_s, v_s]
     std::vector<Modes<2>> stuck;    // [l_s, v_s]
@@ -106,7 +107,6 @@ class FreeSleeve {
   double stiffness_N_per_m_;
   double coulomb_N_;
   double lag_rate_per_s_;  // 1/a_h
-  SegmentIndex segment_;
   std::shared_ptr<const Tables> tables_;
 };
 
