@@ -15,12 +15,26 @@ option(DCTSYNC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DCTSYNC_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(DCTSYNC_WITH_MPI "Build MPI execution of sweeps (needs OpenMPI)" OFF)
 option(DCTSYNC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DCTSYNC_LTO "Link-time optimisation of Release builds" ON)
 
 add_compile_options(-Wall -Wextra)
 add_compile_definitions(DCTSYNC_VERSION="${PROJECT_VERSION}")
 if(DCTSYNC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The plant's integrator calls many small functions of other files per step (the drag law, the
+# detent table, the fork's friction); link-time optimisation inlines them: the closed loop runs
+# ≈ 9 % faster with bitwise the same results (bench/RESULTS.md, ninth pass).
+if(DCTSYNC_LTO AND NOT DCTSYNC_SANITIZE)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT dctsync_ipo_supported OUTPUT dctsync_ipo_message LANGUAGES CXX)
+  if(dctsync_ipo_supported)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+  else()
+    message(STATUS "Link-time optimisation is not available: ${dctsync_ipo_message}")
+  endif()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

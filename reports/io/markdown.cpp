@@ -15,7 +15,10 @@ std::string FormatSignificant(double value, int digits) {
 
 std::string FormatVector(const std::vector<double>& values) {
   std::string out = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + FormatSignificant(values[i], 6);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) out += ", ";
+    out += FormatSignificant(values[i], 6);
+  }
   return out + "]";
 }
 

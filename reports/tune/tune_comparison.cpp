@@ -46,8 +46,10 @@ void AddTuneComparison(html::HtmlPage& page, const std::vector<std::pair<std::st
     // The count and the first few names: the run's tune.html lists them all.
     const Json& regressions = v.at("regressions");
     std::string lost = std::to_string(regressions.size());
-    for (std::size_t i = 0; i < regressions.size() && i < kLostNamesShown; ++i)
-      lost += (i == 0 ? ": " : ", ") + regressions[i].get<std::string>();
+    for (std::size_t i = 0; i < regressions.size() && i < kLostNamesShown; ++i) {
+      lost += i == 0 ? ": " : ", ";
+      lost += regressions[i].get<std::string>();
+    }
     if (regressions.size() > kLostNamesShown) lost += ", …";
     bool usable = true;
     for (const auto& point : tune.at("operating_points")) usable = usable && point.at("tuned_usable").get<bool>();

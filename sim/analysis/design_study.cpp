@@ -241,7 +241,7 @@ DesignStudy RunDesignStudy(const config::Config& config) {
     s.loops.push_back({name,
                        s.domain == DesignDomain::kDiscrete ? design::AnalyzeLoop(discrete_path, pid, 0, options)
                                                            : design::AnalyzeLoop(continuous_path, pid, options),
-                       std::move(regions[i]), std::nullopt});
+                       std::move(regions[i]), std::nullopt, std::nullopt});
     // Only a loop with a delay has something for a Smith predictor to remove.
     if (s.domain == DesignDomain::kDiscrete && s.continuous &&
         s.continuous->input_delay_s + s.control_delay_samples * s.sample_time_s > 0.0)

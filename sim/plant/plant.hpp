@@ -143,8 +143,9 @@ class Plant {
   double HiddenForkReversal(const PlantState& s, double dt) const;
   // The AnchoredFork motion a step `kernel` after `s`.
   AnchoredFork::Motion AnchoredMotion(const PlantState& s, const AnchoredFork::Kernel& kernel) const;
-  // The largest |F_s,s| strictly inside an Anchored blocked step of length dt from `s` (0 if F_s,s is monotone).
-  double PeakSyncForce(const PlantState& s, double dt) const;
+  // The largest |F_s,s| strictly inside an Anchored blocked step of length dt from `s` (evaluated as
+  // `start`) to its end (evaluated as `end`); 0 if F_s,s is monotone.
+  double PeakSyncForce(const PlantState& s, const Evaluation& start, const Evaluation& end, double dt) const;
   // The closed-form step of Step for an Anchored mode, given the valve decays over dt/2 and dt.
   void StepAnchored(const PlantState& s, const Evaluation& k1, double dt, double half_decay, double full_decay,
                     Kinematics& end) const;

@@ -84,9 +84,12 @@ double Plant::HiddenForkReversal(const PlantState& s, double dt) const {
                                        s.mode.fork_direction, f.constant_N, f.decaying_N);
 }
 
-double Plant::PeakSyncForce(const PlantState& s, double dt) const {
+double Plant::PeakSyncForce(const PlantState& s, const Evaluation& start, const Evaluation& end, double dt) const {
   const Kinematics& x = s.x;
   const int sigma = s.mode.side;
+  // σ·dF_s,r/dt at the step's ends, from their evaluations (the sleeve rests: dF_fs/dt = k_fs·v_f + c_fs·a_f).
+  auto rise_at = [&](const Evaluation& e) { return sigma * coupling_.Force(e.rate[0], e.rate[1], 0.0, 0.0); };
+  if (rise_at(start) <= 0.0 || rise_at(end) >= 0.0) return 0.0;  // no maximum inside the step
   // Returns σ·dF_s,r/dt at t and sets `force` to F_s,r (the sleeve rests: its friction is zero, its detent constant).
   auto rise = [&](double t, double& force) {
     const double decay = hydraulics_.Decay(t);
@@ -99,7 +102,6 @@ double Plant::PeakSyncForce(const PlantState& s, double dt) const {
     return sigma * coupling_.Force(f.velocity_m_per_s, accel, 0.0, 0.0);  // F_fs is linear: k_fs·v + c_fs·a
   };
   double force = 0.0;
-  if (rise(0.0, force) <= 0.0 || rise(dt, force) >= 0.0) return 0.0;  // no maximum inside the step
   double lo = 0.0, hi = dt;
   for (int i = 0; i < kPeakBisections; ++i) {
     const double mid = 0.5 * (lo + hi);
@@ -162,16 +164,15 @@ double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const Gu
     return i == kSyncPositive || i == kSyncNegative || i == kDoggingEntry || i == kDoggingRetreat || i == kGearLock ||
            i == kGearUnlock || i == kEndStop || i == kDetentBreakpoint;
   };
-  // Guards negative at both ends that rise at the start and fall at the end have a maximum inside.
-  // (Bitwise &, not &&: the comparisons of all guards run side by side, without a branch each.)
-  std::array<bool, kGuardCount> rises_and_falls{};
-  bool any = false;
-  for (int i = 0; i < kGuardCount; ++i) {
-    rises_and_falls[i] = (g0[i] < 0.0) & (g1[i] < 0.0) & (d0[i] > 0.0) & (d1[i] < 0.0);
-    any |= rises_and_falls[i];
-  }
+  // Guards negative at both ends that rise at the start and fall at the end have a maximum inside:
+  // max(g0, g1, −d0, d1) < 0. Most steps have none, which the lowest of these maxima shows without a
+  // branch per guard.
+  double lowest = 0.0;
+  for (int i = 0; i < kGuardCount; ++i) lowest = std::min(lowest, std::max(std::max(g0[i], g1[i]), std::max(-d0[i], d1[i])));
   double shortest = dt;
-  if (!any) return shortest;
+  if (!(lowest < 0.0)) return shortest;
+  std::array<bool, kGuardCount> rises_and_falls{};
+  for (int i = 0; i < kGuardCount; ++i) rises_and_falls[i] = g0[i] < 0.0 && g1[i] < 0.0 && d0[i] > 0.0 && d1[i] < 0.0;
   // Illinois search for the root of guard `slope_guard`'s slope, its trials at the maximum of the cubic
   // through the guard's values and slopes at the bracket's ends, returning early where any of `group`
   // has reached zero, or once the bracket shows the guard staying below zero.
@@ -348,7 +349,7 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
       s.peak_chamfer_force_N = std::max({s.peak_chamfer_force_N, k1.chamfer_force_N, e1.chamfer_force_N});
     if (s.mode.sleeve == SleeveMode::kBlocked) {
       // At the start (the fork's damper force jumps at arrival), inside and at the end of the step.
-      const double inside = Anchored(s.mode) ? PeakSyncForce(s, x1.t_s - s.x.t_s) : 0.0;
+      const double inside = Anchored(s.mode) ? PeakSyncForce(s, k1, e1, x1.t_s - s.x.t_s) : 0.0;
       s.peak_sync_force_N =
           std::max({s.peak_sync_force_N, std::abs(k1.sync_force_N), inside, std::abs(e1.sync_force_N)});
     }

@@ -16,7 +16,9 @@ namespace {
 // |a − b| <= 1e-12·|a| (both missing, or both present).
 void ExpectClose(const std::optional<double>& a, const std::optional<double>& b, const char* what) {
   ASSERT_EQ(a.has_value(), b.has_value()) << what;
-  if (a) EXPECT_LE(std::abs(*a - *b), 1e-12 * std::abs(*a)) << what << ": " << *a << " vs " << *b;
+  if (a) {
+    EXPECT_LE(std::abs(*a - *b), 1e-12 * std::abs(*a)) << what << ": " << *a << " vs " << *b;
+  }
 }
 
 void ExpectSameCrossings(const std::vector<Crossing>& a, const std::vector<Crossing>& b, const char* what) {
