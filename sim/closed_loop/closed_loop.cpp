@@ -111,6 +111,7 @@ double InitialSlipForSlipAtSyncStart(const config::Config& config) {
 
 void ClosedLoop::Start() {
   state_ = plant_.InitialState(initial_input_speed_rad_per_s_);
+  carry_ = {};
   control_.Reset();
   outputs_ = ControlOutputs{};
   std::fill(delayed_.begin(), delayed_.end(), ControlOutputs{});
@@ -177,7 +178,7 @@ plant::AdvanceSummary ClosedLoop::StepSample(std::vector<PlantEvent>* events, pl
   if (recorder) SetTraceColumns(*recorder);
   ++sample_;
   const double t_next = std::min(static_cast<double>(sample_) * sample_time_s_, config_.scenario.duration_s);
-  return plant_.Advance(state_, t_next, events, recorder);
+  return plant_.Advance(state_, t_next, events, recorder, &carry_);
 }
 
 void ClosedLoop::RecordWorkLeft(EngagementMetrics& m) const {

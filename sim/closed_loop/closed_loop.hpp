@@ -114,6 +114,7 @@ class ClosedLoop {
   int delay_samples_;
   double initial_input_speed_rad_per_s_;
   plant::PlantState state_;
+  plant::Plant::Carry carry_;  // from one sample's Advance to the next
   ControlOutputs outputs_;
   // Requests computed but not yet issued (control delay), a ring of delay_samples_ + 1 entries.
   std::vector<ControlOutputs> delayed_;

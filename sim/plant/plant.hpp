@@ -83,11 +83,18 @@ class Plant {
   /// throws std::logic_error otherwise.
   void CommandPressures(PlantState& state, double t_s, double p1_request_Pa, double p2_request_Pa) const;
 
+  /// What an Advance leaves for the next: the forces, the guards and their slopes at the state it
+  /// ended in. An Advance reuses them only if this plant computed them at this very state (its
+  /// continuous part, modes, valve requests and dogging draws), and recomputes them otherwise.
+  class Carry;
+
   /// Integrates `state` to `t_end_s`, appending located events to `events` and passing every step to
   /// `recorder` (both optional). Returns kDiverged (state left where it failed) if a value becomes
   /// non-finite or leaves the simulation bounds; never throws for numerical outcomes.
+  /// `carry` (optional; the same one on every call of a run) keeps what the end of this Advance
+  /// computed for the start of the next one (Carry).
   AdvanceSummary Advance(PlantState& state, double t_end_s, std::vector<PlantEvent>* events = nullptr,
-                         PlantRecorder* recorder = nullptr) const;
+                         PlantRecorder* recorder = nullptr, Carry* carry = nullptr) const;
 
   /// Makes the modes of `state` consistent with its continuous part (stick/slip, contacts), logging to `events`.
   void Settle(PlantState& state, std::vector<PlantEvent>* events) const;
@@ -208,6 +215,44 @@ class Plant {
   // exp(−h/(2 a_h)) and exp(−h/a_h) for the full step h = max_step_s.
   double decay_half_;
   double decay_full_;
+};
+
+// Forces, torques and the rates of [x_f, v_f, x_s, v_s, ω_i, impulse] at one instant.
+struct Plant::Evaluation {
+  double actuator_N = 0.0;
+  double coupling_N = 0.0;
+  double fork_other_N = 0.0;   // F_a,r: all forces on the fork but its friction
+  double fork_friction_N = 0.0;
+  double sleeve_other_N = 0.0;  // F_s,r: all forces on the sleeve but blocking, dogging, end stop
+  double detent_N = 0.0;
+  double sync_force_N = 0.0;
+  double dogging_force_N = 0.0;
+  double chamfer_force_N = 0.0;  // F_c ≥ 0 in contact
+  double end_stop_force_N = 0.0;
+  double sync_torque_Nm = 0.0;
+  double dogging_torque_Nm = 0.0;
+  double drag_torque_Nm = 0.0;
+  std::array<double, 6> rate{};
+};
+
+class Plant::Carry {
+ private:
+  friend class Plant;
+  // True when the evaluation, guards and slopes below are those of `plant` at the state recorded here.
+  bool Matches(const Plant& plant, const PlantState& s) const;
+  // Records `s` and what `plant` computed there.
+  void Keep(const Plant& plant, const PlantState& s, const Evaluation& evaluation, const GuardValues& guards,
+            const GuardValues& slopes);
+
+  const Plant* plant_ = nullptr;  // none: nothing kept
+  Kinematics x_;
+  PlantModes mode_;
+  double p1_valve_request_Pa_ = 0.0;
+  double p2_valve_request_Pa_ = 0.0;
+  std::array<double, 2> dogging_start_m_{};
+  std::array<bool, 2> dogging_done_{};
+  Evaluation evaluation_;
+  GuardValues guards_{}, slopes_{};
 };
 
 }  // namespace dctsync::sim::plant

@@ -262,8 +262,28 @@ bool Plant::Healthy(const Kinematics& x) const {
          std::abs(x.input_speed_rad_per_s) <= w;
 }
 
+bool Plant::Carry::Matches(const Plant& plant, const PlantState& s) const {
+  return plant_ == &plant && x_ == s.x && mode_ == s.mode && p1_valve_request_Pa_ == s.p1_valve_request_Pa &&
+         p2_valve_request_Pa_ == s.p2_valve_request_Pa && dogging_start_m_ == s.dogging_start_m &&
+         dogging_done_ == s.dogging_done;
+}
+
+void Plant::Carry::Keep(const Plant& plant, const PlantState& s, const Evaluation& evaluation,
+                        const GuardValues& guards, const GuardValues& slopes) {
+  plant_ = &plant;
+  x_ = s.x;
+  mode_ = s.mode;
+  p1_valve_request_Pa_ = s.p1_valve_request_Pa;
+  p2_valve_request_Pa_ = s.p2_valve_request_Pa;
+  dogging_start_m_ = s.dogging_start_m;
+  dogging_done_ = s.dogging_done;
+  evaluation_ = evaluation;
+  guards_ = guards;
+  slopes_ = slopes;
+}
+
 AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEvent>* events,
-                              PlantRecorder* recorder) const {
+                              PlantRecorder* recorder, Carry* carry) const {
   // The evaluation, the guards and their slopes at the start and at the end of the step; a step
   // taken without an event swaps the two instead of copying the end to the start.
   struct StepEnd {
@@ -273,9 +293,17 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
   std::array<StepEnd, 2> step_ends;
   StepEnd* start = &step_ends[0];
   StepEnd* end = &step_ends[1];
-  start->e = Evaluate(s.mode, s.x);
-  Guards(s, s.x, start->e, start->g);
-  GuardSlopes(s, s.x, start->e, start->d);
+  if (carry && carry->Matches(*this, s)) {
+    start->e = carry->evaluation_;
+    start->g = carry->guards_;
+    start->d = carry->slopes_;
+  } else {
+    start->e = Evaluate(s.mode, s.x);
+    Guards(s, s.x, start->e, start->g);
+    GuardSlopes(s, s.x, start->e, start->d);
+  }
+  // True while `start` holds what Evaluate, Guards and GuardSlopes give at s (a carry may keep it).
+  bool start_as_computed = true;
   Kinematics x1;
   // Regular motion needs one step per max_step_s plus a few per located event; far more means the
   // located events chatter (a Zeno sequence) and time no longer advances.
@@ -364,7 +392,9 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     if (!Healthy(s.x)) return {AdvanceStatus::kDiverged, "the plant state became non-finite or left the bounds"};
     if (!fired) {
       std::swap(start, end);
-      if (back_inside) GuardSlopes(s, s.x, start->e, start->d);  // the synchronizer's guard is active again
+      // The synchronizer's guard is active again: its slope is set, its value stays the inactive one.
+      if (back_inside) GuardSlopes(s, s.x, start->e, start->d);
+      start_as_computed = !back_inside;
       continue;
     }
     // The fork, the sleeve and the detent segment switch independently: one located instant may switch
@@ -382,7 +412,12 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     k1 = Evaluate(s.mode, s.x);
     Guards(s, s.x, k1, g0);
     GuardSlopes(s, s.x, k1, d0);
+    start_as_computed = true;
   }
+  // Kept before the requests arriving at the end time apply: the slopes are those of the earlier
+  // ones, and the next Advance, seeing the new requests, recomputes them.
+  if (carry && start_as_computed) carry->Keep(*this, s, start->e, start->g, start->d);
+  else if (carry) *carry = Carry{};
   ApplyArrivedRequests(s);
   return {AdvanceStatus::kOk, "reached the end time"};
 }

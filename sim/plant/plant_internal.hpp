@@ -164,24 +164,6 @@ struct GuardEnds {
 
 }  // namespace internal
 
-// Forces, torques and the rates of [x_f, v_f, x_s, v_s, ω_i, impulse] at one instant.
-struct Plant::Evaluation {
-  double actuator_N = 0.0;
-  double coupling_N = 0.0;
-  double fork_other_N = 0.0;   // F_a,r: all forces on the fork but its friction
-  double fork_friction_N = 0.0;
-  double sleeve_other_N = 0.0;  // F_s,r: all forces on the sleeve but blocking, dogging, end stop
-  double detent_N = 0.0;
-  double sync_force_N = 0.0;
-  double dogging_force_N = 0.0;
-  double chamfer_force_N = 0.0;  // F_c ≥ 0 in contact
-  double end_stop_force_N = 0.0;
-  double sync_torque_Nm = 0.0;
-  double dogging_torque_Nm = 0.0;
-  double drag_torque_Nm = 0.0;
-  std::array<double, 6> rate{};
-};
-
 struct Plant::Located {
   double dt = 0.0;       // the step length (the full step's when the guard fires only at its end)
   bool inside = false;   // dt is shorter than the full step, and x, e, g hold the state there

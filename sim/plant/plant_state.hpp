@@ -38,6 +38,7 @@ struct Kinematics {
   // ∫ (sync + dogging + drag torque) dt while the input shaft is not locked to a gear, N m s.
   // With PlantState::impact_impulse_N_m_s: J_i·Δω_i = Δshaft_impulse + Δimpact_impulse.
   double shaft_impulse_N_m_s = 0.0;
+  bool operator==(const Kinematics&) const = default;
 };
 
 /// The discrete modes; constant between located events.
@@ -50,6 +51,7 @@ struct PlantModes {
   int flank = 0;             // ±1 while dogging: the direction the chamfer turns the input shaft
   int passed_sync_side = 0;  // ±1 once let through on that side, until the sleeve is back inside
   Gear locked_gear = Gear::kNeutral;  // the gear the input shaft is locked to (splines meshed)
+  bool operator==(const PlantModes&) const = default;
 };
 
 /// A pressure request on its way to the valve (actuator delay T_ad).

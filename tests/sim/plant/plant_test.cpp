@@ -191,6 +191,53 @@ TEST(PlantClosedForm, RepeatedRequestChangesNothing) {
   EXPECT_EQ(repeated.steps, once.steps);
 }
 
+// An Advance given the carry of the one before continues bitwise as one computing its start anew,
+// through a synchronization and the gear's lock; a carry whose state was changed between the calls,
+// or that another plant kept, is not used. (Both are tried while the ring blocks the sleeve and the
+// fork is stuck, where the carried sync torque would drive ω_i.)
+TEST(PlantIntegrator, ACarryChangesNothing) {
+  const Plant plant(PlantParams{}, PlantSetup{});
+  PlantParams stiffer;
+  stiffer.coupling.stiffness_N_per_m *= 2.0;
+  const Plant other(stiffer, PlantSetup{});
+  constexpr double kSample_s = 3.125e-3;
+  struct Run {
+    PlantState s;
+    std::vector<PlantEvent> events;
+  };
+  auto run = [&](bool with_carry) {
+    Plant::Carry carry;
+    Run r{plant.InitialState(plant.shafts().Reference(1) + 150.0), {}};
+    for (int k = 0; k < 200; ++k) {
+      const double t = k * kSample_s;
+      plant.CommandPressures(r.s, t, k >= 8 && k < 150 ? 5.0e5 + 1.0e3 * k : 0.0, k >= 150 ? 3.0e5 : 0.0);
+      if (k == 25) r.s.x.input_speed_rad_per_s += 1.0;  // the state changed between two Advances
+      if (k == 35) {
+        // The other plant, given this plant's carry, starts anew.
+        PlantState carried = r.s, anew = r.s;
+        other.Advance(carried, t + kSample_s, nullptr, nullptr, with_carry ? &carry : nullptr);
+        other.Advance(anew, t + kSample_s);
+        EXPECT_EQ(carried.x, anew.x);
+        EXPECT_EQ(carried.mode, anew.mode);
+      }
+      plant.Advance(r.s, t + kSample_s, &r.events, nullptr, with_carry ? &carry : nullptr);
+    }
+    return r;
+  };
+  const Run carried = run(true), anew = run(false);
+  ASSERT_NE(Find(anew.events, PlantEventKind::kSynchronized), nullptr);
+  ASSERT_NE(Find(anew.events, PlantEventKind::kGearLocked), nullptr);
+  EXPECT_EQ(carried.s.x, anew.s.x);
+  EXPECT_EQ(carried.s.mode, anew.s.mode);
+  EXPECT_EQ(carried.s.steps, anew.s.steps);
+  ASSERT_EQ(carried.events.size(), anew.events.size());
+  for (std::size_t i = 0; i < anew.events.size(); ++i) {
+    EXPECT_EQ(carried.events[i].kind, anew.events[i].kind) << i;
+    EXPECT_EQ(carried.events[i].t_s, anew.events[i].t_s) << i;
+    EXPECT_EQ(carried.events[i].value, anew.events[i].value) << i;
+  }
+}
+
 // (d) A force below f_static leaves a resting fork exactly still.
 TEST(PlantClosedForm, StaticFrictionHoldsExactly) {
   PlantParams p;
