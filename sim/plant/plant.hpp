@@ -7,8 +7,9 @@
 //   Measurement y = plant.Measure(state.x, &rng);                 // y1, y2, y3
 //   ... control software computes p1_req, p2_req ...
 //   plant.CommandPressures(state, t_k, p1_req, p2_req);        // reaches the valves at t_k + T_ad
-//   plant.Advance(state, t_k + T_s, &events, recorder);         // integrate to the next sample
-// (the control delay T_cd is the caller's: it issues at t_k what it computed from earlier samples).
+//   plant.Advance(state, t_k + T_s, &events, recorder, &carry); // integrate to the next sample
+// (`carry`, optional, hands what the end of one Advance computed to the start of the next; the
+// control delay T_cd is the caller's: it issues at t_k what it computed from earlier samples).
 //
 // Advance integrates with classical RK4 and a step bounded by SimulationParams::max_step_s (32 times
 // that while the sleeve is held: with the fork stuck only ω_i is integrated; with the fork sliding
