@@ -114,7 +114,7 @@ void ClosedLoop::Start() {
   carry_ = {};
   control_.Reset();
   outputs_ = ControlOutputs{};
-  std::fill(delayed_.begin(), delayed_.end(), std::array<double, 2>{});
+  std::fill(delayed_.begin(), delayed_.end(), ControlOutputs{});
   rng_.seed(config_.seed);
   sample_ = 0;
 }
@@ -171,10 +171,10 @@ plant::AdvanceSummary ClosedLoop::StepSample(std::vector<PlantEvent>* events, pl
   outputs_ = control_.Step(in);
   // Control delay: issue now what was computed delay_samples_ samples ago (nothing before the first).
   const std::size_t ring = delayed_.size();
-  delayed_[sample_ % ring] = {outputs_.p1_req_Pa, outputs_.p2_req_Pa};
-  const std::array<double, 2>& issued = delayed_[(sample_ + 1) % ring];
+  delayed_[sample_ % ring] = outputs_;
+  const ControlOutputs& issued = delayed_[(sample_ + 1) % ring];
   const bool computed = sample_ >= static_cast<std::uint64_t>(delay_samples_);
-  plant_.CommandPressures(state_, t_k, computed ? issued[0] : 0.0, computed ? issued[1] : 0.0);
+  plant_.CommandPressures(state_, t_k, computed ? issued.p1_req_Pa : 0.0, computed ? issued.p2_req_Pa : 0.0);
   if (recorder) SetTraceColumns(*recorder);
   ++sample_;
   const double t_next = std::min(static_cast<double>(sample_) * sample_time_s_, config_.scenario.duration_s);

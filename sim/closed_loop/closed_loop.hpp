@@ -12,7 +12,6 @@
 // TruePlantParams(config) (scenario.truth applied). Engagement metrics come from the plant's
 // located events, not from samples.
 
-#include <array>
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -117,9 +116,8 @@ class ClosedLoop {
   plant::PlantState state_;
   plant::Plant::Carry carry_;  // from one sample's Advance to the next
   ControlOutputs outputs_;
-  // Pressure requests (p1, p2 in Pa) computed but not yet issued (control delay), a ring of
-  // delay_samples_ + 1 entries.
-  std::vector<std::array<double, 2>> delayed_;
+  // Requests computed but not yet issued (control delay), a ring of delay_samples_ + 1 entries.
+  std::vector<ControlOutputs> delayed_;
   std::mt19937_64 rng_;
   std::uint64_t sample_ = 0;
 };
