@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 #include "optimize/parallel/parallel_map.hpp"
 #include "optimize/tuning/default_design_vector.hpp"
@@ -48,7 +49,13 @@ TuningProblem::TuningProblem(const config::Config& base, std::vector<TuningCase>
       cases_(std::move(cases)),
       vector_(std::move(variables), base, "tune.variables"),
       goal_(std::move(goal)),
-      threads_(threads) {}
+      threads_(threads),
+      task_order_(cases_.size() + 1) {
+  std::iota(task_order_.begin(), task_order_.end(), std::size_t{0});
+  std::stable_sort(task_order_.begin(), task_order_.end() - 1, [this](std::size_t a, std::size_t b) {
+    return cases_[a].config.scenario.duration_s > cases_[b].config.scenario.duration_s;
+  });
+}
 
 std::vector<std::string> TuningProblem::ConstraintNames() const {
   std::vector<std::string> names;
@@ -136,11 +143,13 @@ TuningEvaluation TuningProblem::Evaluate(const std::vector<double>& x) const {
     e.error = error.what();
     return e;
   }
-  // Task i < n simulates case i; task n computes the loop margins (a quarter of the work).
+  // Task i < n simulates case i; task n computes the loop margins (a quarter of the work). Each
+  // writes its own slot, so the order the threads take them in changes nothing in the result.
   e.cases.resize(cases_.size());
   ParallelFor(
-      cases_.size() + 1,
-      [&](std::size_t i) {
+      task_order_.size(),
+      [&](std::size_t k) {
+        const std::size_t i = task_order_[k];
         if (i == cases_.size()) {
           e.margins = sim::TransportLoopMargins(at.plant, at.controller);
           return;

@@ -92,6 +92,9 @@ class TuningProblem {
   DesignVector vector_;
   TuningGoal goal_;
   int threads_;
+  // The tasks of an evaluation (case i < n, the loop margins n), longest simulated case first, so
+  // that the last tasks the threads take are short ones.
+  std::vector<std::size_t> task_order_;
 };
 
 }  // namespace dctsync::optimize
