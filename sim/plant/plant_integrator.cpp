@@ -168,7 +168,8 @@ double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const Gu
   // max(g0, g1, −d0, d1) < 0. Most steps have none, which the lowest of these maxima shows without a
   // branch per guard.
   double lowest = 0.0;
-  for (int i = 0; i < kGuardCount; ++i) lowest = std::min(lowest, std::max(std::max(g0[i], g1[i]), std::max(-d0[i], d1[i])));
+  for (int i = 0; i < kGuardCount; ++i)
+    lowest = std::min(lowest, std::max(std::max(g0[i], g1[i]), std::max(-d0[i], d1[i])));
   double shortest = dt;
   if (!(lowest < 0.0)) return shortest;
   std::array<bool, kGuardCount> rises_and_falls{};
