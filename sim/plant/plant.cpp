@@ -100,16 +100,15 @@ void Plant::CommandPressures(PlantState& s, double t_s, double p1_request_Pa, do
 }
 
 bool Plant::ApplyArrivedRequests(PlantState& s) {
-  if (s.pending_head == s.pending.size()) return false;
+  const std::size_t first = s.pending_head;
+  if (first == s.pending.size()) return false;
   const double tolerance = 1e-12 * std::max(1.0, std::abs(s.x.t_s));
-  bool applied = false;
   while (s.pending_head < s.pending.size() && s.pending[s.pending_head].arrival_s <= s.x.t_s + tolerance) {
     s.p1_valve_request_Pa = s.pending[s.pending_head].p1_Pa;
     s.p2_valve_request_Pa = s.pending[s.pending_head].p2_Pa;
     ++s.pending_head;
-    applied = true;
   }
-  return applied;
+  return s.pending_head != first;
 }
 
 Plant::Evaluation Plant::Evaluate(const PlantModes& m, const Kinematics& x) const {
