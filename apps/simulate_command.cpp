@@ -6,6 +6,7 @@
 
 #include "apps/cli_common.hpp"
 #include "reports/io/atomic_file.hpp"
+#include "sim/analysis/tooth_offsets.hpp"
 #include "sim/closed_loop/closed_loop.hpp"
 #include "sim/metrics/engagement_metrics.hpp"
 #include "sim/plant/open_loop.hpp"
@@ -42,13 +43,14 @@ int RunOpenLoopCommand(const CommonOptions& common, const std::optional<std::str
   return ok ? kSuccess : kResultFailure;
 }
 
-int RunClosedLoopCommand(const CommonOptions& common, const std::optional<std::string>& scenario) {
+int RunClosedLoopCommand(const CommonOptions& common, const std::optional<std::string>& scenario, int tooth_offsets) {
   const auto resolved = LoadConfig(common, scenario);
   sim::closed_loop::ClosedLoopOptions options;
   options.record_trace = true;
   const auto result = sim::closed_loop::RunClosedLoop(resolved.config, options);
   Json metrics{{"dctsync_version", DCTSYNC_VERSION}, {"scenario", resolved.config.scenario.name}, {"open_loop", false}};
   metrics.update(sim::closed_loop::MetricsJson(result));
+  if (tooth_offsets > 0) metrics["tooth_offsets"] = sim::ToothOffsetsJson(sim::RunToothOffsets(resolved.config, tooth_offsets));
   metrics["config"] = config::WriteJson(resolved.config);
   reports::WriteOutputs(OutputFolder(common, "simulate"),
                         {{"metrics.json", metrics.dump(2) + "\n"}, {"trace.csv", result.trace->ToCsv()}});
@@ -74,6 +76,7 @@ void RegisterSimulateCommand(CLI::App& app, CommandBody& selected) {
     CommonOptions common;
     bool open_loop = false;
     std::optional<std::string> scenario;
+    int tooth_offsets = 0;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("simulate", "Simulate a scenario in closed loop (or --open-loop); writes metrics.json and trace.csv");
@@ -81,11 +84,15 @@ void RegisterSimulateCommand(CLI::App& app, CommandBody& selected) {
   command->add_flag("--open-loop", options->open_loop,
                     "Drive the plant alone with scenario.pressure_profile (no controller)");
   command->add_option("--scenario", options->scenario, "Apply a built-in scenario first (see `dctsync scenarios`)");
+  command->add_option("--tooth-offsets", options->tooth_offsets,
+                      "Also run the scenario at N dog-tooth offsets spread over one pitch and report P(clean), "
+                      "P(clash) and the distributions in metrics.json (tooth_offsets)")
+      ->check(CLI::Range(1, 100000));
   command->callback([options, &selected] {
     selected = [options] {
       CheckScenarioName(options->scenario);
       return options->open_loop ? RunOpenLoopCommand(options->common, options->scenario)
-                                : RunClosedLoopCommand(options->common, options->scenario);
+                                : RunClosedLoopCommand(options->common, options->scenario, options->tooth_offsets);
     };
   });
 }

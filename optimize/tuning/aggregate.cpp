@@ -41,6 +41,7 @@ AggregateMetrics Aggregate(const std::vector<CaseScore>& scores, const std::vect
     for (const auto& e : s.engagements) {
       a.worst_slip_at_lock_rad_per_s = std::max(a.worst_slip_at_lock_rad_per_s, e.slip_at_lock_rad_per_s);
       a.worst_throw_back_speed_m_per_s = std::max(a.worst_throw_back_speed_m_per_s, e.throw_back_speed_m_per_s);
+      a.worst_tooth_faults = std::max(a.worst_tooth_faults, e.tooth_faults);
       a.worst_second_force_peak_ratio = std::max(a.worst_second_force_peak_ratio, e.second_force_peak_ratio);
       ++engagements;
       engagement_sum += e.engagement_time_s;

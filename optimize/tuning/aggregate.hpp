@@ -41,6 +41,7 @@ struct AggregateMetrics {
   int cases_engaged_cleanly = 0;  // ... and cleanly
   double worst_slip_at_lock_rad_per_s = 0.0;
   double worst_throw_back_speed_m_per_s = 0.0;
+  double worst_tooth_faults = 0.0;  // teeth ratcheted plus bounces, in the worst engagement
   double worst_second_force_peak_ratio = 0.0;
 };
 

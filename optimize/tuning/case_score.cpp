@@ -42,6 +42,7 @@ std::vector<CensoredEngagement> CensorEngagements(const sim::closed_loop::Closed
     c.engaged_cleanly = e.engaged && e.engaged_cleanly;
     c.slip_at_lock_rad_per_s = std::fabs(OrZero(e.slip_at_lock_rad_per_s));
     c.throw_back_speed_m_per_s = std::fabs(OrZero(e.max_throw_back_speed_m_per_s));
+    c.tooth_faults = e.teeth_ratcheted + e.bounces;
     c.second_force_peak_ratio = OrZero(e.second_force_peak_ratio);
     c.unclean_reason = e.engaged ? e.unclean_reason : "not engaged";
     out.push_back(c);
@@ -52,14 +53,13 @@ std::vector<CensoredEngagement> CensorEngagements(const sim::closed_loop::Closed
 double ClashPenalty(const CensoredEngagement& e, const sim::CleanEngagementParams& clean, const sim::TuneWeights& w) {
   using R = ScoreReferences;
   constexpr double c = R::kClashSaturation;
-  if (!e.engaged) return (w.slip_at_lock_excess + w.throw_back_excess + w.second_force_peak_excess) * c;
+  if (!e.engaged) return (w.slip_at_lock_excess + w.tooth_fault_excess + w.second_force_peak_excess) * c;
   const auto term = [c](double weight, double value, double tolerance, double scale) {
     return weight * c * std::tanh(std::max(0.0, value - tolerance) / scale / c);
   };
   return term(w.slip_at_lock_excess, e.slip_at_lock_rad_per_s, clean.max_slip_at_lock_rad_per_s,
               R::kSlipAtLock_rad_per_s) +
-         term(w.throw_back_excess, e.throw_back_speed_m_per_s, clean.max_throw_back_speed_m_per_s,
-              R::kThrowBack_m_per_s) +
+         term(w.tooth_fault_excess, e.tooth_faults, 0.0, R::kToothFaults) +
          term(w.second_force_peak_excess, e.second_force_peak_ratio, clean.max_second_force_peak_ratio,
               R::kForcePeakRatio);
 }

@@ -18,7 +18,7 @@ struct ScoreReferences {
   static constexpr double kSaturatedTime_s = 0.1;
   // Scales of the clean-engagement constraints and clash penalty (one unit of excess each).
   static constexpr double kSlipAtLock_rad_per_s = 5.0;  // the thesis' Omega_end
-  static constexpr double kThrowBack_m_per_s = 0.1;     // the fig. 5.1 bound on the sleeve speed
+  static constexpr double kToothFaults = 1.0;           // one ratcheted tooth or one bounce
   static constexpr double kForcePeakRatio = 1.0 / 3.0;  // the double-bump rule (REFERENCE.md)
   // The clash penalty's terms saturate at this many units (ClashPenalty): beyond a plain clash
   // (10 rad/s, 0.2 m/s, a ratio 2/3 over the tolerances) more of it should not outweigh the
@@ -47,7 +47,8 @@ struct CensoredEngagement {
   // Engagement quality (issue 10's metrics; 0 where the event did not happen).
   bool engaged_cleanly = false;
   double slip_at_lock_rad_per_s = 0.0;    // |slip| when the shaft locked
-  double throw_back_speed_m_per_s = 0.0;  // fastest throw-back from the dog-teeth chamfers
+  double throw_back_speed_m_per_s = 0.0;  // fastest throw-back from the dog teeth
+  double tooth_faults = 0.0;              // teeth ratcheted plus bounces behind the tooth tips
   double second_force_peak_ratio = 0.0;   // double bump: indexing force peak / sync force peak
   std::string unclean_reason;             // empty when clean
 };

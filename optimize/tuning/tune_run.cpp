@@ -162,7 +162,7 @@ std::vector<ParetoPoint> ParetoFront(const config::Config& base, const std::vect
                                         .saturation_penalty = 0.0,
                                         .line_switch_penalty = 0.0,
                                         .slip_at_lock_excess = 0.0,
-                                        .throw_back_excess = 0.0,
+                                        .tooth_fault_excess = 0.0,
                                         .second_force_peak_excess = 0.0};
   front_goal.no_worse_than.reset();
   options.max_evaluations =

@@ -65,7 +65,7 @@ std::vector<std::string> TuningProblem::ConstraintNames() const {
   }
   names.push_back("sync_force_reachable");
   if (goal_.clean_engagement)
-    for (const char* m : {"all_engaged", "slip_at_lock", "throw_back", "second_force_peak"})
+    for (const char* m : {"all_engaged", "slip_at_lock", "tooth_faults", "second_force_peak"})
       names.push_back(std::string("clean_engagement.") + m);
   if (goal_.no_worse_than)
     for (const char* m : {"worst_sync_time", "worst_engagement_time", "worst_sleeve_speed_at_sync",
@@ -100,14 +100,14 @@ std::vector<double> TuningProblem::Constraints(const config::Config& config, con
   if (goal_.clean_engagement) {
     // Worst case over every engagement of every case: the work a gear had left when its interval
     // ended (0 once engaged; a failed run counts 1), then each quality metric beyond its cap.
-    double left = 0.0, slip = -1.0, throw_back = -1.0, peak = -1.0;
+    double left = 0.0, slip = -1.0, faults = -1.0, peak = -1.0;
     for (std::size_t i = 0; i < e.cases.size(); ++i) {
       auto tolerance = cases_[i].config.simulation.clean_engagement;
+      double fault_tolerance = 0.0;  // clean: no tooth ratcheted, no bounce
       if (goal_.no_worse_than) {
         const AggregateMetrics& b = *goal_.no_worse_than;
         tolerance.max_slip_at_lock_rad_per_s = std::max(tolerance.max_slip_at_lock_rad_per_s, b.worst_slip_at_lock_rad_per_s);
-        tolerance.max_throw_back_speed_m_per_s =
-            std::max(tolerance.max_throw_back_speed_m_per_s, b.worst_throw_back_speed_m_per_s);
+        fault_tolerance = b.worst_tooth_faults;
         tolerance.max_second_force_peak_ratio =
             std::max(tolerance.max_second_force_peak_ratio, b.worst_second_force_peak_ratio);
       }
@@ -116,12 +116,11 @@ std::vector<double> TuningProblem::Constraints(const config::Config& config, con
         left = std::max(left, m.work_left);
         if (!m.engaged) continue;
         slip = std::max(slip, (m.slip_at_lock_rad_per_s - tolerance.max_slip_at_lock_rad_per_s) / R::kSlipAtLock_rad_per_s);
-        throw_back = std::max(throw_back, (m.throw_back_speed_m_per_s - tolerance.max_throw_back_speed_m_per_s) /
-                                              R::kThrowBack_m_per_s);
+        faults = std::max(faults, (m.tooth_faults - fault_tolerance) / R::kToothFaults);
         peak = std::max(peak, (m.second_force_peak_ratio - tolerance.max_second_force_peak_ratio) / R::kForcePeakRatio);
       }
     }
-    g.insert(g.end(), {left, slip, throw_back, peak});
+    g.insert(g.end(), {left, slip, faults, peak});
   }
   if (const auto& b = goal_.no_worse_than) {
     const auto tuned = NoWorseMetrics(e.aggregate), bound = NoWorseMetrics(*b);

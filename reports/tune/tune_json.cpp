@@ -5,6 +5,7 @@
 
 #include "reports/io/envelope.hpp"
 #include "sim/config/json_number.hpp"
+#include "sim/metrics/proportion.hpp"
 
 namespace dctsync::reports {
 namespace {
@@ -40,7 +41,13 @@ Json Parameters(const std::vector<optimize::DesignVariable>& variables, const st
 }
 
 Json AggregateJson(const optimize::AggregateMetrics& a) {
+  const auto clean = sim::metrics::WilsonProportion(a.cases_engaged_cleanly, a.cases);
+  const auto engaged = sim::metrics::WilsonProportion(a.cases_engaged, a.cases);
   return {{"all_engaged", a.all_engaged},
+          {"clean_probability", NumberOrNull(clean.share)},
+          {"clean_wilson95", {NumberOrNull(clean.lower), NumberOrNull(clean.upper)}},
+          {"engaged_probability", NumberOrNull(engaged.share)},
+          {"engaged_wilson95", {NumberOrNull(engaged.lower), NumberOrNull(engaged.upper)}},
           {"runs_not_ok", a.runs_not_ok},
           {"worst_sync_time_s", NumberOrNull(a.worst_sync_time_s)},
           {"worst_engagement_time_s", NumberOrNull(a.worst_engagement_time_s)},
@@ -56,6 +63,7 @@ Json AggregateJson(const optimize::AggregateMetrics& a) {
           {"cases_engaged_cleanly", a.cases_engaged_cleanly},
           {"worst_slip_at_lock_rad_per_s", NumberOrNull(a.worst_slip_at_lock_rad_per_s)},
           {"worst_throw_back_speed_m_per_s", NumberOrNull(a.worst_throw_back_speed_m_per_s)},
+          {"worst_tooth_faults", NumberOrNull(a.worst_tooth_faults)},
           {"worst_second_force_peak_ratio", NumberOrNull(a.worst_second_force_peak_ratio)},
           {"censored_worst_sync_time_s", NumberOrNull(a.censored_worst_sync_time_s)},
           {"censored_worst_engagement_time_s", NumberOrNull(a.censored_worst_engagement_time_s)},

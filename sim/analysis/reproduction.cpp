@@ -1,5 +1,7 @@
 #include "sim/analysis/reproduction.hpp"
 
+#include "sim/analysis/tooth_offsets.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -362,23 +364,26 @@ std::vector<ReproductionRow> RunReproduction(const config::Config& base, const S
                                F(engaged) + " of " + F(gears) + " requested gears engaged; case 2 positive sync ends at " +
                                    F(end2) + " s (next request " + F(next2) + " s)"));
   }
-  {  // Q1: normal conditions, the dogging zone does not disturb the sleeve and the lock slip is small.
-    const auto& tol = configs["normal"].simulation.clean_engagement;
-    bool pass = normal.status == closed_loop::RunStatus::kOk && !normal.engagements.empty();
-    std::string measured;
-    for (const auto& e : normal.engagements) {
-      pass = pass && e.engaged && e.max_throw_back_speed_m_per_s <= tol.max_throw_back_speed_m_per_s &&
-             std::abs(e.slip_at_lock_rad_per_s) <= tol.max_slip_at_lock_rad_per_s;
-      measured += (measured.empty() ? "" : "; ") + GearName(e.gear) + ": " + F(e.chamfer_contacts) +
-                  " chamfer contacts, fastest throw-back " + F(e.max_throw_back_speed_m_per_s) + " m/s, slip at lock " +
-                  F(e.slip_at_lock_rad_per_s) + " rad/s, " + F(e.end_stop_bounces) + " end-stop bounces" +
-                  (e.unclean_reason.empty() ? "" : " (" + e.unclean_reason + ")");
+  {  // Q1: normal conditions, over the tooth offsets, the dog teeth do not disturb the sleeve.
+    constexpr int kOffsets = 64;
+    const ToothOffsetStudy study = RunToothOffsets(configs["normal"], kOffsets);
+    bool pass = study.all_runs_ok && !study.per_gear.empty();
+    std::string measured = study.all_runs_ok ? "" : study.failed + "; ";
+    for (const ToothOffsetGear& g : study.per_gear) {
+      int ratcheted = 0, bounced = 0;
+      for (const auto& e : g.runs) ratcheted += e.teeth_ratcheted > 0, bounced += e.bounces > 0;
+      pass = pass && g.undisturbed.share >= 0.9;
+      measured += (measured.empty() || measured.back() == ' ' ? "" : "; ") + GearName(g.gear) +
+                  ": P(no tooth ratcheted, no bounce) = " + F(g.undisturbed.share) + " [" + F(g.undisturbed.lower) +
+                  ", " + F(g.undisturbed.upper) + "] (" + F(ratcheted) + " of " + F(kOffsets) + " offsets ratchet, " +
+                  F(bounced) + " bounce), P(clean) = " + F(g.clean.share);
     }
     rows.push_back(Qualitative("Q1", "engagement quality, normal conditions",
-                               "the dogging zone does not disturb the sleeve (no throw-back from the chamfers) and "
-                               "the gear locks at a small slip (fig. 5.1)",
-                               "both gears: throw-back ≤ " + F(tol.max_throw_back_speed_m_per_s) + " m/s and |slip at lock| ≤ " +
-                                   F(tol.max_slip_at_lock_rad_per_s) + " rad/s (simulation.clean_engagement)",
+                               "the dogging does not disturb the sleeve (fig. 5.1: \"does not seem to affect the "
+                               "sleeve movement at all\")",
+                               "per gear, over " + F(kOffsets) +
+                                   " tooth offsets spread over one pitch: no tooth ratcheted and no bounce in at "
+                                   "least 90 % of them",
                                pass, measured));
   }
   std::vector<std::string> all;

@@ -26,6 +26,8 @@ struct Rule {
   static Rule AtLeast(double v) { return {v, true, std::nullopt, true}; }
   static Rule Between(double lo, double hi) { return {lo, true, hi, true}; }
   static Rule Above(double lo, double hi) { return {lo, false, hi, true}; }  // lo < x <= hi
+  static Rule Open(double lo, double hi) { return {lo, false, hi, false}; }  // lo < x < hi
+  static Rule Fraction() { return {0.0, true, 1.0, false}; }                  // 0 <= x < 1
 };
 
 }  // namespace dctsync::config

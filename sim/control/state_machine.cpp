@@ -8,7 +8,7 @@ namespace dctsync::sim {
 StateMachineGeometry MakeStateMachineGeometry(const PlantParams& nominal) {
   StateMachineGeometry g;
   g.sync_position_m = nominal.sleeve.sync_position_m;
-  g.dogging_start_m = nominal.sleeve.dogging_start_m;
+  g.dogging_start_m = nominal.sleeve.tooth_tip_m();
   g.end_stop_m = nominal.sleeve.end_stop_m;
   g.gear_ratio_positive = nominal.shafts.gear_ratio_positive;
   g.gear_ratio_negative = nominal.shafts.gear_ratio_negative;

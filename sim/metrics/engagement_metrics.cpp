@@ -40,9 +40,13 @@ void Judge(EngagementMetrics& m, const CleanEngagementParams& clean) {
     if (std::fabs(m.slip_at_lock_rad_per_s) > clean.max_slip_at_lock_rad_per_s)
       Exceeds(reason, "|slip at lock|", std::fabs(m.slip_at_lock_rad_per_s), "max_slip_at_lock_rad_per_s",
               clean.max_slip_at_lock_rad_per_s, "rad/s");
-    if (m.max_throw_back_speed_m_per_s > clean.max_throw_back_speed_m_per_s)
-      Exceeds(reason, "throw-back speed", m.max_throw_back_speed_m_per_s, "max_throw_back_speed_m_per_s",
-              clean.max_throw_back_speed_m_per_s, "m/s");
+    auto count = [&reason](int n, const char* one, const char* many) {
+      if (n == 0) return;
+      if (!reason.empty()) reason += "; ";
+      reason += std::to_string(n) + " " + (n == 1 ? one : many);
+    };
+    count(m.teeth_ratcheted, "tooth ratcheted", "teeth ratcheted");
+    count(m.bounces, "bounce behind the tooth tips", "bounces behind the tooth tips");
     if (m.second_force_peak_ratio > clean.max_second_force_peak_ratio)
       Exceeds(reason, "second force peak ratio", m.second_force_peak_ratio, "max_second_force_peak_ratio",
               clean.max_second_force_peak_ratio, "");
@@ -82,23 +86,40 @@ EngagementMetrics SummarizeWindow(const std::vector<PlantEvent>& events, const E
         m.peak_sync_force_N = std::isnan(m.peak_sync_force_N) ? e.value : std::max(m.peak_sync_force_N, e.value);
         if (e.kind == PlantEventKind::kSynchronized) m.sync_end_s = e.t_s;
         break;
-      case PlantEventKind::kDoggingEntry:
-        ++m.chamfer_contacts;
-        m.max_throw_back_speed_m_per_s = std::max(m.max_throw_back_speed_m_per_s, -e.value);
+      case PlantEventKind::kToothOffsetDrawn:
+        m.tooth_offset_at_release_m = e.value;
         break;
-      case PlantEventKind::kDoggingSeparation:
-      case PlantEventKind::kDoggingExit:
+      case PlantEventKind::kToothTouch:
+        if (m.chamfer_contacts++ == 0) {
+          m.touched = true;
+          m.first_touch_depth_m = e.detail;
+          m.first_touch_flank = e.flank;
+          m.first_touch_slip_rad_per_s = e.slip_rad_per_s;
+          m.first_touch_sleeve_speed_m_per_s = side * e.sleeve_velocity_m_per_s;
+        }
+        break;
+      case PlantEventKind::kToothRetreat:
+        ++m.bounces;
         m.max_throw_back_speed_m_per_s = std::max(m.max_throw_back_speed_m_per_s, -side * e.sleeve_velocity_m_per_s);
         m.peak_chamfer_force_N = std::max(m.peak_chamfer_force_N, e.value);
         break;
-      case PlantEventKind::kDoggingMeshed:
+      case PlantEventKind::kToothSeparation:
         m.peak_chamfer_force_N = std::max(m.peak_chamfer_force_N, e.value);
+        break;
+      case PlantEventKind::kToothRatchet:
+        ++m.teeth_ratcheted;
+        break;
+      case PlantEventKind::kTeethMeshed:
+        m.peak_chamfer_force_N = std::max(m.peak_chamfer_force_N, e.value);
+        m.indexing_slip_rad_per_s = e.detail;
+        m.slip_at_mesh_rad_per_s = e.slip_rad_per_s - e.detail;
         break;
       case PlantEventKind::kGearLocked:
         m.engaged = true;
         m.engaged_at_s = e.t_s;
         m.slip_at_lock_rad_per_s = e.slip_rad_per_s;
         m.lock_impulse_N_m_s = e.value;
+        m.tooth_energy_dissipated_J = e.detail;
         if (std::isnan(m.sync_end_s)) m.sync_end_s = passed_at;  // nothing to synchronize
         break;
       default:
@@ -127,6 +148,13 @@ EngagementMetrics::EngagementMetrics()
       slip_at_lock_rad_per_s(kNaN),
       lock_impulse_N_m_s(kNaN),
       second_force_peak_ratio(kNaN),
+      tooth_offset_at_release_m(kNaN),
+      first_touch_depth_m(kNaN),
+      first_touch_slip_rad_per_s(kNaN),
+      first_touch_sleeve_speed_m_per_s(kNaN),
+      slip_at_mesh_rad_per_s(kNaN),
+      indexing_slip_rad_per_s(kNaN),
+      tooth_energy_dissipated_J(kNaN),
       slip_at_request_rad_per_s(kNaN),
       sleeve_travel_left_m(kNaN),
       slip_left_rad_per_s(kNaN) {}
@@ -176,6 +204,25 @@ double MaxEndStopPenetration(const std::vector<PlantEvent>& events) {
 
 namespace {
 
+config::Json DogTeethJson(const EngagementMetrics& m) {
+  using config::NumberOrNull;
+  config::Json first = nullptr;
+  if (m.touched)
+    first = {{"depth_m", NumberOrNull(m.first_touch_depth_m)},
+             {"flank", m.first_touch_flank},
+             {"slip_rad_per_s", NumberOrNull(m.first_touch_slip_rad_per_s)},
+             {"sleeve_speed_m_per_s", NumberOrNull(m.first_touch_sleeve_speed_m_per_s)}};
+  return {{"tooth_offset_at_release_m", NumberOrNull(m.tooth_offset_at_release_m)},
+          {"chamfer_contacts", m.chamfer_contacts},
+          {"teeth_ratcheted", m.teeth_ratcheted},
+          {"bounces", m.bounces},
+          {"first_touch", std::move(first)},
+          {"peak_indexing_force_N", m.peak_chamfer_force_N},
+          {"slip_at_mesh_rad_per_s", NumberOrNull(m.slip_at_mesh_rad_per_s)},
+          {"indexing_slip_rad_per_s", NumberOrNull(m.indexing_slip_rad_per_s)},
+          {"energy_dissipated_J", NumberOrNull(m.tooth_energy_dissipated_J)}};
+}
+
 config::Json EngagementJson(const EngagementMetrics& m) {
   using config::NumberOrNull;
   return {{"gear", m.gear == Gear::kPositive ? "positive" : "negative"},
@@ -201,6 +248,7 @@ config::Json EngagementJson(const EngagementMetrics& m) {
           {"peak_chamfer_force_N", m.peak_chamfer_force_N},
           {"second_force_peak_ratio", NumberOrNull(m.second_force_peak_ratio)},
           {"end_stop_bounces", m.end_stop_bounces},
+          {"dog_teeth", DogTeethJson(m)},
           {"saturated_time_s", m.saturated_time_s},
           {"active_line_switches", m.active_line_switches},
           {"slip_at_request_rad_per_s", NumberOrNull(m.slip_at_request_rad_per_s)},
@@ -217,7 +265,10 @@ config::Json EventsJson(const std::vector<PlantEvent>& events) {
                    {"sleeve_position_m", e.sleeve_position_m},
                    {"sleeve_velocity_m_per_s", e.sleeve_velocity_m_per_s},
                    {"slip_rad_per_s", e.slip_rad_per_s},
-                   {"value", e.value}});
+                   {"value", e.value},
+                   {"flank", e.flank},
+                   {"tooth_offset_m", config::NumberOrNull(e.tooth_offset_m)},
+                   {"detail", e.detail}});
   return out;
 }
 

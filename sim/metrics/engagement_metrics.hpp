@@ -4,11 +4,14 @@
 // open loop (one window per run of arrivals on one side), and the one metrics.json writer of them.
 //
 // Inside a window [from_s, until_s) only the events of its gear's side count. Before the lock:
-// the first arrival at ±l_synch starts the synchronization, `synchronized` ends it, every chamfer
-// touch is a contact, a touch that leaves the sleeve moving outward-negative is a throw-back, and
-// the chamfer contacts' peak forces are the second ("double bump") force peak. The lock gives the
-// slip at lock and its impact impulse; after it, the first end-stop impact gives the end-stop
-// speed and every further impact is a bounce.
+// the first arrival at ±l_synch starts the synchronization, `synchronized` ends it; of the dog teeth
+// (DogTeeth) every touch of a flank or the tip land is a chamfer contact, every retreat behind the
+// tips after a touch a bounce (its speed the throw-back speed), every ridge passed on the land a
+// ratcheted tooth, and the teeth's peak axial force the second ("double bump") force peak. The mesh
+// gives the slip split into the indexing's and the synchronization's, the lock the slip at lock and
+// its impulse; after it, the first end-stop impact gives the end-stop speed and every further impact
+// is an end-stop bounce. Clean: engaged, no tooth ratcheted, no bounce, the second bump and the slip
+// at lock within simulation.clean_engagement.
 
 #include <cstdint>
 #include <string>
@@ -51,7 +54,21 @@ struct EngagementMetrics {
   double lock_impulse_N_m_s;
   int chamfer_contacts = 0;
   double max_throw_back_speed_m_per_s = 0.0;
-  double peak_chamfer_force_N = 0.0;
+  double peak_chamfer_force_N = 0.0;  // the peak indexing force
+  // The geometric dog teeth (metrics.json `dog_teeth`): the offset drawn at the last release, the
+  // tip-overs and bounces, the first touch, the slip at the mesh split into what the synchronization
+  // left and what the flank's indexing imposed, and the energy the teeth dissipated.
+  double tooth_offset_at_release_m;
+  int teeth_ratcheted = 0;
+  int bounces = 0;
+  bool touched = false;
+  double first_touch_depth_m;
+  int first_touch_flank = 0;  // ±1 a flank, 0 the tip land
+  double first_touch_slip_rad_per_s;
+  double first_touch_sleeve_speed_m_per_s;
+  double slip_at_mesh_rad_per_s;
+  double indexing_slip_rad_per_s;
+  double tooth_energy_dissipated_J;
   double second_force_peak_ratio;  // NaN without a synchronization force to compare with
   int end_stop_bounces = 0;
   bool engaged_cleanly = false;

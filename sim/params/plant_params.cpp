@@ -44,13 +44,36 @@ double DetentTable::ForceAt(double position_m, std::size_t i) const {
   return forces_N[i - 1] + w * (forces_N[i] - forces_N[i - 1]);
 }
 
+void DogTeethParams::Check(const config::Checker& c) const {
+  c.Require(backlash_m < pitch_m(), "backlash_m", backlash_m, "m",
+            "must be < the pitch 2*pi*pitch_radius_m/tooth_count = " + FormatNumber(pitch_m()) + " m");
+  c.Require(backlash_m + tip_flat_m < pitch_m(), "tip_flat_m", tip_flat_m, "m",
+            "must leave room for the chamfers: backlash_m + tip_flat_m < the pitch " + FormatNumber(pitch_m()) + " m");
+}
+
 void SleeveParams::Check(const config::Checker& c) const {
-  c.Require(sync_position_m < dogging_start_m, "sync_position_m", sync_position_m, "m",
-            "must be < dogging_start_m (" + FormatNumber(dogging_start_m) + " m)");
-  c.Require(dogging_start_m < dogging_end_m, "dogging_start_m", dogging_start_m, "m",
-            "must be < dogging_end_m (" + FormatNumber(dogging_end_m) + " m)");
+  const double tip = tooth_tip_m();
+  c.Require(sync_position_m < tip, "dog_teeth.chamfer_angle_from_axial_deg", dog_teeth.chamfer_angle_from_axial_deg,
+            "deg",
+            "gives a roof " + FormatNumber(dog_teeth.roof_length_m()) + " m long, so the tooth tips (dogging_end_m - roof = " +
+                FormatNumber(tip) + " m) would stand before sync_position_m = " + FormatNumber(sync_position_m) +
+                " m; the tips must be beyond the synchronization position");
   c.Require(dogging_end_m < end_stop_m, "dogging_end_m", dogging_end_m, "m",
             "must be < end_stop_m (" + FormatNumber(end_stop_m) + " m)");
+}
+
+void PlantParams::Check(const config::Checker& c) const {
+  // A sliding chamfer contact is well posed (no Painlevé paradox) when the normal direction's inverse
+  // mass outweighs the friction's coupling: W_nn > μ_c·|W_nt| in the (axial, circumferential) plane.
+  const double alpha = sleeve.dog_teeth.chamfer_angle_from_axial_deg * M_PI / 180.0;
+  const double a = 1.0 / sleeve.mass_kg;
+  const double b = sleeve.dog_teeth.pitch_radius_m * sleeve.dog_teeth.pitch_radius_m / shafts.input_inertia_kg_m2;
+  const double w_nn = std::sin(alpha) * std::sin(alpha) * a + std::cos(alpha) * std::cos(alpha) * b;
+  const double w_nt = std::sin(alpha) * std::cos(alpha) * std::abs(b - a);
+  c.Require(sleeve.dog_teeth.chamfer_friction * w_nt < w_nn, "sleeve.dog_teeth.chamfer_friction",
+            sleeve.dog_teeth.chamfer_friction, "",
+            "must be < " + FormatNumber(w_nn / w_nt) +
+                " with this chamfer angle, sleeve mass and input inertia (else sliding on a chamfer is ill-posed: Painleve)");
 }
 
 void SynchronizerParams::Check(const config::Checker& c) const {

@@ -139,26 +139,50 @@ struct DetentTable {
   double ForceAt(double position_m, std::size_t upper) const;
 };
 
-/// Dogging between the sleeve and gear-wheel teeth (eqs. 2.11–2.12).
-///
-/// Model (sim/plant/dogging.hpp): from the seeded start l̃ of eq. 2.11 to l_dogg,end the sleeve
-/// teeth slide along a gear-tooth chamfer, which forces the input shaft to turn relative to the
-/// gear by dφ = k·dl, k = 1/(r·tan β). The chamfer contact is kinematic (plastic at first touch)
-/// and one-sided: the axial dogging force is what it takes to turn J_i against the drag, so it
-/// depends on sleeve speed (the entry impulse), position (the zone) and slip (eq. 2.12).
-struct DoggingParams {
-  // r: effective radius of the sleeve splines (estimate, of the order of the cone radius).
-  double spline_radius_m = 0.04;
-  // β: angle between a chamfer flank and the circumferential direction (the tooth's end face);
-  // 90° = a knife edge (no turning), small = a blunt tooth (hard dogging). 60° (a 60° roof) is
-  // an estimate; with r and J_i it reflects J_i·k² ≈ 0.6 kg onto the sleeve while in contact.
-  double chamfer_angle_deg = 60.0;
+/// The dog teeth of sleeve and gear wheel as geometry (sim/plant/dog_teeth.hpp): N teeth on the
+/// pitch radius r, pitch p = 2πr/N; each tooth end is a roof of two chamfers at α from the axial
+/// direction with a tip land between them, and the sleeve tooth fits the gear gap with the
+/// circumferential backlash c. The roof's circumferential extent per flank is (p − c − f)/2, so its
+/// axial length is h = (p − c − f)/(2·tan α), and the tooth tips stand at l_dogg,end − h.
+/// The thesis gives no tooth geometry (2.2.1 only the zone 3.5–5 mm); the defaults are estimates
+/// (docs: REFERENCE.md "dog teeth as the field models them"), chosen so that the roof spans the
+/// thesis' zone with a passenger-car tooth count, and all of them are uncertain.
+struct DogTeethParams {
+  // N: 36 teeth, the middle of the 25–45 of passenger-car synchronizers (Modelica TDL: 27 at 28 mm).
+  int tooth_count = 36;
+  // r: pitch radius of the dog teeth, of the order of the cone radius (35 mm); range 28–45 mm.
+  double pitch_radius_m = 0.04;
+  // α from the axial direction: 65° makes the roof 1.51 mm long at N = 36, r = 40 mm, c = 0.2 mm,
+  // f = 0.3 mm, so the tips stand at 3.49 mm, the thesis' dogging start (range 55–70°).
+  double chamfer_angle_from_axial_deg = 65.0;
+  // c: circumferential backlash of the sleeve tooth in the gear gap (range 0.05–0.5 mm).
+  double backlash_m = 0.2e-3;
+  // f: circumferential width of the tip land between a tooth's two chamfers (sleeve and gear tooth
+  // together): a sharp roof wears to a land of a few tenths of a millimetre.
+  double tip_flat_m = 0.3e-3;
+  // μ_c: friction of the chamfer faces in oil, steel on steel (range 0–0.15).
+  double chamfer_friction = 0.08;
+  // e_n: normal restitution of a tooth impact: hardened steel through an oil film (estimate, below
+  // the end stop's ≈ 0.5: the squeeze film of the chamfer faces damps the rebound).
+  double restitution = 0.3;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
-    v.Number("spline_radius_m", s.spline_radius_m, Rule::Positive(), "m");
-    v.Number("chamfer_angle_deg", s.chamfer_angle_deg, Rule::Above(0.0, 90.0), "deg");
+    v.Integer("tooth_count", s.tooth_count, Rule::Between(2, 400));
+    v.Number("pitch_radius_m", s.pitch_radius_m, Rule::Positive(), "m");
+    v.Number("chamfer_angle_from_axial_deg", s.chamfer_angle_from_axial_deg, Rule::Open(0.0, 90.0), "deg");
+    v.Number("backlash_m", s.backlash_m, Rule::NonNegative(), "m");
+    v.Number("tip_flat_m", s.tip_flat_m, Rule::NonNegative(), "m");
+    v.Number("chamfer_friction", s.chamfer_friction, Rule::Between(0.0, 1.0));
+    v.Number("restitution", s.restitution, Rule::Between(0.0, 1.0));
   }
+  void Check(const config::Checker& c) const;
+  /// Returns the pitch p = 2πr/N in m.
+  double pitch_m() const { return 2.0 * M_PI * pitch_radius_m / tooth_count; }
+  /// Returns the circumferential extent (p − c − f)/2 of one chamfer in m.
+  double chamfer_width_m() const { return 0.5 * (pitch_m() - backlash_m - tip_flat_m); }
+  /// Returns the roof's axial length h = (p − c − f)/(2·tan α) in m.
+  double roof_length_m() const { return chamfer_width_m() / std::tan(chamfer_angle_from_axial_deg * M_PI / 180.0); }
 };
 
 /// Synchronizer sleeve: mass, friction, geometry, end stops (section 2.2.1).
@@ -169,8 +193,8 @@ struct SleeveParams {
   double dynamic_friction_N_s_per_m = 100.0;
   // l_synch = 3 mm (fig. 5.1).
   double sync_position_m = 3.0e-3;
-  // l_dogg,start = 3.5 mm and l_dogg,end = 5 mm (fig. 5.1).
-  double dogging_start_m = 3.5e-3;
+  // l_dogg,end = 5 mm (fig. 5.1): the full depth of the tooth roofs, where the sleeve teeth enter
+  // the gear gaps; the tips stand one roof length before it (DogTeethParams).
   double dogging_end_m = 5.0e-3;
   // End stop just beyond the detent's counteracting zone (4.5–7.5 mm, fig. 5.3).
   double end_stop_m = 8.0e-3;
@@ -183,23 +207,24 @@ struct SleeveParams {
   // Thesis' plant (5.2): no blocking force if |slip| < 20 rad/s when the sleeve arrives.
   double min_blocking_slip_rad_per_s = 20.0;
   DetentTable detent;
-  DoggingParams dogging;
+  DogTeethParams dog_teeth;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
     v.Number("mass_kg", s.mass_kg, Rule::Positive(), "kg");
     v.Number("dynamic_friction_N_s_per_m", s.dynamic_friction_N_s_per_m, Rule::NonNegative(), "N s/m");
     v.Number("sync_position_m", s.sync_position_m, Rule::Positive(), "m");
-    v.Number("dogging_start_m", s.dogging_start_m, Rule::Positive(), "m");
     v.Number("dogging_end_m", s.dogging_end_m, Rule::Positive(), "m");
     v.Number("end_stop_m", s.end_stop_m, Rule::Positive(), "m");
     v.Number("end_stop_stiffness_N_per_m", s.end_stop_stiffness_N_per_m, Rule::Positive(), "N/m");
     v.Number("end_stop_damping_N_s_per_m", s.end_stop_damping_N_s_per_m, Rule::NonNegative(), "N s/m");
     v.Number("min_blocking_slip_rad_per_s", s.min_blocking_slip_rad_per_s, Rule::NonNegative(), "rad/s");
     v.Group("detent", s.detent);
-    v.Group("dogging", s.dogging);
+    v.Group("dog_teeth", s.dog_teeth);
   }
   void Check(const config::Checker& c) const;
+  /// Returns the axial position of the dog-tooth tips l_dogg,end − h in m (the thesis' l_dogg,start).
+  double tooth_tip_m() const { return dogging_end_m - dog_teeth.roof_length_m(); }
 };
 
 /// Cone synchronizer (section 2.2.2, eq. 2.15).
@@ -318,6 +343,7 @@ struct PlantParams {
     v.Group("synchronizer", s.synchronizer);
     v.Group("shafts", s.shafts);
   }
+  void Check(const config::Checker& c) const;
 };
 
 }  // namespace dctsync::sim

@@ -125,6 +125,10 @@ struct ScenarioParams {
   // drag turns the input shaft until then). Closed loop only.
   std::optional<double> slip_at_sync_start_rad_per_s;
   double duration_s = 1.2;
+  // The dog teeth's circumferential offset y₀ at each release, as a fraction f of the pitch
+  // (y₀ = (f − ½)·p: 0.5 is a sleeve tooth centred on a gear gap). Unset: drawn uniformly from `seed`,
+  // which is what a real engagement sees (the slip over a synchronization turns many pitches).
+  std::optional<double> tooth_offset_fraction;
   std::vector<GearRequest> gear_requests = {{0.1, Gear::kPositive}, {0.7, Gear::kNegative}};
   TruthParams truth;
   PressureProfile pressure_profile;
@@ -138,6 +142,7 @@ struct ScenarioParams {
     v.Number("initial_slip_rad_per_s", s.initial_slip_rad_per_s, Rule::Any(), "rad/s");
     v.Number("slip_at_sync_start_rad_per_s", s.slip_at_sync_start_rad_per_s, Rule::Any(), "rad/s");
     v.Number("duration_s", s.duration_s, Rule::Positive(), "s");
+    v.Number("tooth_offset_fraction", s.tooth_offset_fraction, Rule::Fraction(), "");
     v.List("gear_requests", s.gear_requests);
     v.Group("truth", s.truth);
     v.Group("pressure_profile", s.pressure_profile);

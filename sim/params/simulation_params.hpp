@@ -9,15 +9,13 @@ namespace dctsync::sim {
 
 using config::Rule;
 
-/// What a clean engagement may show at most (REFERENCE.md, engagement quality): beyond any of these
-/// the gear engaged but clashed, and metrics.json names the tolerance.
+/// What a clean engagement may show at most (REFERENCE.md, engagement quality), besides meshing with
+/// no tooth ratcheted and no bounce: beyond any of these the gear engaged but clashed, and
+/// metrics.json names the tolerance.
 struct CleanEngagementParams {
   // Slip when the splines mesh: about 30 rpm, the speed difference below which transmission
   // controllers commonly treat the shafts as synchronous; above it the lock is an audible clash.
   double max_slip_at_lock_rad_per_s = 3.0;
-  // Sleeve speed away from the gear after a chamfer impact: any visible throw-back is ratcheting
-  // (Q1: none in normal conditions); 1 cm/s is ten times the speed at which contacts come to rest.
-  double max_throw_back_speed_m_per_s = 0.01;
   // Peak chamfer force while indexing the dog teeth over the peak synchronization force: the
   // "double bump" that synchronizer design practice keeps at or below 1/3 (REFERENCE.md).
   double max_second_force_peak_ratio = 1.0 / 3.0;
@@ -25,7 +23,6 @@ struct CleanEngagementParams {
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
     v.Number("max_slip_at_lock_rad_per_s", s.max_slip_at_lock_rad_per_s, Rule::NonNegative(), "rad/s");
-    v.Number("max_throw_back_speed_m_per_s", s.max_throw_back_speed_m_per_s, Rule::NonNegative(), "m/s");
     v.Number("max_second_force_peak_ratio", s.max_second_force_peak_ratio, Rule::NonNegative(), "");
   }
 };

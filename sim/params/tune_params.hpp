@@ -41,12 +41,12 @@ struct TuneWeights {
   // Clash: the excess of each engagement-quality metric over its simulation.clean_engagement
   // tolerance, graded (0 when within it), so the tuner sees how far from clean a gear is even
   // when no controller near the baseline engages cleanly. Per the scales of the constraints
-  // (ScoreReferences): 5 rad/s of slip at lock (Ω_end), 0.1 m/s of throw-back (the fig. 5.1 sleeve
-  // speed bound), 1/3 of second force peak ratio (the double-bump rule). One unit weighs as much as
+  // (ScoreReferences): 5 rad/s of slip at lock (Ω_end), one tooth fault (a ratcheted tooth or a
+  // bounce behind the tooth tips), 1/3 of second force peak ratio (the double-bump rule). One unit weighs as much as
   // 0.4 s of engagement time or an end-stop impact at 0.4 m/s: a clash is a defect the driver
   // hears and the teeth wear from, not a comfort term.
   double slip_at_lock_excess = 1.0;
-  double throw_back_excess = 1.0;
+  double tooth_fault_excess = 1.0;
   double second_force_peak_excess = 1.0;
 
   template <class Self, class V>
@@ -59,7 +59,7 @@ struct TuneWeights {
     v.Number("saturation_penalty", s.saturation_penalty, Rule::NonNegative());
     v.Number("line_switch_penalty", s.line_switch_penalty, Rule::NonNegative());
     v.Number("slip_at_lock_excess", s.slip_at_lock_excess, Rule::NonNegative());
-    v.Number("throw_back_excess", s.throw_back_excess, Rule::NonNegative());
+    v.Number("tooth_fault_excess", s.tooth_fault_excess, Rule::NonNegative());
     v.Number("second_force_peak_excess", s.second_force_peak_excess, Rule::NonNegative());
   }
 };

@@ -21,10 +21,12 @@ const char* EventKindName(PlantEventKind kind) {
     case PlantEventKind::kSyncPassed: return "sync_passed";
     case PlantEventKind::kSynchronized: return "synchronized";
     case PlantEventKind::kSyncReleased: return "sync_released";
-    case PlantEventKind::kDoggingEntry: return "dogging_entry";
-    case PlantEventKind::kDoggingSeparation: return "dogging_separation";
-    case PlantEventKind::kDoggingExit: return "dogging_exit";
-    case PlantEventKind::kDoggingMeshed: return "dogging_meshed";
+    case PlantEventKind::kToothOffsetDrawn: return "tooth_offset_drawn";
+    case PlantEventKind::kToothTouch: return "tooth_touch";
+    case PlantEventKind::kToothSeparation: return "tooth_separation";
+    case PlantEventKind::kToothRetreat: return "tooth_retreat";
+    case PlantEventKind::kToothRatchet: return "tooth_ratchet";
+    case PlantEventKind::kTeethMeshed: return "teeth_meshed";
     case PlantEventKind::kGearLocked: return "gear_locked";
     case PlantEventKind::kGearUnlocked: return "gear_unlocked";
     case PlantEventKind::kEndStopImpact: return "end_stop_impact";
@@ -35,8 +37,13 @@ const char* EventKindName(PlantEventKind kind) {
 }
 
 PlantSetup PlantSetupOf(const config::Config& config) {
-  return {config.scenario.oil_temperature_C, config.scenario.output_speed_rad_per_s, config.seed,
-          config.simulation};
+  PlantSetup setup;
+  setup.oil_temperature_C = config.scenario.oil_temperature_C;
+  setup.output_speed_rad_per_s = config.scenario.output_speed_rad_per_s;
+  setup.seed = config.seed;
+  if (config.scenario.tooth_offset_fraction) setup.tooth_offset_fraction = *config.scenario.tooth_offset_fraction;
+  setup.simulation = config.simulation;
+  return setup;
 }
 
 Plant::Plant(const PlantParams& params, const PlantSetup& setup)
@@ -47,12 +54,13 @@ Plant::Plant(const PlantParams& params, const PlantSetup& setup)
       coupling_(params.coupling),
       sensor_(params.sensor),
       sleeve_(params.sleeve, params.sleeve.detent),
-      dogging_(params.sleeve, params.shafts.input_inertia_kg_m2),
+      teeth_(params.sleeve, params.shafts.input_inertia_kg_m2),
       synchronizer_(params.synchronizer),
       shafts_(params.shafts, setup.oil_temperature_C, setup.output_speed_rad_per_s),
       simulation_(setup.simulation),
       speed_noise_rad_per_s_(params.sensor.speed_noise_rad_per_s),
       seed_(setup.seed),
+      tooth_offset_fraction_(setup.tooth_offset_fraction),
       decay_half_(hydraulics_.Decay(0.5 * setup.simulation.max_step_s)),
       decay_full_(hydraulics_.Decay(setup.simulation.max_step_s)) {}
 
@@ -61,8 +69,6 @@ PlantState Plant::InitialState(double input_speed_rad_per_s) const {
   s.x.input_speed_rad_per_s = input_speed_rad_per_s;
   s.pending.reserve(kPendingReserve);
   s.rng_state = seed_;
-  Redraw(s, 1);
-  Redraw(s, -1);
   Settle(s, nullptr);
   return s;
 }
@@ -135,26 +141,47 @@ Plant::Evaluation Plant::Evaluate(const PlantModes& m, const Kinematics& x) cons
     case SleeveMode::kAtEndStop:
       e.end_stop_force_N = -sigma * std::max(0.0, sigma * e.sleeve_other_N);
       break;
-    case SleeveMode::kDogging: {
-      const double flank_drag = m.flank * e.drag_torque_Nm;
-      const double outward_accel = dogging_.Acceleration(sigma * e.sleeve_other_N, flank_drag);
-      sleeve_accel = sigma * outward_accel;
-      e.chamfer_force_N = dogging_.ContactForce(outward_accel, flank_drag);
-      e.dogging_force_N = -sigma * e.chamfer_force_N;
-      // The shaft follows the chamfer: J_i·dω_i/dt = J_i·d·k·q̈ = M_dogg + M_drag.
-      e.dogging_torque_Nm =
-          shafts_.inertia_kg_m2() * m.flank * dogging_.turn_rad_per_m() * outward_accel - e.drag_torque_Nm;
+    case SleeveMode::kOnFlank: {
+      // The tooth plane's applied forces: σ·F_s,r along q, M_drag/r along y (DogTeeth).
+      const double applied_q = sigma * e.sleeve_other_N, applied_y = e.drag_torque_Nm / teeth_.radius_m();
+      ToothForce f;
+      if (m.slide != 0) {
+        f = teeth_.FlankSliding(m.flank, m.slide, applied_q, applied_y, &e.chamfer_force_N);
+        sleeve_accel = sigma * sleeve_.Acceleration(applied_q + f.q_N);
+        const ToothVelocity v = ToothVelocityOf(x, m.side);
+        e.tooth_friction_power_W = teeth_.friction() * std::abs(e.chamfer_force_N * teeth_.FlankSlideRate(m.flank, v));
+      } else {
+        f = teeth_.FlankHolding(m.flank, applied_q, applied_y, &e.chamfer_force_N, &e.tooth_tangential_N);
+      }
+      e.tooth_force_N = std::max(0.0, -f.q_N);
+      e.dogging_force_N = sigma * f.q_N;
+      e.dogging_torque_Nm = teeth_.radius_m() * f.y_N;
+      break;
+    }
+    case SleeveMode::kOnTip: {
+      // The land holds the sleeve at q_tip with N = σ·F_s,r; its friction μ_c·N·r brakes the slip.
+      const double normal = sigma * e.sleeve_other_N;
+      e.chamfer_force_N = normal;
+      e.tooth_force_N = std::max(0.0, normal);
+      e.dogging_force_N = -sigma * normal;
+      if (m.slide != 0) {
+        e.dogging_torque_Nm = -m.slide * teeth_.friction() * teeth_.radius_m() * normal;
+        e.tooth_friction_power_W = std::abs(e.dogging_torque_Nm * Slip(x, m.side));
+      } else {
+        e.dogging_torque_Nm = -e.drag_torque_Nm;
+      }
       break;
     }
   }
-  const bool locked = m.locked_gear != Gear::kNeutral;
+  const bool held = ShaftHeld(m);
   const double shaft_torque = e.sync_torque_Nm + e.dogging_torque_Nm + e.drag_torque_Nm;
   e.rate = {m.fork == ForkMode::kStuck ? 0.0 : x.fork_velocity_m_per_s,
             fork_.Acceleration(m, x.fork_velocity_m_per_s, e.fork_other_N),
             x.sleeve_velocity_m_per_s,
             sleeve_accel,
-            locked ? 0.0 : shafts_.AngularAcceleration(shaft_torque),
-            locked ? 0.0 : shaft_torque};
+            held ? 0.0 : shafts_.AngularAcceleration(shaft_torque),
+            held ? 0.0 : shaft_torque,
+            x.input_speed_rad_per_s};
   return e;
 }
 
@@ -167,6 +194,25 @@ bool Plant::Anchored(const PlantModes& m) const {
 bool Plant::ExactFree(const PlantState& s) const {
   return simulation_.free_motion == FreeMotion::kExact && s.mode.sleeve == SleeveMode::kFree &&
          free_sleeve_.available_at(s.x.sleeve_position_m, s.mode.fork == ForkMode::kSliding);
+}
+
+double Plant::UnwrappedOffset(const PlantState& s, const Kinematics& x, int side) const {
+  return teeth_.radius_m() * (x.input_angle_rad - shafts_.Reference(side) * x.t_s) + s.tooth_anchor_m[Index(side)];
+}
+
+double Plant::CellOffset(const PlantState& s, const Kinematics& x, int side) const {
+  const double start = UnwrappedOffset(s, s.x, side);
+  return UnwrappedOffset(s, x, side) - (start - teeth_.Wrap(start));
+}
+
+ToothVelocity Plant::ToothVelocityOf(const Kinematics& x, int side) const {
+  return {side * x.sleeve_velocity_m_per_s, teeth_.radius_m() * Slip(x, side)};
+}
+
+void Plant::ApplyToothVelocity(PlantState& s, int side, const ToothVelocity& v) const {
+  s.tooth_energy_J[Index(side)] += teeth_.Energy(ToothVelocityOf(s.x, side)) - teeth_.Energy(v);
+  s.x.sleeve_velocity_m_per_s = side * v.q_m_per_s;
+  Jolt(s, shafts_.Reference(side) + v.y_m_per_s / teeth_.radius_m());
 }
 
 Kinematics Plant::Within(const Kinematics& before, const PlantState& after, double t_s) const {

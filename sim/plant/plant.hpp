@@ -20,12 +20,14 @@
 // valve lag is solved exactly inside each step, and steps end exactly at the arrival instants
 // of delayed pressure requests. Every other discontinuity is located by root finding on a guard
 // function (to ≈1e-13 s) and handled there: fork stick↔slip, arrival at ±l_synch (blocking or
-// passing), synchronization and release, dogging entry/separation/exit, gear lock/unlock at
-// l_dogg,end / l_dogg,start, end-stop impact/rest/release. Each is appended to the event log.
+// passing), synchronization and release, the dog teeth's events (DogTeeth: the tip plane, flank and
+// land touches, separation, retreat, stick/slide, the land's edge and ridge), mesh and lock at
+// l_dogg,end, unlock behind the tooth tips, end-stop impact/rest/release. Each is appended to the event log.
 // No allocation happens per step unless a recorder allocates; the event log grows only on events.
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -34,7 +36,7 @@
 #include "sim/params/simulation_params.hpp"
 #include "sim/plant/anchored_fork.hpp"
 #include "sim/plant/coupling.hpp"
-#include "sim/plant/dogging.hpp"
+#include "sim/plant/dog_teeth.hpp"
 #include "sim/plant/fork.hpp"
 #include "sim/plant/free_sleeve.hpp"
 #include "sim/plant/hydraulics.hpp"
@@ -60,7 +62,9 @@ class PlantRecorder {
 struct PlantSetup {
   double oil_temperature_C = 60.0;
   double output_speed_rad_per_s = 100.0;  // ω_o ≥ 0 forward, held constant (the vehicle dominates)
-  std::uint64_t seed = 0;                 // dogging draws
+  std::uint64_t seed = 0;                 // tooth-offset draws
+  // The tooth offset y₀ at each release as a fraction of the pitch (y₀ = (f − ½)·p); NaN: drawn.
+  double tooth_offset_fraction = std::numeric_limits<double>::quiet_NaN();
   SimulationParams simulation;
 };
 
@@ -86,7 +90,7 @@ class Plant {
 
   /// What an Advance leaves for the next: the forces, the guards and their slopes at the state it
   /// ended in. An Advance reuses them only if this plant computed them at this very state (its
-  /// continuous part, modes, valve requests and dogging draws), and recomputes them otherwise.
+  /// continuous part, modes, valve requests and tooth offsets), and recomputes them otherwise.
   class Carry;
 
   /// Integrates `state` to `t_end_s`, appending located events to `events` and passing every step to
@@ -110,11 +114,16 @@ class Plant {
   /// Returns the forces and torques acting at the instant `x` in `mode`.
   PlantSignals Signals(const PlantModes& mode, const Kinematics& x) const;
 
+  /// Returns the tooth offset y in m on `side` at `x`, wrapped over one pitch (NaN before the first draw).
+  double ToothOffset(const PlantState& s, const Kinematics& x, int side) const {
+    return teeth_.Wrap(UnwrappedOffset(s, x, side));
+  }
   /// Returns the slip ω_i − i·ω_o in rad/s to the gear on `side` (+1 positive, −1 negative).
   double Slip(const Kinematics& x, int side) const { return shafts_.Slip(x.input_speed_rad_per_s, side); }
 
   const Hydraulics& hydraulics() const { return hydraulics_; }
   const Sleeve& sleeve() const { return sleeve_; }
+  const DogTeeth& teeth() const { return teeth_; }
   const Shafts& shafts() const { return shafts_; }
   const Synchronizer& synchronizer() const { return synchronizer_; }
   const SimulationParams& simulation() const { return simulation_; }
@@ -122,9 +131,17 @@ class Plant {
  private:
   struct Evaluation;
   enum Guard : int;
-  static constexpr int kGuardCount = 14;
+  static constexpr int kGuardCount = 19;
   using GuardValues = std::array<double, kGuardCount>;
 
+  // y = r·(θ_i − i·ω_o·t) + anchor on `side`, not wrapped.
+  double UnwrappedOffset(const PlantState& s, const Kinematics& x, int side) const;
+  // y at `x` on `side` continued from the gear gap nearest to it at the state `s` (within one step).
+  double CellOffset(const PlantState& s, const Kinematics& x, int side) const;
+  // The tooth plane velocities (q̇, ẏ = r·slip) at `x` on `side`.
+  ToothVelocity ToothVelocityOf(const Kinematics& x, int side) const;
+  // Sets the sleeve velocity and ω_i to the tooth plane velocities `v` on `side`, booking the energy lost.
+  void ApplyToothVelocity(PlantState& s, int side, const ToothVelocity& v) const;
   // True when the fork is stuck and the sleeve blocked or at an end stop: nothing stiff moves, only
   // the pressures (solved exactly) and ω_i change, so the step may exceed max_step_s.
   static bool Held(const PlantModes& mode);
@@ -136,7 +153,7 @@ class Plant {
   bool ExactFree(const PlantState& s) const;
   Evaluation Evaluate(const PlantModes& mode, const Kinematics& x) const;
   // The RK4 stage rates at `y`; in a held mode only ω_i's, with the other forces taken from `k1`.
-  std::array<double, 6> Rates(const PlantModes& mode, const Evaluation& k1, const Kinematics& y) const;
+  std::array<double, 7> Rates(const PlantModes& mode, const Evaluation& k1, const Kinematics& y) const;
   void Step(const PlantState& s, const Evaluation& k1, double dt, Kinematics& out, Evaluation& out_eval) const;
   // The RK4 step of Step from `s` to `end` (pressures of `mid` and `end` already set).
   void StepRk4(const PlantState& s, const Evaluation& k1, double dt, const Kinematics& mid, Kinematics& end) const;
@@ -186,16 +203,25 @@ class Plant {
   void OnForkFriction(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
   // The blocker ring: the sleeve arrives at a synchronizer (blocks or passes), synchronizes or is released.
   void OnBlockerRing(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
-  // The dog-teeth chamfers: the sleeve touches (rests on, or is thrown back), separates or retreats.
-  void OnChamfer(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
+  // The dog teeth: the sleeve meets the tip plane, touches a flank or the land, separates, retreats,
+  // sticks or slides, drops off the land into a gap or ratchets over a ridge.
+  void OnTeeth(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
+  // A touch on flank `flank` (±1) or the land (0): the impact, then a bounce or a sustained contact.
+  void Touch(PlantState& s, int side, int flank, std::vector<PlantEvent>* events) const;
+  // A tooth contact whose sliding stopped (or a held one breaking away): held, or sliding the way it is pushed.
+  void Restick(PlantState& s) const;
   // The splines: the gear locks (the residual slip as one impact) or unlocks.
   void OnSplines(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
   // The sleeve's end stops: an impact (rebound or rest) or the release from rest.
   void OnEndStop(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
-  void Redraw(PlantState& s, int side) const;
+  // Draws the tooth offset y₀ on `side` as the blocker ring lets the sleeve go.
+  void DrawToothOffset(PlantState& s, int side, std::vector<PlantEvent>* events) const;
   // Sets ω_i to `input_speed_rad_per_s` in one impact, booking J_i·Δω_i as impact impulse.
   void Jolt(PlantState& s, double input_speed_rad_per_s) const;
   void Log(std::vector<PlantEvent>* events, PlantEventKind kind, const Kinematics& x, int side, double value) const;
+  // Logs a tooth event with its flank, the offset on `side` and `detail`.
+  void LogTooth(std::vector<PlantEvent>* events, PlantEventKind kind, const PlantState& s, int side, double value,
+                int flank, double detail) const;
   bool Healthy(const Kinematics& x) const;
   // Moves the valve requests that have arrived by the state's time to the valves; true if any did.
   static bool ApplyArrivedRequests(PlantState& s);
@@ -207,12 +233,13 @@ class Plant {
   Coupling coupling_;
   PositionSensor sensor_;
   Sleeve sleeve_;
-  Dogging dogging_;
+  DogTeeth teeth_;
   Synchronizer synchronizer_;
   Shafts shafts_;
   SimulationParams simulation_;
   double speed_noise_rad_per_s_;
   std::uint64_t seed_;
+  double tooth_offset_fraction_;
   // exp(−h/(2 a_h)) and exp(−h/a_h) for the full step h = max_step_s.
   double decay_half_;
   double decay_full_;
@@ -224,16 +251,19 @@ struct Plant::Evaluation {
   double coupling_N = 0.0;
   double fork_other_N = 0.0;   // F_a,r: all forces on the fork but its friction
   double fork_friction_N = 0.0;
-  double sleeve_other_N = 0.0;  // F_s,r: all forces on the sleeve but blocking, dogging, end stop
+  double sleeve_other_N = 0.0;  // F_s,r: all forces on the sleeve but blocking, the dog teeth, end stop
   double detent_N = 0.0;
   double sync_force_N = 0.0;
   double dogging_force_N = 0.0;
-  double chamfer_force_N = 0.0;  // F_c ≥ 0 in contact
+  double chamfer_force_N = 0.0;  // the tooth contact's normal force, ≥ 0 while it presses
+  double tooth_force_N = 0.0;    // the axial force the teeth press the sleeve back with (the second bump)
+  double tooth_tangential_N = 0.0;  // held on a flank: the friction force the contact needs (along t)
+  double tooth_friction_power_W = 0.0;  // power the sliding tooth contact dissipates
   double end_stop_force_N = 0.0;
   double sync_torque_Nm = 0.0;
   double dogging_torque_Nm = 0.0;
   double drag_torque_Nm = 0.0;
-  std::array<double, 6> rate{};
+  std::array<double, 7> rate{};  // and θ_i
 };
 
 class Plant::Carry {
@@ -250,8 +280,7 @@ class Plant::Carry {
   PlantModes mode_;
   double p1_valve_request_Pa_ = 0.0;
   double p2_valve_request_Pa_ = 0.0;
-  std::array<double, 2> dogging_start_m_{};
-  std::array<bool, 2> dogging_done_{};
+  std::array<double, 2> tooth_anchor_m_{};
   Evaluation evaluation_;
   GuardValues guards_{}, slopes_{};
 };

@@ -16,11 +16,16 @@ void Plant::Jolt(PlantState& s, double input_speed_rad_per_s) const {
   s.x.input_speed_rad_per_s = input_speed_rad_per_s;
 }
 
-void Plant::Redraw(PlantState& s, int side) const {
+void Plant::DrawToothOffset(PlantState& s, int side, std::vector<PlantEvent>* events) const {
   const std::size_t i = Index(side);
-  s.dogging_start_m[i] = dogging_.Start(NextUniform(s.rng_state));
-  s.dogging_flank[i] = NextUniform(s.rng_state) < 0.5 ? 1 : -1;
-  s.dogging_done[i] = false;
+  const double fraction = std::isnan(tooth_offset_fraction_) ? NextUniform(s.rng_state) : tooth_offset_fraction_;
+  const double y0 = (fraction - 0.5) * teeth_.pitch_m();
+  s.tooth_anchor_m[i] = 0.0;
+  s.tooth_anchor_m[i] = y0 - UnwrappedOffset(s, s.x, side);
+  s.tooth_touched[i] = false;
+  s.tooth_energy_J[i] = 0.0;
+  s.peak_chamfer_force_N = 0.0;
+  LogTooth(events, PlantEventKind::kToothOffsetDrawn, s, side, y0, 0, 0.0);
 }
 
 void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& g) const {
@@ -38,26 +43,55 @@ void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e
         g[kDetentBreakpoint] = std::max(position - free_sleeve_.upper_m(segment), free_sleeve_.lower_m(segment) - position);
       }
       if (locked) {
-        g[kGearUnlock] = sleeve_.dogging_start_m() - SideOf(m.locked_gear) * position;
+        g[kGearUnlock] = teeth_.tip_m() - SideOf(m.locked_gear) * position;
         break;
       }
       // A sleeve let through after synchronizing does not arrive again until it has been back inside.
       if (m.passed_sync_side != 1) g[kSyncPositive] = position - sleeve_.sync_position_m();
       if (m.passed_sync_side != -1) g[kSyncNegative] = -position - sleeve_.sync_position_m();
       const int side = SideOf(position);
-      if (!s.dogging_done[Index(side)]) g[kDoggingEntry] = side * position - s.dogging_start_m[Index(side)];
-      g[kGearLock] = side * position - sleeve_.dogging_end_m();
+      if (m.passed_sync_side != side || std::isnan(s.tooth_anchor_m[Index(side)])) break;
+      // Behind the tips (judged at the step's start) only the tip plane; in the gap funnel the flanks.
+      const double q = side * position;
+      if (side * s.x.sleeve_position_m < teeth_.tip_m()) {
+        g[kToothPlane] = q - teeth_.tip_m();
+        break;
+      }
+      const double y = CellOffset(s, x, side);
+      g[kFlankPositive] = -teeth_.FlankGap(1, q, y);
+      g[kFlankNegative] = -teeth_.FlankGap(-1, q, y);
+      g[kToothRetreat] = teeth_.tip_m() - q;
+      g[kGearLock] = q - teeth_.mesh_m();
       break;
     }
     case SleeveMode::kBlocked:
       g[kSynchronized] = -m.slip_sign_at_block * Slip(x, m.side);
       g[kBlockRelease] = -m.side * e.sleeve_other_N;
       break;
-    case SleeveMode::kDogging:
-      g[kDoggingSeparation] = -e.chamfer_force_N;
-      g[kDoggingRetreat] = s.dogging_start_m[Index(m.side)] - m.side * position;
-      g[kGearLock] = m.side * position - sleeve_.dogging_end_m();
+    case SleeveMode::kOnFlank: {
+      const double q = m.side * position;
+      g[kContactRelease] = -e.chamfer_force_N;
+      if (m.slide == 0) {
+        g[kContactSlide] = std::abs(e.tooth_tangential_N) - teeth_.friction() * e.chamfer_force_N;
+        break;
+      }
+      g[kContactSlide] = -m.slide * m.side * x.sleeve_velocity_m_per_s;
+      g[kToothRetreat] = teeth_.tip_m() - q;
+      g[kGearLock] = q - teeth_.mesh_m();
       break;
+    }
+    case SleeveMode::kOnTip: {
+      g[kContactRelease] = -e.chamfer_force_N;
+      if (m.slide == 0) {
+        g[kContactSlide] = std::abs(e.drag_torque_Nm) - teeth_.friction() * teeth_.radius_m() * e.chamfer_force_N;
+        break;
+      }
+      g[kContactSlide] = -m.slide * Slip(x, m.side);
+      const double y = std::abs(CellOffset(s, x, m.side));
+      g[kLandEdge] = teeth_.land_edge_m() - y;
+      g[kRidge] = y - 0.5 * teeth_.pitch_m();
+      break;
+    }
     case SleeveMode::kAtEndStop:
       g[kEndStopRelease] = -m.side * e.sleeve_other_N;
       break;
@@ -81,14 +115,24 @@ void Plant::GuardSlopes(const PlantState& s, const Kinematics& x, const Evaluati
   }
   switch (m.sleeve) {
     case SleeveMode::kFree: {
-      d[kEndStop] = SideOf(position) * v;
+      const int side = SideOf(position);
+      d[kEndStop] = side * v;
       if (m.locked_gear != Gear::kNeutral) {
         d[kGearUnlock] = -SideOf(m.locked_gear) * v;
       } else {
         if (m.passed_sync_side != 1) d[kSyncPositive] = v;
         if (m.passed_sync_side != -1) d[kSyncNegative] = -v;
-        if (!s.dogging_done[Index(SideOf(position))]) d[kDoggingEntry] = SideOf(position) * v;
-        d[kGearLock] = SideOf(position) * v;
+        if (m.passed_sync_side == side && !std::isnan(s.tooth_anchor_m[Index(side)])) {
+          if (side * s.x.sleeve_position_m < teeth_.tip_m()) {
+            d[kToothPlane] = side * v;
+          } else {
+            const ToothVelocity tv = ToothVelocityOf(x, side);
+            d[kFlankPositive] = -teeth_.FlankGapRate(1, tv);
+            d[kFlankNegative] = -teeth_.FlankGapRate(-1, tv);
+            d[kToothRetreat] = -side * v;
+            d[kGearLock] = side * v;
+          }
+        }
       }
       if (ExactFree(s)) {
         const std::size_t segment = free_sleeve_.Segment(s.x.sleeve_position_m);
@@ -97,10 +141,20 @@ void Plant::GuardSlopes(const PlantState& s, const Kinematics& x, const Evaluati
       }
       return;
     }
-    case SleeveMode::kDogging:
-      d[kDoggingRetreat] = -m.side * v;
+    case SleeveMode::kOnFlank:
+      if (m.slide == 0) return;
+      d[kContactSlide] = -m.slide * m.side * e.rate[3];
+      d[kToothRetreat] = -m.side * v;
       d[kGearLock] = m.side * v;
       return;
+    case SleeveMode::kOnTip: {
+      if (m.slide == 0) return;
+      d[kContactSlide] = -m.slide * e.rate[4];
+      const double y_rate = teeth_.radius_m() * Slip(x, m.side) * (CellOffset(s, x, m.side) >= 0.0 ? 1.0 : -1.0);
+      d[kLandEdge] = -y_rate;
+      d[kRidge] = y_rate;
+      return;
+    }
     case SleeveMode::kBlocked:
       // The sleeve rests: of F_s,r only F_fs changes; the slip changes with dω_i/dt.
       d[kSynchronized] = -m.slip_sign_at_block * e.rate[4];
@@ -119,6 +173,15 @@ void Plant::Log(std::vector<PlantEvent>* events, PlantEventKind kind, const Kine
                      Slip(x, side == 0 ? 1 : side), value});
 }
 
+void Plant::LogTooth(std::vector<PlantEvent>* events, PlantEventKind kind, const PlantState& s, int side,
+                     double value, int flank, double detail) const {
+  if (!events) return;
+  Log(events, kind, s.x, side, value);
+  events->back().flank = flank;
+  events->back().tooth_offset_m = ToothOffset(s, s.x, side);
+  events->back().detail = detail;
+}
+
 void Plant::Transition(PlantState& s, int guard, std::vector<PlantEvent>* events) const {
   switch (guard) {
     case kForkStop:
@@ -129,10 +192,15 @@ void Plant::Transition(PlantState& s, int guard, std::vector<PlantEvent>* events
     case kSynchronized:
     case kBlockRelease:
       return OnBlockerRing(s, guard, events);
-    case kDoggingEntry:
-    case kDoggingSeparation:
-    case kDoggingRetreat:
-      return OnChamfer(s, guard, events);
+    case kToothPlane:
+    case kFlankPositive:
+    case kFlankNegative:
+    case kToothRetreat:
+    case kContactRelease:
+    case kContactSlide:
+    case kLandEdge:
+    case kRidge:
+      return OnTeeth(s, guard, events);
     case kGearLock:
     case kGearUnlock:
       return OnSplines(s, guard, events);
@@ -171,17 +239,21 @@ void Plant::OnBlockerRing(PlantState& s, int guard, std::vector<PlantEvent>* eve
   if (guard == kSynchronized || guard == kBlockRelease) {
     Log(events, guard == kSynchronized ? PlantEventKind::kSynchronized : PlantEventKind::kSyncReleased, x, m.side,
         s.peak_sync_force_N);
-    if (guard == kSynchronized) m.passed_sync_side = m.side;
+    const int side = m.side;
     m.sleeve = SleeveMode::kFree;
     m.side = 0;
+    if (guard == kSynchronized) {
+      m.passed_sync_side = side;
+      DrawToothOffset(s, side, events);  // ∫slip over a synchronization spans many pitches
+    }
     return;
   }
   const int side = guard == kSyncPositive ? 1 : -1;
   const double slip = Slip(x, side);
-  Redraw(s, side);
   if (std::abs(slip) < sleeve_.min_blocking_slip_rad_per_s()) {
     Log(events, PlantEventKind::kSyncPassed, x, side, 0.0);
     m.passed_sync_side = side;
+    if (std::isnan(s.tooth_anchor_m[Index(side)])) DrawToothOffset(s, side, events);
     return;
   }
   Log(events, PlantEventKind::kSyncArrival, x, side, 0.0);
@@ -193,50 +265,110 @@ void Plant::OnBlockerRing(PlantState& s, int guard, std::vector<PlantEvent>* eve
   s.peak_sync_force_N = 0.0;
 }
 
-void Plant::OnChamfer(PlantState& s, int guard, std::vector<PlantEvent>* events) const {
+void Plant::Touch(PlantState& s, int side, int flank, std::vector<PlantEvent>* events) const {
+  PlantModes& m = s.mode;
+  const ToothVelocity before = ToothVelocityOf(s.x, side);
+  const ToothImpact impact = flank == 0 ? teeth_.TipImpact(before) : teeth_.FlankImpact(flank, before);
+  s.tooth_touched[Index(side)] = true;
+  LogTooth(events, PlantEventKind::kToothTouch, s, side, impact.normal_impulse_N_s, flank,
+           side * s.x.sleeve_position_m - teeth_.tip_m());
+  ToothVelocity after = impact.after;
+  const double separating = flank == 0 ? -after.q_m_per_s : teeth_.FlankGapRate(flank, after);
+  if (separating > simulation_.contact_rest_speed_m_per_s) {  // a rebound: the sleeve stays free
+    ApplyToothVelocity(s, side, after);
+    return;
+  }
+  // Too slow a rebound to leave (the fork presses the sleeve back at once): it rests in contact.
+  if (flank == 0) {
+    after.q_m_per_s = 0.0;
+    s.x.sleeve_position_m = side * teeth_.tip_m();
+  } else {
+    // A plastic normal impulse takes the residual rebound; a tangentially stuck impact leaves it at rest.
+    after = impact.stuck ? ToothVelocity{} : teeth_.OntoFlank(flank, after);
+  }
+  ApplyToothVelocity(s, side, after);
+  m.sleeve = flank == 0 ? SleeveMode::kOnTip : SleeveMode::kOnFlank;
+  m.side = side;
+  m.flank = flank;
+  const double sliding = flank == 0 ? after.y_m_per_s : teeth_.FlankSlideRate(flank, after);
+  m.slide = sliding > 0.0 ? 1 : sliding < 0.0 ? -1 : 0;
+  if (m.slide == 0) Restick(s);
+}
+
+void Plant::Restick(PlantState& s) const {
+  PlantModes& m = s.mode;
+  m.slide = 0;
+  s.x.sleeve_velocity_m_per_s = 0.0;
+  if (m.sleeve == SleeveMode::kOnFlank) {
+    Jolt(s, shafts_.Reference(m.side));
+    const Evaluation held = Evaluate(m, s.x);
+    if (std::abs(held.tooth_tangential_N) <= teeth_.friction() * held.chamfer_force_N) return;
+    m.slide = teeth_.FlankPushDirection(m.flank, m.side * held.sleeve_other_N,
+                                        held.drag_torque_Nm / teeth_.radius_m());
+    return;
+  }
+  // On the land the slip has reached zero: held while the drag stays within the land's friction.
+  Jolt(s, shafts_.Reference(m.side));
+  const Evaluation held = Evaluate(m, s.x);
+  if (std::abs(held.drag_torque_Nm) <= teeth_.friction() * teeth_.radius_m() * held.chamfer_force_N) return;
+  m.slide = held.drag_torque_Nm > 0.0 ? 1 : -1;
+}
+
+void Plant::OnTeeth(PlantState& s, int guard, std::vector<PlantEvent>* events) const {
   Kinematics& x = s.x;
   PlantModes& m = s.mode;
-  if (guard == kDoggingSeparation || guard == kDoggingRetreat) {
-    Log(events, guard == kDoggingSeparation ? PlantEventKind::kDoggingSeparation : PlantEventKind::kDoggingExit, x,
-        m.side, s.peak_chamfer_force_N);
-    if (guard == kDoggingSeparation) s.dogging_done[Index(m.side)] = true;
+  const int side = m.sleeve == SleeveMode::kFree ? SideOf(x.sleeve_position_m) : m.side;
+  const std::size_t i = Index(side);
+  auto release = [&](PlantEventKind kind) {
+    LogTooth(events, kind, s, side, s.peak_chamfer_force_N, m.flank, 0.0);
     m.sleeve = SleeveMode::kFree;
     m.side = 0;
     m.flank = 0;
-    return;
-  }
-  const int side = SideOf(x.sleeve_position_m);
-  const int flank = s.dogging_flank[Index(side)];
-  const double outward = side * x.sleeve_velocity_m_per_s;
-  const double flank_slip = flank * Slip(x, side);
-  if (!dogging_.Touches(outward, flank_slip)) {
-    s.dogging_done[Index(side)] = true;  // the shaft turns away faster than the chamfer asks
-    return;
-  }
-  // A chamfer turning into the sleeve throws it back (after < 0) and the fork pushes it in again:
-  // a Zeno series of ever weaker touches. A throw-back slower than contact_rest_speed_m_per_s
-  // rests on the chamfer instead (as at the end stops), losing J_i·k·|after| of shaft momentum.
-  double after = dogging_.SpeedAfterTouch(outward, flank_slip);
-  if (after < 0.0 && -after < simulation_.contact_rest_speed_m_per_s) after = 0.0;
-  Log(events, PlantEventKind::kDoggingEntry, x, side, after);
-  x.sleeve_velocity_m_per_s = side * after;
-  Jolt(s, shafts_.Reference(side) + flank * dogging_.turn_rad_per_m() * after);
-  s.peak_chamfer_force_N = 0.0;
-  m.sleeve = SleeveMode::kDogging;
-  m.side = side;
-  m.flank = flank;
-  // Thrown back, the sleeve leaves the chamfer zone at once (the retreat guard starts at zero and rises):
-  // the contact ends at this instant, unless the chamfer force of now pulls (Settle separates), the
-  // sleeve left on the zone's boundary (≈1e-16 m from where the entry was located).
-  // Left to the integrator, a step longer than the sleeve's reversal under the fork misses the exit.
-  // Such a contact carries its impulse (the throw-back speed says how hard) and no force over any
-  // interval, so it adds nothing to the peak chamfer force (the double bump): the force its
-  // constraint would carry at this instant is mostly the fork–sleeve damper answering the sleeve's
-  // velocity jump, c_fs·Δv (≈ 480 of 530 N in `normal`), and that acts between fork and sleeve on the
-  // free, retreating sleeve, not on the chamfer.
-  if (after < 0.0 && Evaluate(m, x).chamfer_force_N >= 0.0) {
-    x.sleeve_position_m = side * s.dogging_start_m[Index(side)];  // on the boundary: a return fires again
-    OnChamfer(s, kDoggingRetreat, events);
+    m.slide = 0;
+  };
+  switch (guard) {
+    case kToothPlane:
+      // In the gap funnel nothing touches; on the land the tips meet.
+      if (std::abs(ToothOffset(s, x, side)) > teeth_.land_edge_m()) {
+        x.sleeve_position_m = side * teeth_.tip_m();
+        Touch(s, side, 0, events);
+      }
+      return;
+    case kFlankPositive:
+    case kFlankNegative:
+      return Touch(s, side, guard == kFlankPositive ? 1 : -1, events);
+    case kToothRetreat:
+      if (s.tooth_touched[i]) {
+        release(PlantEventKind::kToothRetreat);
+        s.tooth_touched[i] = false;
+      } else {
+        release(PlantEventKind::kToothSeparation);
+      }
+      return;
+    case kContactRelease:
+      return release(PlantEventKind::kToothSeparation);
+    case kContactSlide:
+      if (m.slide != 0) return Restick(s);
+      // A held contact breaks away the way the applied forces push it.
+      if (m.sleeve == SleeveMode::kOnFlank) {
+        const Evaluation e = Evaluate(m, x);
+        m.slide = teeth_.FlankPushDirection(m.flank, side * e.sleeve_other_N, e.drag_torque_Nm / teeth_.radius_m());
+      } else {
+        m.slide = shafts_.Drag(x.input_speed_rad_per_s) > 0.0 ? 1 : -1;
+      }
+      return;
+    case kLandEdge:
+      // Off the land onto the chamfer's edge, moving towards the gap: the flank falls away below it.
+      m.sleeve = SleeveMode::kFree;
+      m.side = 0;
+      m.flank = 0;
+      m.slide = 0;
+      return;
+    case kRidge:
+      LogTooth(events, PlantEventKind::kToothRatchet, s, side, 0.0, 0, 0.0);
+      return;
+    default:
+      return;
   }
 }
 
@@ -248,17 +380,20 @@ void Plant::OnSplines(PlantState& s, int guard, std::vector<PlantEvent>* events)
     m.locked_gear = Gear::kNeutral;
     return;
   }
-  const int side = m.sleeve == SleeveMode::kDogging ? m.side : SideOf(x.sleeve_position_m);
-  if (m.sleeve == SleeveMode::kDogging) Log(events, PlantEventKind::kDoggingMeshed, x, side, s.peak_chamfer_force_N);
+  const int side = m.sleeve == SleeveMode::kOnFlank ? m.side : SideOf(x.sleeve_position_m);
+  // On a flank the whole slip is the indexing's, −d·k·q̇; a sleeve tooth entering untouched adds none.
+  const double indexing_slip = m.sleeve == SleeveMode::kOnFlank ? Slip(x, side) : 0.0;
+  LogTooth(events, PlantEventKind::kTeethMeshed, s, side, s.peak_chamfer_force_N, m.flank, indexing_slip);
   // The splines mesh (5.2, fig. 5.4): the output side, whose inertia the vehicle dominates, takes
   // the residual slip as one plastic impact, J_i·(i·ω_o − ω_i), booked as impact impulse.
   const double impulse = shafts_.inertia_kg_m2() * (shafts_.Reference(side) - x.input_speed_rad_per_s);
-  Log(events, PlantEventKind::kGearLocked, x, side, impulse);
+  LogTooth(events, PlantEventKind::kGearLocked, s, side, impulse, 0, s.tooth_energy_J[Index(side)]);
   Jolt(s, shafts_.Reference(side));
   m.locked_gear = GearOf(side);
   m.sleeve = SleeveMode::kFree;
   m.side = 0;
   m.flank = 0;
+  m.slide = 0;
 }
 
 void Plant::OnEndStop(PlantState& s, int guard, std::vector<PlantEvent>* events) const {
@@ -295,7 +430,8 @@ void Plant::Settle(PlantState& s, std::vector<PlantEvent>* events) const {
     if (m.fork == ForkMode::kStuck && !fork_.Holds(e.fork_other_N)) guard = kForkBreakaway;
     else if (m.sleeve == SleeveMode::kBlocked && m.side * e.sleeve_other_N <= 0.0) guard = kBlockRelease;
     else if (m.sleeve == SleeveMode::kAtEndStop && m.side * e.sleeve_other_N <= 0.0) guard = kEndStopRelease;
-    else if (m.sleeve == SleeveMode::kDogging && e.chamfer_force_N < 0.0) guard = kDoggingSeparation;
+    else if ((m.sleeve == SleeveMode::kOnFlank || m.sleeve == SleeveMode::kOnTip) && e.chamfer_force_N < 0.0)
+      guard = kContactRelease;
     if (guard < 0) return;
     Transition(s, guard, events);
   }

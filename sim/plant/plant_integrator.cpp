@@ -12,13 +12,13 @@ namespace dctsync::sim::plant {
 
 using namespace internal;
 
-std::array<double, 6> Plant::Rates(const PlantModes& m, const Evaluation& k1, const Kinematics& y) const {
+std::array<double, 7> Plant::Rates(const PlantModes& m, const Evaluation& k1, const Kinematics& y) const {
   if (!Held(m)) return Evaluate(m, y).rate;
   // Fork and sleeve rest, so every force on them but the actuator's (which moves nothing while the
   // fork is stuck) is that of k1; the same sums as Evaluate's, so the result is bitwise the same.
-  if (m.locked_gear != Gear::kNeutral) return {};
+  if (ShaftHeld(m)) return {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, y.input_speed_rad_per_s};
   const double torque = k1.sync_torque_Nm + k1.dogging_torque_Nm + shafts_.Drag(y.input_speed_rad_per_s);
-  return {0.0, 0.0, 0.0, 0.0, shafts_.AngularAcceleration(torque), torque};
+  return {0.0, 0.0, 0.0, 0.0, shafts_.AngularAcceleration(torque), torque, y.input_speed_rad_per_s};
 }
 
 void Plant::Step(const PlantState& s, const Evaluation& k1, double dt, Kinematics& out, Evaluation& out_eval) const {
@@ -43,23 +43,24 @@ void Plant::Step(const PlantState& s, const Evaluation& k1, double dt, Kinematic
 void Plant::StepRk4(const PlantState& s, const Evaluation& k1, double dt, const Kinematics& mid,
                     Kinematics& end) const {
   const Kinematics& x = s.x;
-  auto set = [&x](Kinematics& y, const std::array<double, 6>& r, double h) {
+  auto set = [&x](Kinematics& y, const std::array<double, 7>& r, double h) {
     y.fork_position_m = x.fork_position_m + h * r[0];
     y.fork_velocity_m_per_s = x.fork_velocity_m_per_s + h * r[1];
     y.sleeve_position_m = x.sleeve_position_m + h * r[2];
     y.sleeve_velocity_m_per_s = x.sleeve_velocity_m_per_s + h * r[3];
     y.input_speed_rad_per_s = x.input_speed_rad_per_s + h * r[4];
     y.shaft_impulse_N_m_s = x.shaft_impulse_N_m_s + h * r[5];
+    y.input_angle_rad = x.input_angle_rad + h * r[6];
   };
   Kinematics y = mid;
   set(y, k1.rate, 0.5 * dt);
-  const std::array<double, 6> k2 = Rates(s.mode, k1, y);
+  const std::array<double, 7> k2 = Rates(s.mode, k1, y);
   set(y, k2, 0.5 * dt);
-  const std::array<double, 6> k3 = Rates(s.mode, k1, y);
+  const std::array<double, 7> k3 = Rates(s.mode, k1, y);
   y = end;
   set(y, k3, dt);
-  const std::array<double, 6> k4 = Rates(s.mode, k1, y);
-  std::array<double, 6> r;
+  const std::array<double, 7> k4 = Rates(s.mode, k1, y);
+  std::array<double, 7> r;
   for (std::size_t i = 0; i < r.size(); ++i) r[i] = (k1.rate[i] + 2.0 * (k2[i] + k3[i]) + k4[i]) / 6.0;
   set(end, r, dt);
 }
@@ -120,12 +121,18 @@ void Plant::StepAnchored(const PlantState& s, const Evaluation& k1, double dt, d
   const AnchoredFork::Motion full = AnchoredMotion(s, anchored_fork_.Doubled(half_kernel, full_decay));
   end.fork_position_m = full.position_m;
   end.fork_velocity_m_per_s = full.velocity_m_per_s;
-  if (m.locked_gear != Gear::kNeutral) return;
-  // Sync impulse ∫M_a dt in closed form (M_a is linear in F_s,r = F_fs + F_s,det while blocked, eq. 2.9;
-  // the sleeve rests, so its friction is zero); the drag, slow in ω_i, by RK4 on ω_i − ∫M_a dt / J_i.
+  if (ShaftHeld(m)) {
+    end.input_angle_rad = x.input_angle_rad + dt * x.input_speed_rad_per_s;
+    return;
+  }
+  // The friction torque of the blocker ring (eq. 2.9) or the tooth land is linear in the pressing force
+  // σ·F_s,r = σ·(F_fs + F_s,det) (the sleeve rests, so its friction is zero): its impulse in closed form;
+  // the drag, slow in ω_i, by RK4 on ω_i − ∫M dt / J_i.
+  const double gain = m.sleeve == SleeveMode::kBlocked ? -m.slip_sign_at_block * synchronizer_.gain_m()
+                      : m.sleeve == SleeveMode::kOnTip ? -m.slide * teeth_.friction() * teeth_.radius_m()
+                                                       : 0.0;
   auto sync_impulse = [&](const AnchoredFork::Motion& f, double t) {
-    if (m.sleeve != SleeveMode::kBlocked) return 0.0;
-    return -m.slip_sign_at_block * synchronizer_.gain_m() * m.side * (f.coupling_impulse_N_s + k1.detent_N * t);
+    return gain * m.side * (f.coupling_impulse_N_s + k1.detent_N * t);
   };
   AddShaftImpulse(x, k1.drag_torque_Nm, dt, sync_impulse(half, 0.5 * dt), sync_impulse(full, dt), end);
 }
@@ -137,10 +144,15 @@ void Plant::AddShaftImpulse(const Kinematics& x, double drag_Nm, double dt, doub
   const double d1 = drag_Nm;
   const double d2 = shafts_.Drag(x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d1) * per_j);
   const double d3 = shafts_.Drag(x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d2) * per_j);
-  const double d4 = shafts_.Drag(x.input_speed_rad_per_s + (full_sync + dt * d3) * per_j);
+  const double w4 = x.input_speed_rad_per_s + (full_sync + dt * d3) * per_j;
+  const double d4 = shafts_.Drag(w4);
   const double impulse = full_sync + dt * (d1 + 2.0 * (d2 + d3) + d4) / 6.0;
   end.input_speed_rad_per_s = x.input_speed_rad_per_s + impulse * per_j;
   end.shaft_impulse_N_m_s = x.shaft_impulse_N_m_s + impulse;
+  // θ_i by the same RK4 stages (θ̇ = ω_i at each stage's speed).
+  const double w2 = x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d1) * per_j;
+  const double w3 = x.input_speed_rad_per_s + (half_sync + 0.5 * dt * d2) * per_j;
+  end.input_angle_rad = x.input_angle_rad + dt * (x.input_speed_rad_per_s + 2.0 * (w2 + w3) + w4) / 6.0;
 }
 
 void Plant::StepFree(const PlantState& s, const Evaluation& k1, double dt, double full_decay, Kinematics& end) const {
@@ -155,13 +167,14 @@ void Plant::StepFree(const PlantState& s, const Evaluation& k1, double dt, doubl
   end.fork_velocity_m_per_s = m.fork_velocity_m_per_s;
   end.sleeve_position_m = m.sleeve_position_m;
   end.sleeve_velocity_m_per_s = m.sleeve_velocity_m_per_s;
-  if (s.mode.locked_gear == Gear::kNeutral) AddShaftImpulse(x, k1.drag_torque_Nm, dt, 0.0, 0.0, end);
+  if (!ShaftHeld(s.mode)) AddShaftImpulse(x, k1.drag_torque_Nm, dt, 0.0, 0.0, end);
+  else end.input_angle_rad = x.input_angle_rad + dt * x.input_speed_rad_per_s;
 }
 
 double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const GuardValues& g0, const GuardValues& d0,
                              double dt, const GuardValues& g1, const GuardValues& d1) const {
   auto sleeve_position_guard = [](int i) {
-    return i == kSyncPositive || i == kSyncNegative || i == kDoggingEntry || i == kDoggingRetreat || i == kGearLock ||
+    return i == kSyncPositive || i == kSyncNegative || i == kToothPlane || i == kToothRetreat || i == kGearLock ||
            i == kGearUnlock || i == kEndStop || i == kDetentBreakpoint;
   };
   // Guards negative at both ends that rise at the start and fall at the end have a maximum inside:
@@ -263,10 +276,18 @@ bool Plant::Healthy(const Kinematics& x) const {
          std::abs(x.input_speed_rad_per_s) <= w;
 }
 
+namespace {
+// Anchors compare equal when both are the same number or both not drawn (NaN).
+bool SameAnchors(const std::array<double, 2>& a, const std::array<double, 2>& b) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
+  return true;
+}
+}  // namespace
+
 bool Plant::Carry::Matches(const Plant& plant, const PlantState& s) const {
   return plant_ == &plant && x_ == s.x && mode_ == s.mode && p1_valve_request_Pa_ == s.p1_valve_request_Pa &&
-         p2_valve_request_Pa_ == s.p2_valve_request_Pa && dogging_start_m_ == s.dogging_start_m &&
-         dogging_done_ == s.dogging_done;
+         p2_valve_request_Pa_ == s.p2_valve_request_Pa && SameAnchors(tooth_anchor_m_, s.tooth_anchor_m);
 }
 
 void Plant::Carry::Keep(const Plant& plant, const PlantState& s, const Evaluation& evaluation,
@@ -276,8 +297,7 @@ void Plant::Carry::Keep(const Plant& plant, const PlantState& s, const Evaluatio
   mode_ = s.mode;
   p1_valve_request_Pa_ = s.p1_valve_request_Pa;
   p2_valve_request_Pa_ = s.p2_valve_request_Pa;
-  dogging_start_m_ = s.dogging_start_m;
-  dogging_done_ = s.dogging_done;
+  tooth_anchor_m_ = s.tooth_anchor_m;
   evaluation_ = evaluation;
   guards_ = guards;
   slopes_ = slopes;
@@ -374,8 +394,12 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
       g1 = earliest.g;
     }
     if (!fired || tau == dt) x1.t_s = t_next;  // land exactly on the end or the valve switch
-    if (s.mode.sleeve == SleeveMode::kDogging)
-      s.peak_chamfer_force_N = std::max({s.peak_chamfer_force_N, k1.chamfer_force_N, e1.chamfer_force_N});
+    if (s.mode.sleeve == SleeveMode::kOnFlank || s.mode.sleeve == SleeveMode::kOnTip) {
+      s.peak_chamfer_force_N = std::max({s.peak_chamfer_force_N, k1.tooth_force_N, e1.tooth_force_N});
+      // The sliding friction's work, by the trapezoid over the step.
+      s.tooth_energy_J[Index(s.mode.side)] +=
+          0.5 * (x1.t_s - s.x.t_s) * (k1.tooth_friction_power_W + e1.tooth_friction_power_W);
+    }
     if (s.mode.sleeve == SleeveMode::kBlocked) {
       // At the start (the fork's damper force jumps at arrival), inside and at the end of the step.
       const double inside = Anchored(s.mode) ? PeakSyncForce(s, k1, e1, x1.t_s - s.x.t_s) : 0.0;

@@ -44,7 +44,16 @@ inline int SideOf(double position_m) { return position_m >= 0.0 ? 1 : -1; }
 inline std::size_t Index(int side) { return side > 0 ? 0 : 1; }
 inline Gear GearOf(int side) { return side > 0 ? Gear::kPositive : Gear::kNegative; }
 inline int SideOf(Gear gear) { return gear == Gear::kPositive ? 1 : gear == Gear::kNegative ? -1 : 0; }
-inline bool SleeveHeld(const PlantModes& m) { return m.sleeve == SleeveMode::kBlocked || m.sleeve == SleeveMode::kAtEndStop; }
+// The sleeve rests: blocked, on the tooth tips, held on a flank or at an end stop.
+inline bool SleeveHeld(const PlantModes& m) {
+  return m.sleeve == SleeveMode::kBlocked || m.sleeve == SleeveMode::kAtEndStop || m.sleeve == SleeveMode::kOnTip ||
+         (m.sleeve == SleeveMode::kOnFlank && m.slide == 0);
+}
+// The input shaft turns with the gear: locked to it, or held by a tooth contact's friction.
+inline bool ShaftHeld(const PlantModes& m) {
+  return m.locked_gear != Gear::kNeutral ||
+         ((m.sleeve == SleeveMode::kOnFlank || m.sleeve == SleeveMode::kOnTip) && m.slide == 0);
+}
 
 // splitmix64: a small, fast generator whose whole state is one integer in PlantState.
 inline double NextUniform(std::uint64_t& state) {
@@ -179,10 +188,15 @@ enum Plant::Guard : int {
   kSyncNegative,
   kSynchronized,
   kBlockRelease,
-  kDoggingEntry,
-  kDoggingSeparation,
-  kDoggingRetreat,
-  kGearLock,
+  kToothPlane,      // the free sleeve reaches the tooth tips' plane q_tip
+  kFlankPositive,   // the free sleeve tooth in the gap funnel meets the flank at y > 0
+  kFlankNegative,   // ... or the one at y < 0
+  kToothRetreat,    // the sleeve withdraws behind the tooth tips
+  kContactRelease,  // a tooth contact's normal force would pull
+  kContactSlide,    // a sliding tooth contact stops (or a held one breaks away)
+  kLandEdge,        // on the tip land the sleeve tooth reaches a chamfer's upper edge: it drops into the gap
+  kRidge,           // on the tip land it reaches a ridge: a tip-over into the next gap
+  kGearLock,        // the sleeve tooth enters the gap at l_dogg,end: the teeth mesh
   kGearUnlock,
   kEndStop,
   kEndStopRelease,

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "sim/params/scenario_params.hpp"
@@ -21,7 +22,9 @@ enum class ForkMode : std::uint8_t { kStuck, kSliding };
 enum class SleeveMode : std::uint8_t {
   kFree,       // moving; only the fork, friction and detent act (and the splines, when locked)
   kBlocked,    // held at ±l_synch by the blocker ring while the slip is not synchronized (eq. 2.9)
-  kDogging,    // sliding along a gear-tooth chamfer, turning the input shaft (eqs. 2.11–2.12)
+  kOnFlank,    // in contact with a dog-tooth chamfer flank: sliding along it (turning the input
+               // shaft, eqs. 2.11–2.12) or held on it by friction
+  kOnTip,      // resting on the tooth tips' land, the teeth sliding past under the slip or held by friction
   kAtEndStop,  // resting against an end stop
 };
 
@@ -35,7 +38,9 @@ struct Kinematics {
   double sleeve_position_m = 0.0;
   double sleeve_velocity_m_per_s = 0.0;
   double input_speed_rad_per_s = 0.0;
-  // ∫ (sync + dogging + drag torque) dt while the input shaft is not locked to a gear, N m s.
+  // θ_i = ∫ω_i dt, rad: with the gear's i·ω_o·t it gives the relative tooth angle ψ (dψ/dt = slip).
+  double input_angle_rad = 0.0;
+  // ∫ (sync + dog-teeth + drag torque) dt while the input shaft is not locked to a gear, N m s.
   // With PlantState::impact_impulse_N_m_s: J_i·Δω_i = Δshaft_impulse + Δimpact_impulse.
   double shaft_impulse_N_m_s = 0.0;
   bool operator==(const Kinematics&) const = default;
@@ -46,9 +51,11 @@ struct PlantModes {
   ForkMode fork = ForkMode::kStuck;
   int fork_direction = 0;    // ±1 while sliding: the sign of the fork velocity
   SleeveMode sleeve = SleeveMode::kFree;
-  int side = 0;              // ±1 while blocked, dogging or at an end stop: the gear side
+  int side = 0;              // ±1 while blocked, on the teeth or at an end stop: the gear side
   int slip_sign_at_block = 0;  // sign of the slip when the blocking began
-  int flank = 0;             // ±1 while dogging: the direction the chamfer turns the input shaft
+  int flank = 0;             // ±1 on a flank: the one at offset y > 0 (+1) or y < 0 (−1)
+  int slide = 0;             // on the teeth: the sliding direction (on a flank the sign of v_t, +1 inward;
+                             // on the tips the sign of the slip), 0 held by friction
   int passed_sync_side = 0;  // ±1 once let through on that side, until the sleeve is back inside
   Gear locked_gear = Gear::kNeutral;  // the gear the input shaft is locked to (splines meshed)
   bool operator==(const PlantModes&) const = default;
@@ -74,18 +81,21 @@ struct PlantState {
   // Requests not yet at the valve, in arrival order, from index pending_head on.
   std::vector<PendingRequest> pending;
   std::size_t pending_head = 0;
-  // Dogging start |l̃_dogg,start| (eq. 2.11) and chamfer flank (±1) per side [positive, negative],
-  // redrawn from `rng_state` each time the sleeve arrives at that side's synchronization position.
-  std::array<double, 2> dogging_start_m{};
-  std::array<int, 2> dogging_flank{};
-  // The chamfer on that side was passed without contact or separated: no contact until redrawn.
-  std::array<bool, 2> dogging_done{};
+  // Per side [positive, negative]: the tooth offset is y = r·(θ_i − i·ω_o·t) + tooth_anchor_m, wrapped
+  // over one pitch (DogTeeth); the anchor is set when the blocker ring releases, from the offset y₀
+  // drawn then (uniform over a pitch from `rng_state`, or the scenario's fixed fraction). NaN: not drawn.
+  std::array<double, 2> tooth_anchor_m{std::numeric_limits<double>::quiet_NaN(),
+                                       std::numeric_limits<double>::quiet_NaN()};
+  // A touch happened since the sleeve last came up to the tooth tips (a retreat after it is a bounce).
+  std::array<bool, 2> tooth_touched{};
+  // Energy the teeth dissipated (impacts and sliding friction) since the draw, J.
+  std::array<double, 2> tooth_energy_J{};
   std::uint64_t rng_state = 0;
   // Angular impulse the impacts (chamfer touches, the lock) have given the input shaft since t = 0,
   // N m s: each is J_i times the jump in ω_i it causes.
   double impact_impulse_N_m_s = 0.0;
-  // Running peaks: pressure over the run; sync force over the current blocking; chamfer force over
-  // the current dogging contact.
+  // Running peaks: pressure over the run; sync force over the current blocking; axial tooth contact
+  // force since the tooth offset was drawn (the second bump).
   double peak_pressure_Pa = 0.0;
   double peak_sync_force_N = 0.0;
   double peak_chamfer_force_N = 0.0;
@@ -100,13 +110,17 @@ enum class PlantEventKind : std::uint8_t {
   kSyncPassed,        // it reached ±l_synch with a smaller slip: no blocking (thesis' plant, 5.2)
   kSynchronized,      // the slip reached zero: the blocker ring lets the sleeve pass
   kSyncReleased,      // the net force pulled the sleeve back from the synchronization position
-  kDoggingEntry,      // first chamfer contact (value: outward sleeve speed after the contact impulse;
-                      // negative: thrown back)
-  kDoggingSeparation, // the input shaft ran ahead of the chamfer: contact lost (value: peak chamfer force)
-  kDoggingExit,       // the sleeve withdrew out of the chamfer zone (value: peak chamfer force)
-  kDoggingMeshed,     // the sleeve slid off the chamfer into the splines at l_dogg,end (value: peak chamfer force)
-  kGearLocked,        // the sleeve passed l_dogg,end: input shaft locked to the gear (value: the lock's
-                      // angular impulse on the input shaft, N m s; slip: the slip just before)
+  kToothOffsetDrawn,  // the blocker ring let the sleeve go: the tooth offset y₀ is drawn (value: y₀, m)
+  kToothTouch,        // the sleeve tooth hit a chamfer flank or the tip land (value: normal impulse, N s;
+                      // flank: ±1, 0 the land; detail: depth q − q_tip, m; speeds those before the impact)
+  kToothSeparation,   // a sustained tooth contact ended with the sleeve in the gap funnel (value: peak tooth force)
+  kToothRetreat,      // the sleeve withdrew behind the tooth tips after a touch: a bounce (value: peak tooth force)
+  kToothRatchet,      // on the tip land a gear tooth's ridge passed the sleeve tooth: a tooth ratcheted (clash)
+  kTeethMeshed,       // the sleeve tooth entered the gear gap at l_dogg,end (value: peak tooth force;
+                      // detail: the slip the flank's indexing imposed, −d·k·q̇, rad/s; 0 entering untouched)
+  kGearLocked,        // the teeth meshed: input shaft locked to the gear (value: the lock's angular impulse
+                      // on the input shaft, N m s; slip: the slip just before; detail: energy the teeth
+                      // dissipated since the draw, J)
   kGearUnlocked,      // the sleeve withdrew below l_dogg,start: input shaft free
   kEndStopImpact,     // the sleeve hit an end stop (value: peak penetration, m)
   kEndStopRest,       // it came to rest against the end stop
@@ -125,6 +139,9 @@ struct PlantEvent {
   double sleeve_velocity_m_per_s = 0.0;
   double slip_rad_per_s = 0.0;  // to the gear on `side` (the positive gear for fork events)
   double value = 0.0;           // kind-specific, see PlantEventKind
+  int flank = 0;                // tooth events: the flank (±1) or 0
+  double tooth_offset_m = std::numeric_limits<double>::quiet_NaN();  // tooth events: the offset y on `side`
+  double detail = 0.0;          // kind-specific, see PlantEventKind
 };
 
 /// The forces and torques at one instant, for traces (signs: positive towards +l / accelerating ω_i).
@@ -134,10 +151,10 @@ struct PlantSignals {
   double fork_friction_N = 0.0;     // F_a,sc + F_a,vf (eqs. 2.3–2.4)
   double sync_force_N = 0.0;        // F_s,s (eq. 2.9), acting on the sleeve with a minus sign
   double detent_force_N = 0.0;      // F_s,det (eq. 2.10)
-  double dogging_force_N = 0.0;     // F_s,dogg (eq. 2.12), acting on the sleeve
+  double dogging_force_N = 0.0;     // F_s,dogg (eq. 2.12): the dog teeth's axial force on the sleeve
   double end_stop_force_N = 0.0;    // resting-contact force, acting on the sleeve
   double sync_torque_Nm = 0.0;      // M_a (eq. 2.15)
-  double dogging_torque_Nm = 0.0;   // chamfer torque turning the input shaft
+  double dogging_torque_Nm = 0.0;   // the dog teeth's torque on the input shaft
   double drag_torque_Nm = 0.0;      // M_drag (truth model)
   double slip_positive_rad_per_s = 0.0;
   double slip_negative_rad_per_s = 0.0;

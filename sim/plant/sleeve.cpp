@@ -12,7 +12,6 @@ Sleeve::Sleeve(const SleeveParams& params, const DetentTable& detent)
       per_mass_(1.0 / params.mass_kg),
       friction_N_s_per_m_(params.dynamic_friction_N_s_per_m),
       sync_position_m_(params.sync_position_m),
-      dogging_start_m_(params.dogging_start_m),
       dogging_end_m_(params.dogging_end_m),
       end_stop_m_(params.end_stop_m),
       end_stop_stiffness_N_per_m_(params.end_stop_stiffness_N_per_m),

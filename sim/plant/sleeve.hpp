@@ -1,6 +1,6 @@
 #pragma once
 // Synchronizer sleeve (thesis 2.2.1): mass and dynamic friction (eq. 2.8), the detent table
-// (eq. 2.10), the geometry of blocking, dogging and engagement (fig. 2.7), and the end stops.
+// (eq. 2.10), the geometry of blocking and engagement (fig. 2.7), and the end stops.
 //
 // End stops are one-sided spring–dampers that never pull. Their contact lasts ≈ π/ω_n ≈ 0.15 ms
 // (ω_n = √(k/m_s)), far below the fork–sleeve period (≈ 8 ms), so the plant resolves an impact
@@ -29,7 +29,6 @@ class Sleeve {
   /// Returns the acceleration in m/s² of the free sleeve under the net force `force_N`.
   double Acceleration(double force_N) const { return force_N * per_mass_; }
   double sync_position_m() const { return sync_position_m_; }
-  double dogging_start_m() const { return dogging_start_m_; }
   double dogging_end_m() const { return dogging_end_m_; }
   double end_stop_m() const { return end_stop_m_; }
   double min_blocking_slip_rad_per_s() const { return min_blocking_slip_rad_per_s_; }
@@ -47,7 +46,6 @@ class Sleeve {
   double per_mass_;  // 1/m_s (a product instead of a division per evaluation)
   double friction_N_s_per_m_;
   double sync_position_m_;
-  double dogging_start_m_;
   double dogging_end_m_;
   double end_stop_m_;
   double end_stop_stiffness_N_per_m_;

@@ -1,6 +1,7 @@
 #include "sim/plant/trace_recorder.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -15,7 +16,8 @@ const char* const kPlantColumns[] = {
     "sync_force_N",      "detent_force_N",          "dogging_force_N",         "end_stop_force_N",
     "input_speed_rad_per_s", "slip_rad_per_s",      "slip_positive_rad_per_s", "slip_negative_rad_per_s",
     "sync_torque_Nm",    "dogging_torque_Nm",       "drag_torque_Nm",          "impact_impulse_N_m_s",
-    "sleeve_mode",       "locked_gear"};
+    "sleeve_mode",       "locked_gear",             "tooth_offset_positive_m", "tooth_offset_negative_m",
+    "tooth_contact_force_positive_N", "tooth_contact_force_negative_N"};
 }  // namespace
 
 TraceRecorder::TraceRecorder(double interval_s, std::vector<std::string> extra_columns)
@@ -46,6 +48,9 @@ void TraceRecorder::Append(const Plant& plant, const PlantState& state, const Ki
   const PlantSignals f = plant.Signals(state.mode, x);
   const double y1 = plant.Measure(x, nullptr).y1_fork_position_m;
   const int side = x.sleeve_position_m > 0.0 ? 1 : x.sleeve_position_m < 0.0 ? -1 : neutral_side_;
+  // The teeth's axial force on the sleeve on the side it touches (0 on the other).
+  const bool touching = state.mode.sleeve == SleeveMode::kOnFlank || state.mode.sleeve == SleeveMode::kOnTip;
+  const double contact_N = touching ? std::abs(f.dogging_force_N) : 0.0;
   values_.push_back(x.t_s);
   values_.insert(values_.end(), extras_.begin(), extras_.end());
   const double plant_values[] = {x.fork_position_m,
@@ -73,7 +78,11 @@ void TraceRecorder::Append(const Plant& plant, const PlantState& state, const Ki
                                  f.drag_torque_Nm,
                                  state.impact_impulse_N_m_s,
                                  static_cast<double>(state.mode.sleeve),
-                                 static_cast<double>(static_cast<int>(state.mode.locked_gear))};
+                                 static_cast<double>(static_cast<int>(state.mode.locked_gear)),
+                                 plant.ToothOffset(state, x, 1),
+                                 plant.ToothOffset(state, x, -1),
+                                 touching && state.mode.side > 0 ? contact_N : 0.0,
+                                 touching && state.mode.side < 0 ? contact_N : 0.0};
   static_assert(std::size(plant_values) == std::size(kPlantColumns));
   values_.insert(values_.end(), std::begin(plant_values), std::end(plant_values));
 }
@@ -90,8 +99,10 @@ std::string TraceRecorder::ToCsv() const {
   out += "\n";
   char buffer[32];
   for (std::size_t i = 0; i < values_.size(); ++i) {
-    std::snprintf(buffer, sizeof buffer, "%.10g", values_[i]);
-    out += buffer;
+    if (!std::isnan(values_[i])) {  // an empty field: not defined yet (a tooth offset before its draw)
+      std::snprintf(buffer, sizeof buffer, "%.10g", values_[i]);
+      out += buffer;
+    }
     out += (i + 1) % columns_.size() == 0 ? "\n" : ",";
   }
   return out;

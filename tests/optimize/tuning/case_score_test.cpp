@@ -89,33 +89,33 @@ TEST(CaseScore, WeightedTermsAveragedOverEngagementsPlusPenalties) {
 }
 
 TEST(CaseScore, ClashPenaltyGradesTheExcessOverEachToleranceAndSaturates) {
-  sim::CleanEngagementParams clean;  // 3 rad/s, 0.01 m/s, 1/3
+  sim::CleanEngagementParams clean;  // 3 rad/s, 1/3; no tooth fault
   sim::TuneWeights w;
   w.slip_at_lock_excess = 1.0;
-  w.throw_back_excess = 2.0;
+  w.tooth_fault_excess = 2.0;
   w.second_force_peak_excess = 0.5;
   const double c = ScoreReferences::kClashSaturation;
   const auto saturating = [c](double units) { return c * std::tanh(units / c); };
   CensoredEngagement e;
   e.engaged = true;
   e.slip_at_lock_rad_per_s = 3.0;
-  e.throw_back_speed_m_per_s = 0.01;
+  e.tooth_faults = 0.0;
   e.second_force_peak_ratio = 1.0 / 3.0;
   EXPECT_DOUBLE_EQ(ClashPenalty(e, clean, w), 0.0);  // on every tolerance: clean, no penalty
-  // Units of excess by hand: (8 − 3)/5 = 1, (0.21 − 0.01)/0.1 = 2, (1 − 1/3)/(1/3) = 2.
+  // Units of excess by hand: (8 − 3)/5 = 1, two tooth faults = 2, (1 − 1/3)/(1/3) = 2.
   e.slip_at_lock_rad_per_s = 8.0;
-  e.throw_back_speed_m_per_s = 0.21;
+  e.tooth_faults = 2.0;
   e.second_force_peak_ratio = 1.0;
   EXPECT_NEAR(ClashPenalty(e, clean, w), saturating(1.0) + 2.0 * saturating(2.0) + 0.5 * saturating(2.0), 1e-12);
-  // Near the tolerance it is the plain excess: 0.001 units of throw-back, 2·0.001.
+  // Near the tolerance it is the plain excess: 0.001 units, 0.001.
   EXPECT_NEAR(saturating(1e-3), 1e-3, 1e-9);
   // Graded: a little less clash, a little less penalty.
   const double more = ClashPenalty(e, clean, w);
-  e.throw_back_speed_m_per_s = 0.11;
+  e.tooth_faults = 1.0;
   EXPECT_LT(ClashPenalty(e, clean, w), more);
   // A hard clash (20 units of each) stays below what a gear that did not engage pays.
   e.slip_at_lock_rad_per_s = 103.0;
-  e.throw_back_speed_m_per_s = 2.01;
+  e.tooth_faults = 20.0;
   e.second_force_peak_ratio = 7.0;
   const double worst = ClashPenalty(e, clean, w);
   e.engaged = false;
@@ -130,15 +130,16 @@ TEST(CaseScore, TheObjectiveCarriesTheClashOfEachEngagement) {
   const double c = ScoreReferences::kClashSaturation;
   ClosedLoopResult clean = TwoGears(true);
   ClosedLoopResult clashing = clean;
-  clashing.engagements[0].max_throw_back_speed_m_per_s = 0.31;  // 3 units of excess
+  clashing.engagements[0].teeth_ratcheted = 2;  // 3 tooth faults: 3 units of excess
+  clashing.engagements[0].bounces = 1;
   clashing.engagements[1].slip_at_lock_rad_per_s = -13.0;       // 2 units, the sign does not matter
   const double a = ScoreCase(clean, config, w).objective, b = ScoreCase(clashing, config, w).objective;
-  EXPECT_NEAR(b - a, (w.throw_back_excess * c * std::tanh(3.0 / c) + w.slip_at_lock_excess * c * std::tanh(2.0 / c)) / 2.0,
-              1e-12);
-  // The tolerances are the configuration's: loosened past the clash, the penalty is gone.
-  config.simulation.clean_engagement.max_throw_back_speed_m_per_s = 0.5;
+  const double faults = w.tooth_fault_excess * c * std::tanh(3.0 / c);
+  EXPECT_NEAR(b - a, (faults + w.slip_at_lock_excess * c * std::tanh(2.0 / c)) / 2.0, 1e-12);
+  // The slip tolerance is the configuration's: loosened past the clash, its penalty is gone; a tooth
+  // fault has no tolerance (clean means none).
   config.simulation.clean_engagement.max_slip_at_lock_rad_per_s = 20.0;
-  EXPECT_NEAR(ScoreCase(clashing, config, w).objective, a, 1e-12);
+  EXPECT_NEAR(ScoreCase(clashing, config, w).objective, a + faults / 2.0, 1e-12);
 }
 
 }  // namespace

@@ -101,6 +101,8 @@ TEST_P(AccuracyGate, MetricsAndEventTimesMatchTheRefinedReference) {
     EXPECT_EQ(a.sync_arrivals, b.sync_arrivals) << g;
     EXPECT_EQ(a.chamfer_contacts, b.chamfer_contacts) << g;
     EXPECT_EQ(a.end_stop_bounces, b.end_stop_bounces) << g;
+    EXPECT_EQ(a.teeth_ratcheted, b.teeth_ratcheted) << g;
+    EXPECT_EQ(a.bounces, b.bounces) << g;
     EXPECT_EQ(a.engaged_cleanly, b.engaged_cleanly) << g << a.unclean_reason << " / " << b.unclean_reason;
     gate.Check(g + "sync_start_s", a.sync_start_s, b.sync_start_s, kFloorTime_s);
     gate.Check(g + "sync_time_s", a.sync_time_s(), b.sync_time_s(), kFloorTime_s);

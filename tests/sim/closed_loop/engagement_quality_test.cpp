@@ -9,6 +9,7 @@
 #include <iostream>
 #include <set>
 
+#include "sim/analysis/tooth_offsets.hpp"
 #include "sim/closed_loop/closed_loop.hpp"
 #include "sim/config/config_loader.hpp"
 #include "sim/scenarios/builtin_scenarios.hpp"
@@ -122,34 +123,56 @@ TEST(EngagementQuality, AnEarlyReleaseClashesAndSaysWhy) {
   EXPECT_TRUE(clash_seen);
 }
 
-// A touch that throws the sleeve back ends the contact at its instant: it carries an impulse (the
-// throw-back speed) and no force over any interval. Right after it the fork–sleeve damper answers
-// the sleeve's velocity jump with c_fs·Δv on the free sleeve; that is not a chamfer force, so the
-// double bump is what the contacts that lasted carried, well below that answer in `normal`.
-TEST(EngagementQuality, AThrownBackTouchAddsNoForceToTheDoubleBump) {
-  const config::Config config = ScenarioConfig("normal");
-  const ClosedLoopResult r = RunClosedLoop(config);
-  const EngagementMetrics& e = r.engagements.at(0);
-  ASSERT_TRUE(e.engaged);
-  ASSERT_GT(e.max_throw_back_speed_m_per_s, config.simulation.clean_engagement.max_throw_back_speed_m_per_s);
-  double damper_answer_N = 0.0, lasting_peak_N = 0.0;
-  int throw_backs = 0;
-  for (std::size_t i = 0; i + 1 < r.events.size(); ++i) {
-    const plant::PlantEvent &touch = r.events[i], &next = r.events[i + 1];
-    if (touch.kind == plant::PlantEventKind::kDoggingEntry && touch.value < 0.0 &&
-        next.kind == plant::PlantEventKind::kDoggingExit && next.t_s == touch.t_s) {
-      ++throw_backs;
-      EXPECT_EQ(next.value, 0.0) << "at " << next.t_s << " s";
-      const double jump = touch.side * touch.sleeve_velocity_m_per_s - touch.value;  // outward speed lost
-      damper_answer_N = std::max(damper_answer_N, config.plant.coupling.damping_N_s_per_m * jump);
+// Without drag the slip stays zero from the release to the first touch, so the sleeve tooth comes
+// straight in at its drawn offset y₀: it touches nothing iff |y₀| < c/2 (a share c/p of the offsets),
+// the tip land iff |y₀| > c/2 + w (a share f/p), else the flank on y₀'s side at the depth
+// h − (|y₀| − c/2)/tan α below the tips, so that the depth is uniform over the roof.
+TEST(EngagementQuality, AtZeroSlipTheFirstTouchFollowsTheToothGeometry) {
+  const config::Config config = ScenarioConfig(
+      "normal", {"plant.shafts.drag.static_torque_N_m=0", "plant.shafts.drag.viscous_coefficient_N_m_s=0",
+                 "plant.shafts.drag.churning_coefficient=0"});
+  const DogTeethParams& g = config.plant.sleeve.dog_teeth;
+  const double p = g.pitch_m(), c = g.backlash_m, h = g.roof_length_m(), edge = 0.5 * c + g.chamfer_width_m();
+  const double tan_alpha = std::tan(g.chamfer_angle_from_axial_deg * M_PI / 180.0);
+  constexpr int kOffsets = 256;
+  const ToothOffsetStudy study = RunToothOffsets(config, kOffsets);
+  ASSERT_TRUE(study.all_runs_ok) << study.failed;
+  const ToothOffsetGear& positive = study.per_gear.at(0);
+  ASSERT_EQ(positive.gear, Gear::kPositive);
+  int untouched = 0, on_land = 0;
+  std::vector<double> depths;
+  for (int i = 0; i < kOffsets; ++i) {
+    const EngagementMetrics& e = positive.runs[i];
+    const double y0 = ((i + 0.5) / kOffsets - 0.5) * p;
+    SCOPED_TRACE("y0 = " + std::to_string(y0));
+    EXPECT_NEAR(e.tooth_offset_at_release_m, y0, 1e-15);
+    if (std::abs(y0) < 0.5 * c) {
+      ++untouched;
+      EXPECT_EQ(e.chamfer_contacts, 0);
+      continue;
     }
-    if (touch.kind == plant::PlantEventKind::kDoggingSeparation || touch.kind == plant::PlantEventKind::kDoggingMeshed)
-      lasting_peak_N = std::max(lasting_peak_N, touch.value);
+    ASSERT_TRUE(e.touched);
+    EXPECT_NEAR(e.first_touch_slip_rad_per_s, 0.0, 1e-6);
+    if (std::abs(y0) > edge) {
+      ++on_land;
+      EXPECT_EQ(e.first_touch_flank, 0);
+      EXPECT_NEAR(e.first_touch_depth_m, 0.0, 1e-12);
+      continue;
+    }
+    EXPECT_EQ(e.first_touch_flank, y0 > 0.0 ? 1 : -1);
+    const double depth = h - (std::abs(y0) - 0.5 * c) / tan_alpha;
+    EXPECT_NEAR(e.first_touch_depth_m, depth, 1e-9);
+    depths.push_back(e.first_touch_depth_m / h);
   }
-  EXPECT_GT(throw_backs, 0);
-  EXPECT_DOUBLE_EQ(e.peak_chamfer_force_N, lasting_peak_N);
-  EXPECT_GT(lasting_peak_N, 0.0);
-  EXPECT_LT(e.peak_chamfer_force_N, 0.25 * damper_answer_N);
+  EXPECT_LE(std::abs(untouched - kOffsets * c / p), 1.0);
+  EXPECT_LE(std::abs(on_land - kOffsets * g.tip_flat_m / p), 2.0);
+  // Kolmogorov–Smirnov against the uniform law on the roof (5 % critical value 1.36/√n).
+  std::sort(depths.begin(), depths.end());
+  double ks = 0.0;
+  for (std::size_t k = 0; k < depths.size(); ++k)
+    ks = std::max({ks, std::abs(depths[k] - static_cast<double>(k) / depths.size()),
+                   std::abs(depths[k] - static_cast<double>(k + 1) / depths.size())});
+  EXPECT_LT(ks, 1.36 / std::sqrt(static_cast<double>(depths.size())));
 }
 
 TEST(EngagementQuality, HalvingTheStepKeepsTheQualityMetrics) {
@@ -166,8 +189,8 @@ TEST(EngagementQuality, HalvingTheStepKeepsTheQualityMetrics) {
       auto near = [](double x, double y) { return std::abs(x - y) <= 2e-3 * std::abs(y) + 1e-9; };
       EXPECT_TRUE(near(a.slip_at_lock_rad_per_s, b.slip_at_lock_rad_per_s))
           << a.slip_at_lock_rad_per_s << " vs " << b.slip_at_lock_rad_per_s;
-      EXPECT_TRUE(near(a.max_throw_back_speed_m_per_s, b.max_throw_back_speed_m_per_s))
-          << a.max_throw_back_speed_m_per_s << " vs " << b.max_throw_back_speed_m_per_s;
+      EXPECT_EQ(a.teeth_ratcheted, b.teeth_ratcheted);
+      EXPECT_EQ(a.bounces, b.bounces);
       EXPECT_TRUE(near(a.peak_chamfer_force_N, b.peak_chamfer_force_N))
           << a.peak_chamfer_force_N << " vs " << b.peak_chamfer_force_N;
       EXPECT_LE(std::abs(a.chamfer_contacts - b.chamfer_contacts), 1);

@@ -13,25 +13,33 @@ using plant::PlantEvent;
 using plant::PlantEventKind;
 
 PlantEvent Event(PlantEventKind kind, double t_s, int side, double velocity = 0.0, double slip = 0.0,
-                 double value = 0.0) {
-  return {kind, t_s, side, side * 3e-3, velocity, slip, value};
+                 double value = 0.0, int flank = 0, double detail = 0.0) {
+  PlantEvent e{kind, t_s, side, side * 3e-3, velocity, slip, value};
+  e.flank = flank;
+  e.detail = detail;
+  return e;
 }
 
-// A positive engagement that clashes: two chamfer touches (one throwing the sleeve back at 0.2 m/s),
-// 300 N peak sync force, 150 N chamfer force peak, lock at 6 rad/s of slip, three end-stop impacts.
+// A positive engagement that clashes: offset −1 mm drawn at release, a first touch on the − flank
+// 0.4 mm deep at 0.3 m/s and 2 rad/s, a retreat behind the tips at 0.2 m/s (a bounce), a touch of the
+// tip land, two teeth ratcheted, the mesh with 1.5 of its 6 rad/s imposed by the flank, 300 N peak sync
+// force, 150 N tooth force peak, the lock at 6 rad/s after 0.02 J dissipated, three end-stop impacts.
 std::vector<PlantEvent> ClashingPositive() {
   return {Event(PlantEventKind::kSyncArrival, 0.15, 1, 0.05, 250.0),
           Event(PlantEventKind::kSynchronized, 0.40, 1, 0.0, 0.0, 300.0),
-          Event(PlantEventKind::kDoggingEntry, 0.41, 1, 0.3, 2.0, -0.2),
-          Event(PlantEventKind::kDoggingExit, 0.412, 1, -0.05, 4.0, 120.0),
-          Event(PlantEventKind::kDoggingEntry, 0.42, 1, 0.2, 5.0, 0.1),
-          Event(PlantEventKind::kDoggingMeshed, 0.425, 1, 0.1, 6.0, 150.0),
-          Event(PlantEventKind::kGearLocked, 0.425, 1, 0.1, 6.0, -0.018),
+          Event(PlantEventKind::kToothOffsetDrawn, 0.40, 1, 0.0, 0.0, -1e-3),
+          Event(PlantEventKind::kToothTouch, 0.41, 1, 0.3, 2.0, 0.01, -1, 0.4e-3),
+          Event(PlantEventKind::kToothRetreat, 0.412, 1, -0.2, 4.0, 120.0),
+          Event(PlantEventKind::kToothTouch, 0.42, 1, 0.2, 5.0, 0.02, 0, 0.0),
+          Event(PlantEventKind::kToothRatchet, 0.421, 1, 0.0, 5.0),
+          Event(PlantEventKind::kToothRatchet, 0.422, 1, 0.0, 5.0),
+          Event(PlantEventKind::kTeethMeshed, 0.425, 1, 0.1, 6.0, 150.0, 1, 1.5),
+          Event(PlantEventKind::kGearLocked, 0.425, 1, 0.1, 6.0, -0.018, 0, 0.02),
           Event(PlantEventKind::kEndStopImpact, 0.44, 1, 0.45),
           Event(PlantEventKind::kEndStopImpact, 0.441, 1, 0.1),
           Event(PlantEventKind::kEndStopImpact, 0.4415, 1, 0.02),
           // The other side's events and events after the window are not this engagement's.
-          Event(PlantEventKind::kDoggingEntry, 0.45, -1, -0.3, 2.0, -0.9),
+          Event(PlantEventKind::kToothTouch, 0.45, -1, -0.3, 2.0, 0.9, 1, 0.1e-3),
           Event(PlantEventKind::kEndStopImpact, 0.8, 1, 0.9)};
 }
 
@@ -52,8 +60,18 @@ TEST(EngagementMetrics, ClashingEngagementFromItsEvents) {
   EXPECT_DOUBLE_EQ(m.sleeve_speed_at_sync_m_per_s, 0.05);
   EXPECT_DOUBLE_EQ(m.peak_sync_force_N, 300.0);
   EXPECT_EQ(m.chamfer_contacts, 2);
-  EXPECT_DOUBLE_EQ(m.max_throw_back_speed_m_per_s, 0.2);  // −0.2 after the first touch; exit at −0.05
+  EXPECT_DOUBLE_EQ(m.max_throw_back_speed_m_per_s, 0.2);  // the retreat's speed
   EXPECT_DOUBLE_EQ(m.peak_chamfer_force_N, 150.0);
+  EXPECT_DOUBLE_EQ(m.tooth_offset_at_release_m, -1e-3);
+  EXPECT_EQ(m.teeth_ratcheted, 2);
+  EXPECT_EQ(m.bounces, 1);
+  EXPECT_DOUBLE_EQ(m.first_touch_depth_m, 0.4e-3);
+  EXPECT_EQ(m.first_touch_flank, -1);
+  EXPECT_DOUBLE_EQ(m.first_touch_slip_rad_per_s, 2.0);
+  EXPECT_DOUBLE_EQ(m.first_touch_sleeve_speed_m_per_s, 0.3);
+  EXPECT_DOUBLE_EQ(m.indexing_slip_rad_per_s, 1.5);
+  EXPECT_DOUBLE_EQ(m.slip_at_mesh_rad_per_s, 4.5);
+  EXPECT_DOUBLE_EQ(m.tooth_energy_dissipated_J, 0.02);
   EXPECT_DOUBLE_EQ(m.second_force_peak_ratio, 0.5);
   EXPECT_DOUBLE_EQ(m.slip_at_lock_rad_per_s, 6.0);
   EXPECT_DOUBLE_EQ(m.lock_impulse_N_m_s, -0.018);
@@ -63,25 +81,31 @@ TEST(EngagementMetrics, ClashingEngagementFromItsEvents) {
   // Every exceeded tolerance is named with its value and its config field.
   EXPECT_NE(m.unclean_reason.find("|slip at lock| 6 rad/s > simulation.clean_engagement.max_slip_at_lock_rad_per_s = 3 rad/s"),
             std::string::npos) << m.unclean_reason;
-  EXPECT_NE(m.unclean_reason.find("throw-back speed 0.2 m/s > simulation.clean_engagement.max_throw_back_speed_m_per_s"),
-            std::string::npos) << m.unclean_reason;
+  EXPECT_NE(m.unclean_reason.find("2 teeth ratcheted"), std::string::npos) << m.unclean_reason;
+  EXPECT_NE(m.unclean_reason.find("1 bounce behind the tooth tips"), std::string::npos) << m.unclean_reason;
   EXPECT_NE(m.unclean_reason.find("second force peak ratio 0.5 > simulation.clean_engagement.max_second_force_peak_ratio"),
             std::string::npos) << m.unclean_reason;
 }
 
-TEST(EngagementMetrics, LooserTolerancesMakeTheSameEngagementClean) {
+TEST(EngagementMetrics, LooserTolerancesLeaveOnlyTheToothFaults) {
   CleanEngagementParams loose;
   loose.max_slip_at_lock_rad_per_s = 6.0;
-  loose.max_throw_back_speed_m_per_s = 0.2;
   loose.max_second_force_peak_ratio = 0.5;
   const auto m = Summarize(ClashingPositive(), {PositiveWindow()}, loose)[0];
-  EXPECT_TRUE(m.engaged_cleanly) << m.unclean_reason;
-  EXPECT_TRUE(m.unclean_reason.empty());
+  EXPECT_FALSE(m.engaged_cleanly);
+  EXPECT_EQ(m.unclean_reason, "2 teeth ratcheted; 1 bounce behind the tooth tips");
+  // Without the retreat and the ratchets the same engagement is clean: a touch that indexes is normal.
+  std::vector<PlantEvent> events;
+  for (const PlantEvent& e : ClashingPositive())
+    if (e.kind != PlantEventKind::kToothRetreat && e.kind != PlantEventKind::kToothRatchet) events.push_back(e);
+  const auto clean = Summarize(events, {PositiveWindow()}, loose)[0];
+  EXPECT_TRUE(clean.engaged_cleanly) << clean.unclean_reason;
+  EXPECT_TRUE(clean.unclean_reason.empty());
 }
 
 TEST(EngagementMetrics, AGearThatNeverLocksIsNotClean) {
   std::vector<PlantEvent> events = ClashingPositive();
-  events.resize(3);  // arrival, synchronized, one touch
+  events.resize(4);  // arrival, synchronized, the draw, one touch
   const auto m = Summarize(events, {PositiveWindow()}, CleanEngagementParams{})[0];
   EXPECT_FALSE(m.engaged);
   EXPECT_FALSE(m.engaged_cleanly);

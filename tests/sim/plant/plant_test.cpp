@@ -86,7 +86,6 @@ TEST(PlantClosedForm, TerminalSpeed) {
   p.sleeve.detent.positions_m = {-0.01, 0.01};
   p.sleeve.detent.forces_N = {0.0, 0.0};
   p.sleeve.sync_position_m = 0.02;  // out of reach: the sleeve moves freely
-  p.sleeve.dogging_start_m = 0.021;
   p.sleeve.dogging_end_m = 0.022;
   p.sleeve.end_stop_m = 0.03;
   const Plant plant(p, PlantSetup{});
@@ -277,14 +276,15 @@ TEST(PlantClosedForm, InvertedFrictionHoldsBelowCoulomb) {
   EXPECT_NE(Find(events, PlantEventKind::kForkSlip), nullptr);
 }
 
-// A sleeve leaving the chamfer zone exactly at its start, pushed back in, touches the chamfer when
-// it really returns (≈ 2·v/a later), not at once: a guard starting at zero fires only once crossed.
+// A sleeve leaving the tooth tips' plane exactly there, over the tip land, pushed back in, touches the
+// land when it really returns (≈ 2·v/a later), not at once: a guard starting at zero fires only once crossed.
 TEST(PlantEvents, GuardStartingAtZeroFiresWhenCrossed) {
   PlantParams p;
   const Plant plant(p, PlantSetup{});
   for (double speed = 0.002; speed < 0.02; speed += 0.0005) {
     PlantState s = plant.InitialState(plant.shafts().Reference(1));  // no slip
-    const double push = 100.0, start = s.dogging_start_m[0];
+    const double push = 100.0, start = plant.teeth().tip_m();
+    s.tooth_anchor_m[0] = 0.49 * plant.teeth().pitch_m();  // y at t = 0 (θ_i = 0): on the land
     s.x.sleeve_position_m = start;
     s.x.sleeve_velocity_m_per_s = -speed;  // withdrawing
     s.x.fork_position_m = start + push / p.coupling.stiffness_N_per_m;
@@ -293,10 +293,11 @@ TEST(PlantEvents, GuardStartingAtZeroFiresWhenCrossed) {
     plant.Settle(s, nullptr);
     std::vector<PlantEvent> events;
     ASSERT_EQ(plant.Advance(s, 1.0e-3, &events).status, AdvanceStatus::kOk);
-    const PlantEvent* entry = Find(events, PlantEventKind::kDoggingEntry);
+    const PlantEvent* entry = Find(events, PlantEventKind::kToothTouch);
     ASSERT_NE(entry, nullptr) << speed;
     EXPECT_GT(entry->t_s, 1.0e-6) << speed;
     EXPECT_GT(entry->sleeve_velocity_m_per_s, 0.0) << speed;
+    EXPECT_EQ(entry->flank, 0) << speed;
   }
 }
 
@@ -377,7 +378,8 @@ TEST(PlantInvariants, NegativeGearEngagesCold) {
 
 TEST(PlantInvariants, BaselineProfile) { RunChecked(Baseline()); }
 
-// (e) Along a trace, J_i·Δω equals the integral of sync, dogging and drag torque (until locked).
+// (e) Along a trace, J_i·Δω equals the integral of sync, dog-teeth and drag torque plus the impacts'
+// angular impulse, over the whole run until the lock.
 TEST(PlantConservation, ShaftMomentum) {
   config::Config c = EngagingPositive();
   c.simulation.trace_interval_s = 2.0e-5;
@@ -388,14 +390,17 @@ TEST(PlantConservation, ShaftMomentum) {
   const double j = c.plant.shafts.input_inertia_kg_m2;
   double integral = 0.0;
   std::size_t last = 0;
-  for (std::size_t i = 1; i < t.rows() && t.Value(i, "t_s") < Find(r.events, PlantEventKind::kDoggingEntry)->t_s; ++i) {
+  for (std::size_t i = 1; i < t.rows() && t.Value(i, "t_s") < locked->t_s; ++i) {
     const double dt = t.Value(i, "t_s") - t.Value(i - 1, "t_s");
-    auto torque = [&](std::size_t k) { return t.Value(k, "sync_torque_Nm") + t.Value(k, "drag_torque_Nm"); };
+    auto torque = [&](std::size_t k) {
+      return t.Value(k, "sync_torque_Nm") + t.Value(k, "drag_torque_Nm") + t.Value(k, "dogging_torque_Nm");
+    };
     integral += 0.5 * dt * (torque(i) + torque(i - 1));
     last = i;
   }
   const double momentum = j * (t.Value(last, "input_speed_rad_per_s") - t.Value(0, "input_speed_rad_per_s"));
-  EXPECT_NEAR(integral, momentum, 1e-3 * std::abs(momentum));
+  const double impulses = t.Value(last, "impact_impulse_N_m_s") - t.Value(0, "impact_impulse_N_m_s");
+  EXPECT_NEAR(integral + impulses, momentum, 1e-3 * std::abs(momentum));
 }
 
 // Halving max_step_s changes the sync time, both impact speeds and the peak sync force by less than 0.2 %.
