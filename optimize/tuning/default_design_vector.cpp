@@ -79,7 +79,7 @@ std::vector<DesignVariable> DefaultDesignVariables(const config::Config& base) {
                  std::max(sm.ramp_rate_m_per_s, ScoreReferences::kEndStopSpeed_m_per_s)});
   for (const std::size_t i : {std::size_t{1}, std::size_t{2}})  // ±3, ±4
     out.push_back({TransportStatePaths()[i] + ".integral_delay_s", 0.0, std::max(2.0 * pids[i]->integral_delay_s, 0.1)});
-  const double zone_m = base.plant.sleeve.dog_teeth.roof_length_m();
+  const double zone_m = base.plant.sleeve.dogging_end_m - sm.dogging_start_m;
   out.push_back({"controller.state_machine.engage_transition_offset_m", 0.0,
                  std::max(zone_m, sm.engage_transition_offset_m)});
   return out;

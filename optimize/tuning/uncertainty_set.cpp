@@ -60,14 +60,31 @@ std::vector<UncertainParameter> UncertaintySet(const sim::PlantParams& nominal, 
   factor("drag", &F::drag, spread, "ch. 6: the input-shaft drag is uncertain; ±50 % on its scale");
   factor("drag_viscosity_100C", &F::drag_viscosity_100C, spread,
          "the oil's temperature law: nu(100 C) ±50 % with nu(40 C) kept (Walther slope)");
-  auto sensor = [&](const char* name, double sim::SensorParams::*member, double high, const char* reason) {
-    set.push_back({name, std::string("plant.sensor.") + name, true, 0.0, high, reason, nullptr, member});
+  auto value = [&](const char* path, double low, double high, void (*set_value)(sim::PlantParams&, double),
+                   const char* reason) {
+    const std::string p(path);
+    set.push_back({p.substr(p.rfind('.') + 1), p, true, low, high, reason, nullptr, set_value});
   };
-  sensor("backlash_m", &sim::SensorParams::backlash_m, 2.0e-4, "0 to the 0.2 mm of the parameter-variation cases (5.5)");
-  sensor("position_noise_m", &sim::SensorParams::position_noise_m, 1.0e-5,
-         "0 to one resolution step (0.01 mm, estimate)");
-  sensor("speed_noise_rad_per_s", &sim::SensorParams::speed_noise_rad_per_s, 0.5,
-         "0 to 0.5 rad/s (estimate: a tenth of the thesis' Omega_end = 5 rad/s)");
+  value("plant.sensor.backlash_m", 0.0, 2.0e-4, [](sim::PlantParams& p, double v) { p.sensor.backlash_m = v; },
+        "0 to the 0.2 mm of the parameter-variation cases (5.5)");
+  value("plant.sensor.position_noise_m", 0.0, 1.0e-5, [](sim::PlantParams& p, double v) { p.sensor.position_noise_m = v; },
+        "0 to one resolution step (0.01 mm, estimate)");
+  value("plant.sensor.speed_noise_rad_per_s", 0.0, 0.5,
+        [](sim::PlantParams& p, double v) { p.sensor.speed_noise_rad_per_s = v; },
+        "0 to 0.5 rad/s (estimate: a tenth of the thesis' Omega_end = 5 rad/s)");
+  // The dog teeth (REFERENCE.md estimates; the control software never reads them): the count with the
+  // chamfer angle and radius kept, so that the roof (1.3–1.8 mm) still spans the thesis' zone, the
+  // backlash, and the contact's friction and restitution.
+  value("plant.sleeve.dog_teeth.tooth_count", 30.0, 42.0,
+        [](sim::PlantParams& p, double v) { p.sleeve.dog_teeth.tooth_count = static_cast<int>(std::lround(v)); },
+        "30 to 42 teeth (25–45 estimated for passenger cars), rounded to an integer");
+  value("plant.sleeve.dog_teeth.backlash_m", 0.05e-3, 0.5e-3,
+        [](sim::PlantParams& p, double v) { p.sleeve.dog_teeth.backlash_m = v; }, "0.05–0.5 mm (estimate)");
+  value("plant.sleeve.dog_teeth.chamfer_friction", 0.0, 0.15,
+        [](sim::PlantParams& p, double v) { p.sleeve.dog_teeth.chamfer_friction = v; }, "0–0.15, steel on steel in oil");
+  value("plant.sleeve.dog_teeth.restitution", 0.1, 0.6,
+        [](sim::PlantParams& p, double v) { p.sleeve.dog_teeth.restitution = v; },
+        "0.1–0.6 (estimate: an oil-damped steel impact, up to the end stop's 0.5)");
   return set;
 }
 
@@ -80,7 +97,7 @@ UncertaintyDraw Draw(const std::vector<UncertainParameter>& set, std::uint64_t s
 
 void ApplyDraw(const std::vector<UncertainParameter>& set, const UncertaintyDraw& draw, config::Config& config) {
   for (std::size_t i = 0; i < set.size(); ++i) {
-    if (set[i].absolute) config.plant.sensor.*set[i].sensor = draw.values[i];
+    if (set[i].absolute) set[i].set_value(config.plant, draw.values[i]);
     else config.scenario.truth.factors.*set[i].factor *= draw.values[i];
   }
 }

@@ -14,7 +14,7 @@
 
 namespace dctsync::optimize {
 
-/// One uncertain parameter: a truth factor on the nominal value, or an absolute sensor value.
+/// One uncertain parameter: a truth factor on the nominal value, or an absolute plant value.
 struct UncertainParameter {
   std::string name;       // the truth factor's or sensor field's config name
   std::string path;       // the config leaf the draw sets, e.g. "scenario.truth.factors.cone_friction"
@@ -22,13 +22,14 @@ struct UncertainParameter {
   double low = 0.0;
   double high = 0.0;
   std::string reason;     // where the range comes from
-  double sim::TruthFactors::*factor = nullptr;  // set when !absolute
-  double sim::SensorParams::*sensor = nullptr;  // set when absolute
+  double sim::TruthFactors::*factor = nullptr;     // set when !absolute
+  void (*set_value)(sim::PlantParams&, double) = nullptr;  // set when absolute
 };
 
 /// Returns the uncertainty set around `nominal`: each truth factor in [spread_low, spread_high]
 /// (the thesis' ±50 %: tune.monte_carlo_factor_low/high) cut to the physical range REFERENCE.md
-/// gives for it, and the sensor's backlash and noise in absolute ranges.
+/// gives for it, and in absolute ranges the sensor's backlash and noise and the dog teeth's count,
+/// backlash, chamfer friction and restitution.
 std::vector<UncertainParameter> UncertaintySet(const sim::PlantParams& nominal, double spread_low, double spread_high);
 
 /// One draw of the set: a value per parameter, in the order of UncertaintySet.
@@ -46,8 +47,9 @@ enum class DrawStream : std::uint64_t {
 /// Returns draw `index` of `stream` from DeriveSeed(seed, stream + index): each value uniform in its range.
 UncertaintyDraw Draw(const std::vector<UncertainParameter>& set, std::uint64_t seed, DrawStream stream, int index);
 
-/// Applies `draw` to `config`: truth factors multiply the scenario's own, sensor values replace
-/// the plant's sensor fields (the sensor is truth only: the control software never reads it).
+/// Applies `draw` to `config`: truth factors multiply the scenario's own, absolute values replace the
+/// plant's fields (the sensor and the dog teeth's contact are truth only: the control software never
+/// reads them).
 void ApplyDraw(const std::vector<UncertainParameter>& set, const UncertaintyDraw& draw, config::Config& config);
 
 /// Returns the drawn values by parameter name (for tune.json).

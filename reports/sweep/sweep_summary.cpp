@@ -5,6 +5,7 @@
 #include <map>
 
 #include "sim/config/input_error.hpp"
+#include "sim/metrics/proportion.hpp"
 
 namespace dctsync::reports {
 namespace {
@@ -59,6 +60,7 @@ Json SweepSummaryJson(const html::CsvTable& results, const Json& config, const S
   }
   const auto completed = static_cast<std::size_t>(std::count_if(case_ok.begin(), case_ok.end(), [](const auto& c) { return c.second; }));
   Json metrics = Json::object();
+  Json probabilities = Json::object();  // the 0/1 columns (engaged, engaged_cleanly, ...) as shares of rows
   for (const std::size_t c : MetricColumns(results)) {
     if (!results.IsNumeric(c)) continue;
     std::vector<double> v;
@@ -69,6 +71,12 @@ Json SweepSummaryJson(const html::CsvTable& results, const Json& config, const S
       continue;
     }
     std::sort(v.begin(), v.end());
+    if (v.front() >= 0.0 && v.back() <= 1.0 && std::all_of(v.begin(), v.end(), [](double x) { return x == 0.0 || x == 1.0; })) {
+      const auto ones = static_cast<int>(std::count(v.begin(), v.end(), 1.0));
+      const auto p = sim::metrics::WilsonProportion(ones, static_cast<int>(v.size()));
+      probabilities[results.header[c] + "_probability"] = p.share;
+      probabilities[results.header[c] + "_wilson95"] = {p.lower, p.upper};
+    }
     double sum = 0.0;
     for (const double x : v) sum += x;
     metrics[results.header[c]] = {{"count", v.size()},          {"min", v.front()},
@@ -89,6 +97,7 @@ Json SweepSummaryJson(const html::CsvTable& results, const Json& config, const S
           {"cases_run", timing.cases_run},
           {"cases_per_s", rate},
           {"metrics", metrics},
+          {"probabilities", probabilities},
           {"config", config}};
 }
 

@@ -8,7 +8,6 @@ namespace dctsync::sim {
 StateMachineGeometry MakeStateMachineGeometry(const PlantParams& nominal) {
   StateMachineGeometry g;
   g.sync_position_m = nominal.sleeve.sync_position_m;
-  g.dogging_start_m = nominal.sleeve.tooth_tip_m();
   g.end_stop_m = nominal.sleeve.end_stop_m;
   g.gear_ratio_positive = nominal.shafts.gear_ratio_positive;
   g.gear_ratio_negative = nominal.shafts.gear_ratio_negative;
@@ -57,7 +56,7 @@ double StateMachine::Target() const {
   switch (StatePhase(state_)) {
     case 1: return d * (geo_.sync_position_m + sm_.before_sync_reference_offset_m);
     case 2: return d * geo_.sync_position_m;
-    case 3: return d * geo_.dogging_start_m;
+    case 3: return d * sm_.dogging_start_m;
     case 4: return d * geo_.end_stop_m;
     case 5: return d * geo_.end_stop_m;
     default: return 0.0;  // 0 and 10
@@ -115,7 +114,7 @@ StateMachineOutputs StateMachine::Step(const StateMachineInputs& in) {
         if (std::abs(slip) < sm_.sync_done_slip_rad_per_s) Enter(DirectionalState(3, d), y1);
         break;
       case 3:
-        if (state_shift || d * y1 > geo_.dogging_start_m + sm_.engage_transition_offset_m)
+        if (state_shift || d * y1 > sm_.dogging_start_m + sm_.engage_transition_offset_m)
           Enter(DirectionalState(4, d), y1);
         break;
       case 4:

@@ -70,7 +70,6 @@ struct StateMachineOutputs {
 /// Geometry and gear ratios the state machine believes (nominal plant).
 struct StateMachineGeometry {
   double sync_position_m = 3.0e-3;
-  double dogging_start_m = 3.5e-3;
   double end_stop_m = 8.0e-3;
   double gear_ratio_positive = 2.0;
   double gear_ratio_negative = 0.75;

@@ -268,6 +268,9 @@ struct StateMachineParams {
   // ±3 -> ±4 on StateShift (settled at l_dogg,start), or when direction·y1 > l_dogg,start + this:
   // the sleeve has passed the dogging start without stabilising there (section 5, ±3 text).
   double engage_transition_offset_m = 0.5e-3;
+  // l_dogg,start as the control software knows it: the thesis' 3.5 mm (fig. 5.1), the ±3 reference.
+  // The plant's true tooth tips follow from plant.sleeve.dog_teeth and are not the controller's to read.
+  double dogging_start_m = 3.5e-3;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -280,6 +283,7 @@ struct StateMachineParams {
     v.Number("before_sync_reference_offset_m", s.before_sync_reference_offset_m, Rule::Between(-2.0e-3, 5.0e-3), "m");
     v.Number("sync_entry_offset_m", s.sync_entry_offset_m, Rule::Between(-2.0e-3, 2.0e-3), "m");
     v.Number("engage_transition_offset_m", s.engage_transition_offset_m, Rule::Between(0.0, 5.0e-3), "m");
+    v.Number("dogging_start_m", s.dogging_start_m, Rule::Positive(), "m");
   }
 };
 

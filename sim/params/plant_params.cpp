@@ -53,11 +53,10 @@ void DogTeethParams::Check(const config::Checker& c) const {
 
 void SleeveParams::Check(const config::Checker& c) const {
   const double tip = tooth_tip_m();
-  c.Require(sync_position_m < tip, "dog_teeth.chamfer_angle_from_axial_deg", dog_teeth.chamfer_angle_from_axial_deg,
-            "deg",
-            "gives a roof " + FormatNumber(dog_teeth.roof_length_m()) + " m long, so the tooth tips (dogging_end_m - roof = " +
-                FormatNumber(tip) + " m) would stand before sync_position_m = " + FormatNumber(sync_position_m) +
-                " m; the tips must be beyond the synchronization position");
+  c.Require(sync_position_m < tip, "sync_position_m", sync_position_m, "m",
+            "must be < the tooth tips' position " + FormatNumber(tip) + " m (dogging_end_m minus the dog_teeth roof, " +
+                FormatNumber(dog_teeth.roof_length_m()) + " m long at this tooth count, radius, backlash, tip flat and "
+                "chamfer angle)");
   c.Require(dogging_end_m < end_stop_m, "dogging_end_m", dogging_end_m, "m",
             "must be < end_stop_m (" + FormatNumber(end_stop_m) + " m)");
 }

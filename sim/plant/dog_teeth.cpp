@@ -24,6 +24,12 @@ DogTeeth::DogTeeth(const SleeveParams& sleeve, double input_inertia_kg_m2) {
   inv_y_ = 1.0 / y_mass_kg_;
 }
 
+double DogTeeth::OnFlankPlane(int flank, double y_m) const {
+  double q = mesh_m_ - (flank * y_m - 0.5 * backlash_m_) * cos_alpha_ / sin_alpha_;
+  while (FlankGap(flank, q, y_m) < 0.0) q = std::nextafter(q, -1.0);
+  return q;
+}
+
 double DogTeeth::Wrap(double y_m) const { return y_m - pitch_m_ * std::floor(y_m / pitch_m_ + 0.5); }
 
 ToothImpact DogTeeth::Impact(double n_q, double n_y, double t_q, double t_y, const ToothVelocity& v) const {
@@ -33,18 +39,18 @@ ToothImpact DogTeeth::Impact(double n_q, double n_y, double t_q, double t_y, con
   const double v_n = n_q * v.q_m_per_s + n_y * v.y_m_per_s;
   const double v_t = t_q * v.q_m_per_s + t_y * v.y_m_per_s;
   ToothImpact out;
-  // Sticking: v_n⁺ = −e·v_n and v_t⁺ = 0, if the friction cone admits the tangential impulse.
-  const double dn = -(1.0 + restitution_) * v_n, dt = -v_t;
-  const double det = w_nn * w_tt - w_nt * w_nt;
-  double p_n = (w_tt * dn - w_nt * dt) / det;
-  double p_t = (w_nn * dt - w_nt * dn) / det;
-  out.stuck = std::abs(p_t) <= friction_ * p_n;
-  if (!out.stuck) {
-    // Sliding through the impact: P_t = −μ·sign(v_t)·P_n.
-    const double slide = v_t > 0.0 ? 1.0 : -1.0;
-    p_n = dn / (w_nn - friction_ * slide * w_nt);
-    p_t = -friction_ * slide * p_n;
-  }
+  // Newton's restitution along n: P_n = −(1 + e)·v_n / W_nn.
+  double p_n = -(1.0 + restitution_) * v_n / w_nn;
+  // The Coulomb impulse against the tangential speed then left, |P_t| ≤ μ·P_n, at most the impulse
+  // −v_t'/W_tt that stops it (sticking): between 0 and that, an impulse along t never adds energy,
+  // which Newton's law solved with friction at once does not ensure where W_nt ≠ 0 (Kane's paradox).
+  const double v_t_after_normal = v_t + w_nt * p_n;
+  const double stopping = -v_t_after_normal / w_tt;
+  out.stuck = std::abs(stopping) <= friction_ * p_n;
+  const double p_t = out.stuck ? stopping : std::copysign(friction_ * p_n, stopping);
+  // The friction impulse moves v_n by W_nt·P_t; a contact it left closing takes a plastic normal impulse.
+  const double v_n_after = v_n + w_nn * p_n + w_nt * p_t;
+  if (v_n_after < 0.0) p_n -= v_n_after / w_nn;
   out.normal_impulse_N_s = p_n;
   out.after.q_m_per_s = v.q_m_per_s + inv_q_ * (p_n * n_q + p_t * t_q);
   out.after.y_m_per_s = v.y_m_per_s + inv_y_ * (p_n * n_y + p_t * t_y);

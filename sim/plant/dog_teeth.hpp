@@ -15,7 +15,8 @@
 // Masses in this plane: the sleeve m_s along q and the input shaft J_i/r² along y (the gear side,
 // tied to the vehicle, does not move). A contact's normal n (unit, pointing from the tooth into free
 // space) and tangent t give the inverse masses W_nn = nᵀM⁻¹n, W_nt, W_tt. Impacts are Newton's
-// (v_n⁺ = −e_n·v_n⁻) with a Coulomb impulse (|P_t| ≤ μ_c·P_n, sticking if it can); sustained sliding
+// (v_n⁺ = −e_n·v_n⁻ along n) followed by a Coulomb impulse (|P_t| ≤ μ_c·P_n, sticking if it can,
+// never adding energy); sustained sliding
 // on a flank keeps δ = 0 with the normal force λ ≥ 0 and the friction −μ_c·λ·sign(v_t) along t, so
 // the axial force on the sleeve is λ(sin α + μ_c·cos α) while it indexes inward.
 
@@ -66,6 +67,9 @@ class DogTeeth {
   double FlankGap(int flank, double q_m, double y_m) const {
     return (mesh_m_ - q_m) * sin_alpha_ - (flank * y_m - 0.5 * backlash_m_) * cos_alpha_;
   }
+  /// Returns the largest q at offset y on flank `flank`'s free side (δ_d ≥ 0 as computed): where a
+  /// touch leaves the sleeve, so that the flank's guard starts from zero and fires on the next touch.
+  double OnFlankPlane(int flank, double y_m) const;
   /// Returns dδ_d/dt in m/s at velocity `v`.
   double FlankGapRate(int flank, const ToothVelocity& v) const {
     return -sin_alpha_ * v.q_m_per_s - flank * cos_alpha_ * v.y_m_per_s;

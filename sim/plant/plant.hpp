@@ -114,7 +114,7 @@ class Plant {
   /// Returns the forces and torques acting at the instant `x` in `mode`.
   PlantSignals Signals(const PlantModes& mode, const Kinematics& x) const;
 
-  /// Returns the tooth offset y in m on `side` at `x`, wrapped over one pitch (NaN before the first draw).
+  /// Returns the tooth offset y in m on `side` at `x`, wrapped over one pitch.
   double ToothOffset(const PlantState& s, const Kinematics& x, int side) const {
     return teeth_.Wrap(UnwrappedOffset(s, x, side));
   }
@@ -138,6 +138,12 @@ class Plant {
   double UnwrappedOffset(const PlantState& s, const Kinematics& x, int side) const;
   // y at `x` on `side` continued from the gear gap nearest to it at the state `s` (within one step).
   double CellOffset(const PlantState& s, const Kinematics& x, int side) const;
+  // True when the free sleeve at `x` is among the teeth on `side` (between the tips and the mesh): beyond
+  // the tip plane, or on it moving in (on it moving out it is behind, so that a return fires the plane).
+  bool InToothZone(const Kinematics& x, int side) const {
+    const double q = side * x.sleeve_position_m;
+    return q > teeth_.tip_m() || (q == teeth_.tip_m() && side * x.sleeve_velocity_m_per_s > 0.0);
+  }
   // The tooth plane velocities (q̇, ẏ = r·slip) at `x` on `side`.
   ToothVelocity ToothVelocityOf(const Kinematics& x, int side) const;
   // Sets the sleeve velocity and ω_i to the tooth plane velocities `v` on `side`, booking the energy lost.
@@ -182,6 +188,10 @@ class Plant {
   void AddShaftImpulse(const Kinematics& x, double drag_Nm, double dt, double half_sync, double full_sync,
                        Kinematics& end) const;
   void Guards(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& g) const;
+  // The guard (and its slope at velocity v) of the sleeve at `position_m` leaving the detent segment that
+  // holds it at the start `s` of the step: the table's kinks end steps, closed form or RK4.
+  double DetentBreakpointGuard(const PlantState& s, double position_m) const;
+  double DetentBreakpointSlope(const PlantState& s, double position_m, double velocity_m_per_s) const;
   // Sets `d` to the slopes dg/dt of the guards at `x` that have one in closed form (0 for the others).
   void GuardSlopes(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& d) const;
   // Returns a step length ≤ dt at which a guard that is negative at both ends of the step from `s`

@@ -22,6 +22,7 @@ void Plant::DrawToothOffset(PlantState& s, int side, std::vector<PlantEvent>* ev
   const double y0 = (fraction - 0.5) * teeth_.pitch_m();
   s.tooth_anchor_m[i] = 0.0;
   s.tooth_anchor_m[i] = y0 - UnwrappedOffset(s, s.x, side);
+  s.tooth_drawn[i] = true;
   s.tooth_touched[i] = false;
   s.tooth_energy_J[i] = 0.0;
   s.peak_chamfer_force_N = 0.0;
@@ -38,10 +39,7 @@ void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e
   switch (m.sleeve) {
     case SleeveMode::kFree: {
       g[kEndStop] = std::abs(position) - sleeve_.end_stop_m();
-      if (ExactFree(s)) {
-        const std::size_t segment = free_sleeve_.Segment(s.x.sleeve_position_m);
-        g[kDetentBreakpoint] = std::max(position - free_sleeve_.upper_m(segment), free_sleeve_.lower_m(segment) - position);
-      }
+      if (ExactFree(s)) g[kDetentBreakpoint] = DetentBreakpointGuard(s, position);
       if (locked) {
         g[kGearUnlock] = teeth_.tip_m() - SideOf(m.locked_gear) * position;
         break;
@@ -50,10 +48,10 @@ void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e
       if (m.passed_sync_side != 1) g[kSyncPositive] = position - sleeve_.sync_position_m();
       if (m.passed_sync_side != -1) g[kSyncNegative] = -position - sleeve_.sync_position_m();
       const int side = SideOf(position);
-      if (m.passed_sync_side != side || std::isnan(s.tooth_anchor_m[Index(side)])) break;
+      if (m.passed_sync_side != side) break;
       // Behind the tips (judged at the step's start) only the tip plane; in the gap funnel the flanks.
       const double q = side * position;
-      if (side * s.x.sleeve_position_m < teeth_.tip_m()) {
+      if (!InToothZone(s.x, side)) {
         g[kToothPlane] = q - teeth_.tip_m();
         break;
       }
@@ -76,6 +74,7 @@ void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e
         break;
       }
       g[kContactSlide] = -m.slide * m.side * x.sleeve_velocity_m_per_s;
+      g[kDetentBreakpoint] = DetentBreakpointGuard(s, position);  // RK4 steps end at the detent's kinks
       g[kToothRetreat] = teeth_.tip_m() - q;
       g[kGearLock] = q - teeth_.mesh_m();
       break;
@@ -96,6 +95,17 @@ void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e
       g[kEndStopRelease] = -m.side * e.sleeve_other_N;
       break;
   }
+}
+
+double Plant::DetentBreakpointGuard(const PlantState& s, double position_m) const {
+  const std::size_t segment = free_sleeve_.Segment(s.x.sleeve_position_m);
+  return std::max(position_m - free_sleeve_.upper_m(segment), free_sleeve_.lower_m(segment) - position_m);
+}
+
+double Plant::DetentBreakpointSlope(const PlantState& s, double position_m, double velocity_m_per_s) const {
+  const std::size_t segment = free_sleeve_.Segment(s.x.sleeve_position_m);
+  return position_m - free_sleeve_.upper_m(segment) > free_sleeve_.lower_m(segment) - position_m ? velocity_m_per_s
+                                                                                                 : -velocity_m_per_s;
 }
 
 void Plant::GuardSlopes(const PlantState& s, const Kinematics& x, const Evaluation& e, GuardValues& d) const {
@@ -122,8 +132,8 @@ void Plant::GuardSlopes(const PlantState& s, const Kinematics& x, const Evaluati
       } else {
         if (m.passed_sync_side != 1) d[kSyncPositive] = v;
         if (m.passed_sync_side != -1) d[kSyncNegative] = -v;
-        if (m.passed_sync_side == side && !std::isnan(s.tooth_anchor_m[Index(side)])) {
-          if (side * s.x.sleeve_position_m < teeth_.tip_m()) {
+        if (m.passed_sync_side == side) {
+          if (!InToothZone(s.x, side)) {
             d[kToothPlane] = side * v;
           } else {
             const ToothVelocity tv = ToothVelocityOf(x, side);
@@ -134,16 +144,13 @@ void Plant::GuardSlopes(const PlantState& s, const Kinematics& x, const Evaluati
           }
         }
       }
-      if (ExactFree(s)) {
-        const std::size_t segment = free_sleeve_.Segment(s.x.sleeve_position_m);
-        d[kDetentBreakpoint] =
-            position - free_sleeve_.upper_m(segment) > free_sleeve_.lower_m(segment) - position ? v : -v;
-      }
+      if (ExactFree(s)) d[kDetentBreakpoint] = DetentBreakpointSlope(s, position, v);
       return;
     }
     case SleeveMode::kOnFlank:
       if (m.slide == 0) return;
       d[kContactSlide] = -m.slide * m.side * e.rate[3];
+      d[kDetentBreakpoint] = DetentBreakpointSlope(s, position, v);
       d[kToothRetreat] = -m.side * v;
       d[kGearLock] = m.side * v;
       return;
@@ -253,7 +260,7 @@ void Plant::OnBlockerRing(PlantState& s, int guard, std::vector<PlantEvent>* eve
   if (std::abs(slip) < sleeve_.min_blocking_slip_rad_per_s()) {
     Log(events, PlantEventKind::kSyncPassed, x, side, 0.0);
     m.passed_sync_side = side;
-    if (std::isnan(s.tooth_anchor_m[Index(side)])) DrawToothOffset(s, side, events);
+    if (!s.tooth_drawn[Index(side)]) DrawToothOffset(s, side, events);
     return;
   }
   Log(events, PlantEventKind::kSyncArrival, x, side, 0.0);
@@ -273,9 +280,18 @@ void Plant::Touch(PlantState& s, int side, int flank, std::vector<PlantEvent>* e
   LogTooth(events, PlantEventKind::kToothTouch, s, side, impact.normal_impulse_N_s, flank,
            side * s.x.sleeve_position_m - teeth_.tip_m());
   ToothVelocity after = impact.after;
+  if (flank != 0) s.x.sleeve_position_m = side * teeth_.OnFlankPlane(flank, CellOffset(s, s.x, side));
   const double separating = flank == 0 ? -after.q_m_per_s : teeth_.FlankGapRate(flank, after);
   if (separating > simulation_.contact_rest_speed_m_per_s) {  // a rebound: the sleeve stays free
     ApplyToothVelocity(s, side, after);
+    if (flank == 0) {
+      // Off the land it is behind the tips at once: the bounce is logged here, and the sleeve starts just
+      // behind the tip plane, so that its return fires the plane's guard (a retreat guard starting at zero
+      // would miss an excursion out and back within one step).
+      s.x.sleeve_position_m = side * std::nextafter(teeth_.tip_m(), 0.0);
+      LogTooth(events, PlantEventKind::kToothRetreat, s, side, s.peak_chamfer_force_N, 0, 0.0);
+      s.tooth_touched[Index(side)] = false;
+    }
     return;
   }
   // Too slow a rebound to leave (the fork presses the sleeve back at once): it rests in contact.

@@ -276,18 +276,9 @@ bool Plant::Healthy(const Kinematics& x) const {
          std::abs(x.input_speed_rad_per_s) <= w;
 }
 
-namespace {
-// Anchors compare equal when both are the same number or both not drawn (NaN).
-bool SameAnchors(const std::array<double, 2>& a, const std::array<double, 2>& b) {
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
-  return true;
-}
-}  // namespace
-
 bool Plant::Carry::Matches(const Plant& plant, const PlantState& s) const {
   return plant_ == &plant && x_ == s.x && mode_ == s.mode && p1_valve_request_Pa_ == s.p1_valve_request_Pa &&
-         p2_valve_request_Pa_ == s.p2_valve_request_Pa && SameAnchors(tooth_anchor_m_, s.tooth_anchor_m);
+         p2_valve_request_Pa_ == s.p2_valve_request_Pa && tooth_anchor_m_ == s.tooth_anchor_m;
 }
 
 void Plant::Carry::Keep(const Plant& plant, const PlantState& s, const Evaluation& evaluation,

@@ -83,9 +83,10 @@ struct PlantState {
   std::size_t pending_head = 0;
   // Per side [positive, negative]: the tooth offset is y = r·(θ_i − i·ω_o·t) + tooth_anchor_m, wrapped
   // over one pitch (DogTeeth); the anchor is set when the blocker ring releases, from the offset y₀
-  // drawn then (uniform over a pitch from `rng_state`, or the scenario's fixed fraction). NaN: not drawn.
-  std::array<double, 2> tooth_anchor_m{std::numeric_limits<double>::quiet_NaN(),
-                                       std::numeric_limits<double>::quiet_NaN()};
+  // drawn then (uniform over a pitch from `rng_state`, or the scenario's fixed fraction). Before the
+  // first draw (`tooth_drawn`) the offset is that of θ_i = 0 at a gap's centre, which nothing reads.
+  std::array<double, 2> tooth_anchor_m{};
+  std::array<bool, 2> tooth_drawn{};
   // A touch happened since the sleeve last came up to the tooth tips (a retreat after it is a bounce).
   std::array<bool, 2> tooth_touched{};
   // Energy the teeth dissipated (impacts and sliding friction) since the draw, J.

@@ -1,7 +1,6 @@
 #include "sim/plant/trace_recorder.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -99,10 +98,8 @@ std::string TraceRecorder::ToCsv() const {
   out += "\n";
   char buffer[32];
   for (std::size_t i = 0; i < values_.size(); ++i) {
-    if (!std::isnan(values_[i])) {  // an empty field: not defined yet (a tooth offset before its draw)
-      std::snprintf(buffer, sizeof buffer, "%.10g", values_[i]);
-      out += buffer;
-    }
+    std::snprintf(buffer, sizeof buffer, "%.10g", values_[i]);
+    out += buffer;
     out += (i + 1) % columns_.size() == 0 ? "\n" : ",";
   }
   return out;

@@ -71,7 +71,7 @@ TEST(UncertaintySet, DrawsAreSeededUniformInsideTheRangesAndTheStreamsIndependen
   EXPECT_NE(Draw(set, 7, DrawStream::kTuning, 3).values, Draw(set, 7, DrawStream::kValidation, 3).values);
 }
 
-TEST(UncertaintySet, ADrawMovesOnlyTheTruthAndTheSensor) {
+TEST(UncertaintySet, ADrawMovesOnlyTheTruthTheSensorAndTheToothContact) {
   config::Config config = Resolve("param_variation_2", {});
   const config::Config before = config;
   const auto set = UncertaintySetOf(config);
@@ -85,6 +85,11 @@ TEST(UncertaintySet, ADrawMovesOnlyTheTruthAndTheSensor) {
   // The controller's beliefs (the nominal plant beyond the sensor) and the controller are untouched.
   config::Config nominal_only = config;
   nominal_only.plant.sensor = before.plant.sensor;
+  nominal_only.plant.sleeve.dog_teeth = before.plant.sleeve.dog_teeth;
+  EXPECT_EQ(config.plant.sleeve.dog_teeth.tooth_count, std::lround(d.values[19]));
+  EXPECT_DOUBLE_EQ(config.plant.sleeve.dog_teeth.backlash_m, d.values[20]);
+  EXPECT_DOUBLE_EQ(config.plant.sleeve.dog_teeth.chamfer_friction, d.values[21]);
+  EXPECT_DOUBLE_EQ(config.plant.sleeve.dog_teeth.restitution, d.values[22]);
   EXPECT_EQ(config::WriteJson(nominal_only.plant), config::WriteJson(before.plant));
   EXPECT_EQ(config::WriteJson(config.controller), config::WriteJson(before.controller));
   // The true plant moves: J_i, the detent table, the drag law.

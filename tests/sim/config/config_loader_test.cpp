@@ -78,7 +78,7 @@ TEST(ConfigErrors, EachRuleIsReportedWithPathValueUnitAndRule) {
   EXPECT_NE(ErrorOf({"controller.sample_time_s=0"}).find("controller.sample_time_s = 0 s; must be finite, > 0"),
             std::string::npos);
   EXPECT_NE(ErrorOf({"plant.fork.coulomb_friction_N=9"}).find("must be <= static_friction_N (8 N)"), std::string::npos);
-  EXPECT_NE(ErrorOf({"plant.sleeve.sync_position_m=0.004"}).find("the tips must be beyond the synchronization position"),
+  EXPECT_NE(ErrorOf({"plant.sleeve.sync_position_m=0.004"}).find("must be < the tooth tips' position"),
             std::string::npos);
   EXPECT_NE(ErrorOf({"plant.sleeve.dogging_end_m=0.009"}).find("must be < end_stop_m"), std::string::npos);
   EXPECT_NE(ErrorOf({"scenario.gear_requests[1].time_s=0.05"}).find("schedule strictly increasing"), std::string::npos);

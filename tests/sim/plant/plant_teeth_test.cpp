@@ -1,16 +1,12 @@
 // The dog teeth inside the plant's integrator: mirror symmetry of a whole engagement, and ratcheting
-// that follows the teeth passing under a sleeve pressed on the tips.
+// that counts the teeth passing under a sleeve pressed on the tips.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "sim/closed_loop/closed_loop.hpp"
-#include "sim/config/config_loader.hpp"
 #include "sim/plant/plant.hpp"
-#include "sim/plant/trace_recorder.hpp"
-#include "sim/scenarios/builtin_scenarios.hpp"
 
 namespace dctsync::sim::plant {
 namespace {
@@ -62,7 +58,7 @@ TEST(PlantTeeth, MirroredEngagementIsTheMirrorImage) {
         EXPECT_EQ(a[i].side, -b[i].side) << i;
         EXPECT_NEAR(a[i].sleeve_position_m, -b[i].sleeve_position_m, scale) << i;
         EXPECT_NEAR(a[i].sleeve_velocity_m_per_s, -b[i].sleeve_velocity_m_per_s, scale) << i;
-        EXPECT_NEAR(a[i].slip_rad_per_s, -b[i].slip_rad_per_s, 1e-6) << i;
+        if (a[i].side != 0) EXPECT_NEAR(a[i].slip_rad_per_s, -b[i].slip_rad_per_s, 1e-6) << i;  // fork events: no side
         EXPECT_EQ(a[i].flank, -b[i].flank) << i;
         if (std::isfinite(a[i].tooth_offset_m))
           EXPECT_NEAR(a[i].tooth_offset_m, -b[i].tooth_offset_m, scale) << i;
@@ -71,36 +67,51 @@ TEST(PlantTeeth, MirroredEngagementIsTheMirrorImage) {
   EXPECT_GT(touches, 8);  // the cases do reach the teeth
 }
 
-// With the blocker ring out of play the sleeve meets the teeth at the full slip: pressed on the tip
-// land, it ratchets one tooth per pitch the gear turns under it, r·∫|slip|dt/p over its time there
-// (within one tooth per stay on the land).
-TEST(PlantTeeth, RatchetingFollowsTheTeethPassingUnderTheTips) {
-  config::ConfigRequest request;
-  request.scenario_name = "normal";
-  request.sets = {"plant.sleeve.min_blocking_slip_rad_per_s=10000", "simulation.trace_interval_s=2e-6",
-                  "scenario.duration_s=0.5"};
-  const config::Config config = config::ResolveConfig(request, BuiltinScenarioPatch).config;
-  closed_loop::ClosedLoopOptions options;
-  options.record_trace = true;
-  const closed_loop::ClosedLoopResult r = closed_loop::RunClosedLoop(config, options);
-  ASSERT_EQ(r.status, closed_loop::RunStatus::kOk) << r.message;
-  const TraceRecorder& t = *r.trace;
-  const double radius = config.plant.sleeve.dog_teeth.pitch_radius_m, pitch = config.plant.sleeve.dog_teeth.pitch_m();
-  const double on_tip = static_cast<double>(SleeveMode::kOnTip);
-  double travel = 0.0;
-  int stays = 0;
-  for (std::size_t i = 1; i < t.rows(); ++i) {
-    const bool here = t.Value(i - 1, "sleeve_mode") == on_tip && t.Value(i, "sleeve_mode") == on_tip;
-    if (t.Value(i, "sleeve_mode") == on_tip && t.Value(i - 1, "sleeve_mode") != on_tip) ++stays;
-    if (!here) continue;
-    const double dt = t.Value(i, "t_s") - t.Value(i - 1, "t_s");
-    travel += 0.5 * dt * radius * (std::abs(t.Value(i, "slip_rad_per_s")) + std::abs(t.Value(i - 1, "slip_rad_per_s")));
+// A sleeve pressed on a wide tip land (6 of the 7 mm pitch) while the gear turns under it: it slides the
+// tips, ratchets one tooth as the ridge passes (the offset there is ±p/2), stays on the land beyond it,
+// and the land's friction dissipates μ_c·N·(r·∫|slip|dt), N the force pressing it (the fork's 100 N and
+// the detent's pull there; the landing impact aside).
+TEST(PlantTeeth, SlidingTheTipsRatchetsAtTheRidgeAndDissipatesTheFrictionWork) {
+  PlantParams p;
+  p.shafts.drag.static_torque_N_m = 0.0;
+  p.shafts.drag.viscous_coefficient_N_m_s = 0.0;
+  p.shafts.drag.churning_coefficient = 0.0;
+  auto& teeth = p.sleeve.dog_teeth;
+  teeth.restitution = 0.0;  // it rests on the land at the first touch
+  teeth.tip_flat_m = 6.0e-3;
+  const Plant plant(p, PlantSetup{});
+  const double pitch = plant.teeth().pitch_m();
+  for (const int direction : {1, -1}) {
+    SCOPED_TRACE("slip direction " + std::to_string(direction));
+    PlantState s = plant.InitialState(plant.shafts().Reference(1) + direction * 40.0);
+    const double push = 100.0, start = plant.teeth().tip_m() - 1e-7;
+    s.x.sleeve_position_m = start;
+    s.x.sleeve_velocity_m_per_s = 1e-3;
+    s.x.fork_position_m = start + push / p.coupling.stiffness_N_per_m;
+    s.mode.passed_sync_side = 1;
+    s.tooth_anchor_m[0] = direction * 0.7e-3;  // just onto the land, moving towards the ridge
+    s.p1_valve_request_Pa = s.x.p1_Pa = push / p.hydraulics.area_1_m2;
+    plant.Settle(s, nullptr);
+    std::vector<PlantEvent> events;
+    ASSERT_EQ(plant.Advance(s, 2.5e-3, &events).status, AdvanceStatus::kOk);
+    EXPECT_EQ(s.mode.sleeve, SleeveMode::kOnTip);
+    int ratchets = 0;
+    double touch_s = -1.0;
+    for (const PlantEvent& e : events) {
+      if (e.kind == PlantEventKind::kToothTouch && touch_s < 0.0) touch_s = e.t_s;
+      if (e.kind != PlantEventKind::kToothRatchet) continue;
+      ++ratchets;
+      EXPECT_NEAR(std::abs(e.tooth_offset_m), 0.5 * pitch, 1e-9);
+    }
+    EXPECT_EQ(ratchets, 1);
+    ASSERT_GE(touch_s, 0.0);
+    // The slide's friction work from the touch on, against the energy booked (the landing impact's
+    // share, ½·m_s·(1 mm/s)² ≈ 1e-7 J, aside).
+    const double travel = std::abs(plant.ToothOffset(s, s.x, 1) - direction * 0.7e-3 - (direction > 0 ? -pitch : pitch));
+    const double normal = -plant.Signals(s.mode, s.x).dogging_force_N;
+    EXPECT_GT(normal, push);
+    EXPECT_NEAR(s.tooth_energy_J[0], teeth.chamfer_friction * normal * travel, 2e-3 * teeth.chamfer_friction * normal * travel);
   }
-  int ratchets = 0;
-  for (const PlantEvent& e : r.events) ratchets += e.kind == PlantEventKind::kToothRatchet;
-  ASSERT_GT(travel / pitch, 5.0);  // it does slide the tips for several teeth
-  EXPECT_LE(std::abs(ratchets - travel / pitch), stays + 1.0) << ratchets << " ratchets, " << travel / pitch
-                                                              << " pitches slid over " << stays << " stays";
 }
 
 }  // namespace

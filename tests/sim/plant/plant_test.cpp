@@ -486,7 +486,18 @@ TEST(PlantBadInput, RejectedNamingTheField) {
   ExpectRejected("plant.sleeve.detent.forces_N=[-20,-30,-50,-50,0,40,30,30,40,0,-40,-30,-30,-40,0,50,50,30,25]",
                  "plant.sleeve.detent.forces_N");
   ExpectRejected("plant.sleeve.sync_position_m=0.004", "plant.sleeve.sync_position_m");
-  ExpectRejected("plant.sleeve.dogging_end_m=0.009", "plant.sleeve.dogging");
+  ExpectRejected("plant.sleeve.dogging_end_m=0.009", "plant.sleeve.dogging_end_m");
+  // The dog teeth: a count that is not an integer >= 2, an angle outside (0, 90) degrees, a backlash
+  // wider than a pitch, no room left for the chamfers, a roof reaching back past the synchronization
+  // position, friction beyond the sliding contact's well-posedness.
+  ExpectRejected("plant.sleeve.dog_teeth.tooth_count=1", "plant.sleeve.dog_teeth.tooth_count");
+  ExpectRejected("plant.sleeve.dog_teeth.tooth_count=36.5", "plant.sleeve.dog_teeth.tooth_count");
+  ExpectRejected("plant.sleeve.dog_teeth.chamfer_angle_from_axial_deg=90", "plant.sleeve.dog_teeth.chamfer_angle_from_axial_deg");
+  ExpectRejected("plant.sleeve.dog_teeth.chamfer_angle_from_axial_deg=0", "plant.sleeve.dog_teeth.chamfer_angle_from_axial_deg");
+  ExpectRejected("plant.sleeve.dog_teeth.backlash_m=0.008", "plant.sleeve.dog_teeth.backlash_m");
+  ExpectRejected("plant.sleeve.dog_teeth.tip_flat_m=0.0068", "plant.sleeve.dog_teeth.tip_flat_m");
+  ExpectRejected("plant.sleeve.dog_teeth.chamfer_angle_from_axial_deg=45", "plant.sleeve.sync_position_m");
+  ExpectRejected("plant.sleeve.dog_teeth.restitution=1.2", "plant.sleeve.dog_teeth.restitution");
   ExpectRejected("plant.fork.coulomb_friction_N=9", "plant.fork.coulomb_friction_N");
   ExpectRejected("scenario.pressure_profile.t_s=[0, 0.2, 0.1]", "scenario.pressure_profile.t_s");
 }
