@@ -199,14 +199,21 @@ TEST(EngagementQuality, HalvingTheStepKeepsTheQualityMetrics) {
   }
 }
 
-// Scenarios in which a requested gear honestly does not engage with the thesis controller, with
-// the reason; engaging it (a fix, or a change that breaks it) must update this list.
-//   detent_none: disengaging from the positive end stop without compensation, the integral winds
-//   up to ≈220 N against the 120 N detent plateau and throws the sleeve across neutral to the
-//   negative synchronization position at 0.64 m/s while still in state 10; the synchronization
-//   is released under the detent's pull, and in state −4 the weak engage gain (0.05 K̃) loses to
-//   the uncompensated pull towards neutral until the run ends at 1.2 s.
-const std::set<std::string> kScenariosWithAnUnengagedGear = {"detent_none"};
+// Scenarios in which a requested gear honestly does not engage with the thesis controller on the
+// geometric dog teeth, with the reason (measured at the seed's tooth offsets;
+// docs/studies/2026-12-24-dog-teeth-geometry.md); engaging it (a fix, or a change that breaks it) must
+// update this list.
+//   detent_none: the negative gear synchronizes only at 1.075 s (released and re-blocked under the
+//   uncompensated detent) and is 4.1 mm short when the run ends.
+//   sample_time_double: the negative gear synchronizes at 1.02 s, then its sleeve meets the teeth at
+//   3–5 rad/s of regrown slip and bounces off the flanks 5 times; 0.9 mm short at 1.2 s.
+//   param_variation_2: table 5.1's case 2 (μ_cone × 0.52) synchronizes the positive gear at 0.54 s
+//   (V1 allows it not to engage); bouncing at 10 rad/s it has not meshed by 0.7 s, and the negative
+//   gear, synchronized at 1.07 s, bounces at 7 rad/s until the end.
+//   prediction: the positive gear reaches the synchronization position below the 20 rad/s blocking
+//   limit, so it is never synchronized, and rattles on the teeth at 19 rad/s (30 touches, 7 bounces).
+const std::set<std::string> kScenariosWithAnUnengagedGear = {"detent_none", "sample_time_double", "param_variation_2",
+                                                             "prediction"};
 
 class EveryBuiltinScenario : public ::testing::TestWithParam<std::string> {};
 
