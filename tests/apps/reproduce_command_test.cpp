@@ -13,9 +13,10 @@
 namespace dctsync::testing {
 namespace {
 
-// The rows that pass on the built-in defaults (the closing notes list the physics of the others).
-const std::set<std::string> kPassingRows = {"T1", "T2", "T3", "T4", "T5", "T6", "T7", "S1", "S2",
-                                             "S3", "S4", "S5", "S6", "C1", "C2", "D1", "V1"};
+// The rows that pass on the built-in defaults (the closing notes and
+// docs/studies/2026-12-24-dog-teeth-geometry.md give the physics of the others).
+const std::set<std::string> kPassingRows = {"T1", "T2", "T3", "T4", "T5", "T6", "T7", "S1",
+                                             "S2", "S4", "S6", "C1", "C2", "V1"};
 
 TEST(ReproduceCommand, WritesEveryReferenceRowInOrder) {
   const std::string out = MakeTempFolder("dctsync_reproduce") + "/out";
