@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "optimize/solver/random.hpp"
+#include "sim/config/json_path.hpp"
 
 namespace dctsync::optimize::sweep {
 namespace {
@@ -15,16 +16,6 @@ using config::Json;
 constexpr std::uint64_t kCaseStream = 0x5357454550ULL;    // "SWEEP"
 constexpr std::uint64_t kStrataStream = 0x4C4853ULL;      // "LHS"
 constexpr double kMaxCases = 1e8;
-
-// "scenario.gear_requests[1].time_s" -> "/scenario/gear_requests/1/time_s".
-std::string PointerText(const std::string& path) {
-  std::string out = "/";
-  for (const char c : path) {
-    if (c == '.' || c == '[') out += '/';
-    else if (c != ']') out += c;
-  }
-  return out;
-}
 
 void CollectLeaves(const Json& j, const std::string& path, std::vector<std::string>& out) {
   if (j.is_object()) {
@@ -126,7 +117,7 @@ AxisPoint End(const SweepAxis& a, bool high) {
 
 const Json* FindLeaf(const Json& document, const std::string& path) {
   try {
-    const Json::json_pointer pointer(PointerText(path));
+    const Json::json_pointer pointer = config::PointerOfPath(path);
     return document.contains(pointer) ? &document.at(pointer) : nullptr;
   } catch (const Json::exception&) {
     return nullptr;

@@ -5,21 +5,14 @@
 #include "sim/config/config_loader.hpp"
 #include "sim/config/format.hpp"
 #include "sim/config/input_error.hpp"
+#include "sim/config/json_path.hpp"
 
 namespace dctsync::optimize {
 
 using config::FormatNumber;
 using config::InputError;
 using config::Json;
-
-Json::json_pointer PointerOfPath(const std::string& path) {
-  std::string pointer;
-  for (char c : path) {
-    if (c == '.' || c == '[') pointer += '/';
-    else if (c != ']') pointer += c;
-  }
-  return Json::json_pointer("/" + pointer);
-}
+using config::PointerOfPath;
 
 DesignVector::DesignVector(std::vector<DesignVariable> variables, const config::Config& base, const std::string& field)
     : variables_(std::move(variables)), base_(base) {

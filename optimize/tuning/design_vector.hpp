@@ -48,7 +48,4 @@ class DesignVector {
   std::vector<double> start_;
 };
 
-/// Converts "a.b[2].c" to the JSON pointer "/a/b/2/c".
-config::Json::json_pointer PointerOfPath(const std::string& path);
-
 }  // namespace dctsync::optimize

@@ -5,6 +5,7 @@
 
 #include "reports/io/envelope.hpp"
 #include "sim/config/json_number.hpp"
+#include "sim/config/json_path.hpp"
 
 namespace dctsync::reports {
 namespace {
@@ -327,7 +328,7 @@ config::Json TunedConfigJson(const TunePointResult& p) {
   const Json full = config::WriteJson(p.tuned_config);
   Json out = Json::object();
   for (const auto& v : p.variables) {
-    const auto pointer = optimize::PointerOfPath(v.path);
+    const auto pointer = config::PointerOfPath(v.path);
     out[pointer] = full.at(pointer);
     // Tuned transport gains are given, not derived from the model (else --config would contradict).
     if (v.path.rfind("controller.transport.", 0) == 0) out["controller"]["transport"]["derive_from_model"] = false;

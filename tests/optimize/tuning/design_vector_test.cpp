@@ -9,6 +9,7 @@
 #include "optimize/tuning/default_design_vector.hpp"
 #include "sim/config/config_loader.hpp"
 #include "sim/config/input_error.hpp"
+#include "sim/config/json_path.hpp"
 
 namespace dctsync::optimize {
 namespace {
@@ -60,7 +61,7 @@ TEST(DesignVector, ApplyRejectsAPointThatBreaksAConfigurationRule) {
 std::string ThroughJson(const DesignVector& v, const config::Config& base, const std::vector<double>& x) {
   config::Json j = config::WriteJson(base);
   for (std::size_t i = 0; i < v.size(); ++i) {
-    const auto pointer = PointerOfPath(v.variables()[i].path);
+    const auto pointer = config::PointerOfPath(v.variables()[i].path);
     if (j.at(pointer).is_number_integer()) j[pointer] = static_cast<long long>(std::llround(x[i]));
     else j[pointer] = x[i];
   }
