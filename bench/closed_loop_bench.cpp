@@ -44,7 +44,7 @@ void BM_ClosedLoopNormalRun(benchmark::State& state) { RunBuiltLoop(state, Norma
 BENCHMARK(BM_ClosedLoopNormalRun)->Unit(benchmark::kMillisecond);
 
 // The same with the free sleeve integrated by RK4 at max_step_s (simulation.free_motion = "rk4": the
-// integrator before issue 11, with today's event handling), for a comparison inside one binary.
+// integrator before the exact free motion, with today's event handling), for a comparison inside one binary.
 void BM_ClosedLoopNormalRunRk4FreeMotion(benchmark::State& state) {
   RunBuiltLoop(state, NormalConfig({"simulation.free_motion=rk4"}));
 }

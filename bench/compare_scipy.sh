@@ -2,7 +2,7 @@
 # Times the discrete-loop analysis of dctsync (BM_Discretize + BM_AnalyzeLoopDiscretePid, Google
 # Benchmark CPU-time medians) against the same analysis in NumPy/SciPy in one process
 # (bench/python/scipy_loop_analysis.py on bench/python/bench_loop.json, the same plant and PID),
-# after checking that both give the same k_max and margins. Issue 11 asks for >= 100x.
+# after checking that both give the same k_max and margins. The target is >= 100x.
 # Usage: bench/compare_scipy.sh [BUILD_DIR]   (default build/release; needs python3-scipy, see scripts/setup.sh)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -35,6 +35,6 @@ print("| analysis of one discrete PID loop (ZOH with delay, k_max, margins, Ms/M
 print("|---|---|")
 print(f"| dctsync: BM_Discretize + BM_AnalyzeLoopDiscretePid (CPU) | {dctsync_s * 1e3:.3f} ms |")
 print(f"| NumPy/SciPy, same analysis, one process (wall, {scipy['repetitions']} runs) | {scipy['median_s'] * 1e3:.1f} ms |")
-print(f"| ratio | {scipy['median_s'] / dctsync_s:.0f}x (issue 11: >= 100x) |")
+print(f"| ratio | {scipy['median_s'] / dctsync_s:.0f}x (target: >= 100x) |")
 print(f"k_max {ours['k_max']:.10g} N/m, GM {ours['margins']['gain_margin_dB']:.10g} dB, PM {ours['margins']['phase_margin_deg']:.10g} deg (both agree to 1e-8)")
 PY

@@ -1,4 +1,4 @@
-// One simulated second of the plant under a pressure profile (issue #3 target: ≤ 0.5 ms on one
+// One simulated second of the plant under a pressure profile (target: ≤ 0.5 ms on one
 // core at the default step). Requests are issued every controller sample, as the closed loop does.
 // Measured on the shared 2-core machine (load ≈ 6), CPU time: 10 273 steps, 2.2 ms (165 M
 // instructions under callgrind) with every step ≤ max_step_s; 2 018 steps, 0.39–0.41 ms (37 M

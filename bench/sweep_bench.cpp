@@ -1,5 +1,5 @@
 // Sweep throughput: cases per second of a 64-case Monte Carlo of the table 5.1 truth factors, on
-// 1 and 2 threads (issue 13 asks >= 1.8x on 2 cores), for the closed-loop and the margins analysis.
+// 1 and 2 threads (the target: >= 1.8x on 2 cores), for the closed-loop and the margins analysis.
 
 #include <benchmark/benchmark.h>
 

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Can any force profile engage a gear cleanly? An open-loop bound for the README's engagement study.
+"""Can any force profile engage a gear cleanly? An open-loop bound for the engagement study
+(docs/studies/2026-12-17-clean-engagement-reach.md).
 
 Runs the closed loop of SCENARIO once, keeps its pressure requests up to 12 ms before the first
 gear's synchronization ends, and searches the requests of the following KNOTS × 2 ms (p1 and p2 per

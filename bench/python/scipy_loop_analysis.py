@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The analysis of BM_AnalyzeLoopDiscretePid done with NumPy/SciPy, timed in one process (issue 11).
+"""The analysis of BM_AnalyzeLoopDiscretePid done with NumPy/SciPy, timed in one process.
 
 python-control is not packaged for Debian, so this is the stand-in a control engineer would write
 with scipy.signal: the same plant (bench/design_bench.cpp), the exact ZOH with its fractional input

@@ -14,7 +14,7 @@ namespace dctsync::optimize {
 /// ceil((1 − level)·n) values, at least one) of `values`; 0 for none.
 double AggregateValues(std::vector<double> values, sim::Aggregation aggregation, double cvar_level);
 
-/// The aggregate metrics of tune.json over every engagement of every case (CONTRACTS.md). Times
+/// The aggregate metrics of tune.json over every engagement of every case (docs/formats.md). Times
 /// are +inf when some engagement (or synchronization) did not finish; a speed that was never
 /// reached does not count. `censored_*` are the same worst cases with CensoredEngagement values
 /// (always finite): they are what the no-worse-than-baseline constraints compare.
@@ -34,7 +34,7 @@ struct AggregateMetrics {
   double min_gain_margin_dB = 0.0;
   double min_phase_margin_deg = 0.0;
   bool all_loops_stable = true;
-  // Engagement quality over every engaged gear (issue 10's metrics).
+  // Engagement quality over every engaged gear.
   bool all_engaged_cleanly = true;
   int cases = 0;
   int cases_engaged = 0;          // cases with every requested gear engaged

@@ -1,11 +1,11 @@
 #pragma once
 // Case generation for the robust tune. A tuning set of a few draws does not hold the corners of
 // the uncertainty set where a candidate fails: tuned on 3 scenarios and 4 draws, the controller
-// lost 44 of 211 held-out cases that the thesis controller engages (2026-12-16; a strong detent
-// and fork friction leave the sleeve creeping near neutral with little integral action). So
-// after each solve the tuned point is screened on a pool of further draws of the tuning stream —
-// never the validation stream, which stays held out — and the pool cases where it does worse than
-// the baseline join the tuning set before the solve resumes from the tuned point.
+// lost 44 of 211 held-out cases that the thesis controller engages
+// (docs/studies/2026-12-16-robust-tuning-decisions.md). So after each solve the tuned point is
+// screened on a pool of further draws of the tuning stream — never the validation stream, which
+// stays held out — and the pool cases where it does worse than the baseline join the tuning set
+// before the solve resumes from the tuned point.
 
 #include <cstddef>
 #include <string>

@@ -19,7 +19,7 @@ struct ScoreReferences {
   // Scales of the clean-engagement constraints and clash penalty (one unit of excess each).
   static constexpr double kSlipAtLock_rad_per_s = 5.0;  // the thesis' Omega_end
   static constexpr double kThrowBack_m_per_s = 0.1;     // the fig. 5.1 bound on the sleeve speed
-  static constexpr double kForcePeakRatio = 1.0 / 3.0;  // the double-bump rule (REFERENCE.md)
+  static constexpr double kForcePeakRatio = 1.0 / 3.0;  // the double-bump rule (docs/controller.md)
   // The clash penalty's terms saturate at this many units (ClashPenalty): beyond a plain clash
   // (10 rad/s, 0.2 m/s, a ratio 2/3 over the tolerances) more of it should not outweigh the
   // engagement itself, and a gear that did not engage pays the saturated value.
@@ -44,7 +44,7 @@ struct CensoredEngagement {
   // l_dogg,end); 0 when engaged, 1 when unknown. It falls to 0 as the engagement completes, so the
   // not-engaged penalty has no jump at the moment a gear engages just in time.
   double work_left = 0.0;
-  // Engagement quality (issue 10's metrics; 0 where the event did not happen).
+  // Engagement quality (0 where the event did not happen).
   bool engaged_cleanly = false;
   double slip_at_lock_rad_per_s = 0.0;    // |slip| when the shaft locked
   double throw_back_speed_m_per_s = 0.0;  // fastest throw-back from the dog-teeth chamfers

@@ -65,7 +65,7 @@ std::vector<DesignVariable> DefaultDesignVariables(const config::Config& base) {
     out.push_back({"controller.transport.kalman.bias_rate_N_per_sqrt_s", k.bias_rate_N_per_sqrt_s / 10.0,
                    10.0 * k.bias_rate_N_per_sqrt_s});
   }
-  // What decides the motion after the blocker releases (issue 12): the sleeve has to reach the dog
+  // What decides the motion after the blocker releases: the sleeve has to reach the dog
   // teeth fast and soon, before the drag regrows the slip, or the chamfers throw it back
   // (sim/plant/dogging.hpp). The engaging reference ramp, from half the thesis' 0.1 mm/ms up to the
   // thesis' end-stop speed (fig. 5.1, 0.4 m/s): a reference faster than the speed the sleeve may hit

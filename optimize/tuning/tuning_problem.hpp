@@ -45,7 +45,7 @@ struct TuningGoal {
   // simulation.clean_engagement — with no_worse_than set, within the larger of the tolerance and
   // the baseline's worst value: the thesis controller itself clashes on every tuning case
   // (throw-back 0.45 m/s, a second force peak 3.5× the sync force in `normal`), and with the
-  // tolerances alone CRS2 found no feasible point in 2100 evaluations (2026-12-16).
+  // tolerances alone CRS2 found no feasible point (docs/studies/2026-12-16-robust-tuning-decisions.md).
   bool clean_engagement = true;
   // When set: the censored worst-case metrics may not exceed these (no worse than the baseline).
   std::optional<AggregateMetrics> no_worse_than;

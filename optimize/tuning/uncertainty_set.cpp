@@ -12,7 +12,7 @@ namespace {
 
 using F = sim::TruthFactors;
 
-// A factor in the spread, cut to [range_low, range_high] / nominal (the physical range of REFERENCE.md).
+// A factor in the spread, cut to [range_low, range_high] / nominal (the physical range of docs/reference.md).
 std::pair<double, double> Cut(double spread_low, double spread_high, double nominal, double range_low,
                               double range_high) {
   const double low = std::max(spread_low, range_low / nominal);

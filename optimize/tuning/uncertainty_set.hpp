@@ -1,6 +1,6 @@
 #pragma once
-// The uncertainty set a tuned controller must hold over, in one place (REFERENCE.md, engagement
-// quality and uncertainty): table 5.1's parameters, the detent profile, the actuator delay, the
+// The uncertainty set a tuned controller must hold over, in one place (docs/model.md, what
+// is uncertain): table 5.1's parameters, the detent profile, the actuator delay, the
 // input-shaft drag (scale and temperature law), the masses and J_i, sensor backlash and noise.
 // Every parameter is drawn uniform in its range from a seeded stream; the controller's beliefs
 // (the nominal `plant` section) stay unchanged, so e.g. the drag compensation no longer knows
@@ -27,7 +27,7 @@ struct UncertainParameter {
 };
 
 /// Returns the uncertainty set around `nominal`: each truth factor in [spread_low, spread_high]
-/// (the thesis' ±50 %: tune.monte_carlo_factor_low/high) cut to the physical range REFERENCE.md
+/// (the thesis' ±50 %: tune.monte_carlo_factor_low/high) cut to the physical range docs/reference.md
 /// gives for it, and the sensor's backlash and noise in absolute ranges.
 std::vector<UncertainParameter> UncertaintySet(const sim::PlantParams& nominal, double spread_low, double spread_high);
 

@@ -14,7 +14,7 @@ namespace {
 const char* const kFigureColumns[] = {"t_s",           "sleeve_position_m", "position_reference_m", "sleeve_velocity_m_per_s",
                                       "sync_force_N", "slip_rad_per_s",    "state"};
 constexpr double kFigureRowInterval_s = 0.002;
-// Issue 12: clean in at least this share of the draws; the mean objective at least this much better.
+// Acceptance: clean in at least this share of the draws; the mean objective at least this much better.
 constexpr double kMinCleanDrawShare = 0.95;
 constexpr double kMinMeanImprovement = 0.20;
 

@@ -76,7 +76,7 @@ std::vector<CaseOutcome> RunTuned(const std::vector<TuningCase>& cases, const De
 /// Returns the mean case objective of `scores` (0 when there are none).
 double MeanObjective(const std::vector<CaseScore>& scores);
 
-/// One acceptance criterion of a tuned controller on the validation set (issue 12, "what must hold").
+/// One acceptance criterion of a tuned controller on the validation set (docs/commands/tune.md).
 struct ValidationCriterion {
   std::string name;
   bool pass = false;

@@ -16,7 +16,7 @@ struct TunedPoint {
   std::optional<double> Kd_s;  ///< when the tuner moved K_d too
 };
 
-/// Returns the tuned before-sync PID of a tune.json document (CONTRACTS.md: tuned.parameters),
+/// Returns the tuned before-sync PID of a tune.json document (docs/formats.md: tuned.parameters),
 /// or nullopt when it does not carry K and K_i of that state.
 std::optional<TunedPoint> TunedPointOf(const config::Json& tune);
 

@@ -1,5 +1,5 @@
 #pragma once
-// design.json and design.md of `dctsync design` (CONTRACTS.md).
+// design.json and design.md of `dctsync design` (docs/formats.md).
 
 #include <optional>
 #include <string>

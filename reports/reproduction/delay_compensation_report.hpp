@@ -1,5 +1,5 @@
 #pragma once
-// The delay-compensation section of `dctsync reproduce` (issue 15): JSON, Markdown and HTML of
+// The delay-compensation section of `dctsync reproduce`: JSON, Markdown and HTML of
 // the chapter-5 scenarios run with each transport feedback.
 
 #include <string>

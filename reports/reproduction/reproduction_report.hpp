@@ -1,5 +1,5 @@
 #pragma once
-// reproduction.json and reproduction.md of `dctsync reproduce` (CONTRACTS.md).
+// reproduction.json and reproduction.md of `dctsync reproduce` (docs/formats.md).
 
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// tune.json of `dctsync tune` (CONTRACTS.md): the first operating point at the top level, every
+// tune.json of `dctsync tune` (docs/formats.md): the first operating point at the top level, every
 // operating point in full under "operating_points".
 
 #include "optimize/tuning/tune_run.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The delay-compensation comparison of issue 15: the chapter-5 scenarios run with each transport
+// The delay-compensation comparison: the chapter-5 scenarios run with each transport
 // feedback (measured, smith, kalman), the same gains, and their engagements side by side.
 
 #include <string>

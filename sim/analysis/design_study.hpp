@@ -59,7 +59,7 @@ struct SensitivityBand {
   double first_max_t = 0.0, second_max_t = 0.0;
 };
 
-/// Compares loop `first` with loop `second` (thesis fig. 4.8, REFERENCE.md T7): peak |S| and |T|
+/// Compares loop `first` with loop `second` (thesis fig. 4.8, row T7 of docs/reference.md): peak |S| and |T|
 /// over three bands relative to `first`'s gain crossover ω_c — low [ω_c/20, ω_c/2], crossover
 /// [ω_c/2, 2ω_c], high [2ω_c, top of the grid] — each loop on its own frequency grid.
 std::vector<SensitivityBand> CompareSensitivities(const LoopStudy& first, const LoopStudy& second);

@@ -131,7 +131,7 @@ double InitialSlipForSlipAtSyncStart(const config::Config& config);
 /// Builds a ClosedLoop for `config` and runs it once.
 ClosedLoopResult RunClosedLoop(const config::Config& config, const ClosedLoopOptions& options = {});
 
-/// Returns the run as the metrics.json body of CONTRACTS.md (metrics::MetricsJson plus samples and
+/// Returns the run as the metrics.json body of docs/formats.md (metrics::MetricsJson plus samples and
 /// wall_s); the caller adds dctsync_version, scenario and config.
 config::Json MetricsJson(const ClosedLoopResult& result);
 

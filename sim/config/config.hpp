@@ -1,5 +1,5 @@
 #pragma once
-// The whole resolved configuration of a dctsync run (CONTRACTS.md "Configuration").
+// The whole resolved configuration of a dctsync run (docs/formats.md, the configuration).
 
 #include <cstdint>
 

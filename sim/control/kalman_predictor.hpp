@@ -1,5 +1,5 @@
 #pragma once
-// Kalman predictor of the fork position T_ad + T_cd ahead (issue 15): a steady-state discrete
+// Kalman predictor of the fork position T_ad + T_cd ahead: a steady-state discrete
 // Kalman filter on the controller's fork–sleeve model, the delayed net force requests as known
 // inputs and the detent/friction estimates as known disturbances.
 

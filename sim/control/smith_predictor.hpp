@@ -1,5 +1,5 @@
 #pragma once
-// Smith predictor around the transport PID (issue 15): the feedback y1 + ŷ(t) − ŷ(t − T_ad − T_cd),
+// Smith predictor around the transport PID: the feedback y1 + ŷ(t) − ŷ(t − T_ad − T_cd),
 // ŷ the controller's transport model G_t driven by the PID's own force.
 
 #include <Eigen/Dense>

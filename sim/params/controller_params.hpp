@@ -30,7 +30,7 @@ struct StatePid {
   }
 };
 
-/// Position the transport PID feeds back (issue 15): y1 as in the thesis, y1 corrected by a Smith
+/// Position the transport PID feeds back: y1 as in the thesis, y1 corrected by a Smith
 /// predictor around the PID, or a Kalman predictor's fork position T_ad + T_cd ahead.
 enum class TransportFeedback { kMeasured, kSmith, kKalman };
 
@@ -40,10 +40,10 @@ struct KalmanParams {
   // What the model's fork position may differ from the measured one by, 0.1 mm: the fork–sleeve
   // spring the model omits deflects 0.15 mm under a 150 N synchronization force (k_fs = 1e6 N/m),
   // and table 5.1's sensor backlash is 0.2 mm (±0.1 mm); the 0.01 mm sensor count is far below
-  // both. Smaller values trust the sensor more and pass its steps on: at one count (1e-5 m,
-  // the default until 2026-12-17) the loop crossed |L| = 1 again near the Nyquist frequency with
-  // 2.6 ms of delay margin and turned unstable at 1.5 × T_ad in the model; at 0.1 mm it is
-  // stable for 0.5–1.5 × T_ad with 5.4–10.6 ms (README, delay-compensating feedback).
+  // both. Smaller values trust the sensor more and pass its steps on: at one count (1e-5 m) the
+  // loop crosses |L| = 1 again near the Nyquist frequency and turns unstable at 1.5 × T_ad in the
+  // model; at 0.1 mm it is stable for 0.5–1.5 × T_ad
+  // (docs/studies/2026-12-17-kalman-position-noise.md).
   double position_noise_m = 1.0e-4;
   // Force the model does not know, held over one sample: detent-table and friction errors, the
   // fork–sleeve spring. 5 N is 1/6 of the detent's 30 N peak.
@@ -242,8 +242,7 @@ struct StateMachineParams {
   double ramp_rate_m_per_s = 0.1;
   // Position reference ramp of 10, Disengaging (section 5: the same 0.1 mm/ms). A parameter of its
   // own: a slower ±4 ramp softens the end-stop impact, but the same ramp out of the gear reaches
-  // neutral later and delays the next gear (tuned to 0.05 m/s for both, the negative gear of
-  // param_variation_2 and of 4 held-out draws missed its 0.5 s; 2026-12-18).
+  // neutral later and delays the next gear (docs/studies/2026-12-18-disengaging-ramp.md).
   double disengaging_ramp_rate_m_per_s = 0.1;
   // HandleCounter(): band around the reference and the time to stay in it before StateShift.
   // 0.5 mm: the sleeve comes into neutral at ≈0.35 m/s at the end of Disengaging (10) and the

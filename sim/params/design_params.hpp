@@ -67,7 +67,7 @@ struct DesignControllerParams {
 /// Analysis domain of the loops.
 enum class DesignDomain { kContinuous, kDiscrete };
 
-/// The `design` section (CONTRACTS.md, design.json).
+/// The `design` section (docs/commands/design.md, docs/formats.md design.json).
 struct DesignParams {
   // Absent: the transport model G_t(s) of the `plant` section; present: the user's plant.
   std::optional<UserPlantParams> plant;
@@ -84,11 +84,11 @@ struct DesignParams {
   double min_gain_margin_dB = 6.0;
   double min_phase_margin_deg = 45.0;
   int region_points = 150;  // initial samples per D-decomposition boundary curve
-  // Each discrete loop of a plant in s is also analysed with a Smith predictor (issue 15) whose
+  // Each discrete loop of a plant in s is also analysed with a Smith predictor whose
   // model has this times the plant's input delay (1: a perfect model; the control delay is exact).
   double smith_model_delay_factor = 1.0;
   // Each discrete loop of the transport model is also analysed with the Kalman predictor of
-  // controller.transport.kalman (issue 15) whose model has this times the plant's T_ad (1: the
+  // controller.transport.kalman, whose model has this times the plant's T_ad (1: the
   // nominal delay; T_cd is exact). Its fork model omits the spring and backlash whatever this is.
   double kalman_model_delay_factor = 1.0;
 

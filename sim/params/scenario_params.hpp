@@ -32,7 +32,7 @@ struct GearRequest {
   }
 };
 
-/// Pressure requests for open-loop runs, held between points (CONTRACTS.md).
+/// Pressure requests for open-loop runs, held between points (docs/commands/simulate.md).
 struct PressureProfile {
   std::vector<double> t_s = {0.0, 0.05, 0.25};
   std::vector<double> p1_req_Pa = {0.0, 8.0e5, 0.0};
@@ -48,8 +48,8 @@ struct PressureProfile {
 };
 
 /// Multiplicative factors on the plant's truth, the controller's beliefs unchanged: table 5.1's
-/// parameters, and what chapter 6 names uncertain beyond it (REFERENCE.md, engagement quality and
-/// uncertainty): the detent profile, the input-shaft drag, the masses and J_i.
+/// parameters, and what chapter 6 names uncertain beyond it (docs/model.md, what is
+/// uncertain): the detent profile, the input-shaft drag, the masses and J_i.
 struct TruthFactors {
   double actuator_delay = 1.0;          // T_ad
   double valve_time_constant = 1.0;     // a_h

@@ -41,7 +41,7 @@ enum class SweepMode { kGrid, kMonteCarlo, kLatinHypercube, kOneAtATime };
 /// What every case computes.
 enum class SweepAnalysis { kClosedLoop, kMargins, kBoth };
 
-/// The `sweep` section (CONTRACTS.md "sweep").
+/// The `sweep` section (docs/commands/sweep.md).
 struct SweepParams {
   SweepMode mode = SweepMode::kGrid;
   int cases = 100;  // monte_carlo / latin_hypercube

@@ -80,11 +80,10 @@ struct TuneScheduleParams {
 /// The `tune` section.
 struct TuneParams {
   // Controlled random search (CRS2, global, seeded) with the exact-penalty route for the
-  // constraints. On the default tuning set (2026-12-14, 2-core machine) it reached 1.983 from the
-  // baseline's 2.644 (−25%) in 5000 evaluations, all gears engaged, margins kept; SBPLX reached
-  // 2.033 (−23%, 4756 evaluations), COBYLA with restarts 2.159 (−18%), MLSL+COBYLA 2.259, and
-  // Ipopt's finite-difference gradients were defeated by the small jumps of the sampled metrics
-  // (closing note of issue 5). The local methods stop in the first of many shallow minima.
+  // constraints: on the default tuning set it ended lower than SBPLX, COBYLA with restarts and
+  // MLSL+COBYLA, and the small jumps of the sampled metrics defeat Ipopt's finite-difference
+  // gradients (docs/studies/2026-12-14-tuning-solver-choice.md). The local methods stop in the
+  // first of many shallow minima.
   std::string solver = "nlopt:GN_CRS2_LM";
   // Shared evenly by the tunes of the ensemble (`ensemble`): 5000 each by default.
   int max_evaluations = 20000;
@@ -101,7 +100,7 @@ struct TuneParams {
   // masses, J_i, sensor) on the base scenario, from the tuning stream of `seed`.
   int monte_carlo_draws = 4;
   double monte_carlo_factor_low = 0.5;   // the spread of every factor (the thesis' ±50 %), cut to
-  double monte_carlo_factor_high = 1.5;  // the physical ranges of REFERENCE.md
+  double monte_carlo_factor_high = 1.5;  // the physical ranges of docs/reference.md
   // Held-out draws (an independent stream of `seed`), run after the solve with every built-in scenario.
   int validation_draws = 200;
   // An ensemble of `ensemble` tunes, each from its own seed (its tuning and screening draws, the
@@ -109,8 +108,7 @@ struct TuneParams {
   // run on `selection_draws` draws of a third stream of `seed`, independent of the tuning and the
   // validation draws; kept is the first usable one with the fewest engagements lost to the baseline
   // there, then the best mean objective there; only it is validated. One tune's outcome follows its
-  // path; over twelve seeds (2026-12-18, README, Tuning) one tune lost 54 held-out cases in total,
-  // −19.3 % mean objective, 8 of 12 usable; the ensemble of four 26, −21.8 %, 11 of 12. The tunes
+  // path; the ensemble evens that out (docs/studies/2026-12-22-tuning-ensemble.md). The tunes
   // share tune.max_evaluations and tune.max_time_s evenly.
   int ensemble = 4;
   int selection_draws = 60;
@@ -119,19 +117,18 @@ struct TuneParams {
   // on which it loses to the baseline join the tuning set and the solve resumes, at most
   // `generation_rounds` times. The budget (max_evaluations, max_time_s) is shared by the solves.
   // The solves after the first repair and refine its result with the local `refine_solver`: a
-  // new CRS2 population would spend most of its share on random points far from it (2026-12-16:
-  // its last solve, 373 evaluations, ended worse than its start). Three rounds, not two: the point
-  // of the last solve is never screened, and with two the default tune lost 5, 5 and 1 held-out
-  // cases on seeds 20090101, 2 and 3; with three 1, 3 and 1 (2026-12-17, evaluation-bounded runs).
+  // new CRS2 population would spend most of its share on random points far from it. Three rounds,
+  // not two: the point of the last solve is never screened, and with two the default tune lost
+  // more held-out cases (docs/studies/2026-12-16-robust-tuning-decisions.md).
   int generation_rounds = 3;
   std::string refine_solver = "nlopt:LN_COBYLA";
   int screening_draws = 40;
   int cases_added_per_round = 3;
   // CVaR of the case objectives, the mean of the worse half, is the default: the mean let the
-  // tuner trade a hard case for easy ones (2026-12-16: −22 % on 7 tuning cases, −0.5 % on the 211
-  // held-out ones, 44 of them lost); the worst case follows one case, the others stop mattering,
-  // and a draw no controller in the box engages would freeze it. The tail the CVaR weighs is
-  // where the generated cases land.
+  // tuner trade a hard case for easy ones (better on the tuning cases, not on the held-out ones:
+  // docs/studies/2026-12-16-robust-tuning-decisions.md); the worst case follows one case, the
+  // others stop mattering, and a draw no controller in the box engages would freeze it. The tail
+  // the CVaR weighs is where the generated cases land.
   Aggregation aggregation = Aggregation::kCvar;
   double cvar_level = 0.5;             // CVaR: mean of the worst (1 − level) share
   // Worst-case constraints over the tuning set: every gear engages, and the slip at lock, the

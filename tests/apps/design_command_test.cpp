@@ -103,8 +103,8 @@ TEST(DesignCommand, BadInputExitsTwoAndWritesNothing) {
   }
 }
 
-// Issue 14: a type-1 plant without dead time exited 3 ("integrating_model.L_s = 0"); every
-// result that can be computed is, and the rules that need a dead time say why they do not apply.
+// A type-1 plant without dead time: every result that can be computed is, and the rules that
+// need a dead time say why they do not apply (their L_s would be 0).
 TEST(DesignCommand, IntegratingPlantWithoutDelayRunsTheWholeAnalysis) {
   for (const char* domain : {"discrete", "continuous"}) {
     const std::string folder = MakeTempFolder("dctsync_design");

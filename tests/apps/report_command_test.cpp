@@ -32,7 +32,7 @@ std::string TuneOutput(const std::string& name) {
   return ReadText(dir + "/" + name);
 }
 
-// Small result files in the formats of CONTRACTS.md (hand-made but for the tune outputs).
+// Small result files in the formats of docs/formats.md (hand-made but for the tune outputs).
 void WriteFixtures(const std::string& dir) {
   WriteText(dir + "/metrics.json", R"({"dctsync_version": "0.1.0", "status": "ok", "scenario": "normal",
     "engagements": [{"gear": "positive", "engaged": true, "sync_time_s": 0.081, "peak_sync_force_N": 812.5}],

@@ -1,4 +1,4 @@
-// `dctsync reproduce` writes every REFERENCE.md row with its verdict.
+// `dctsync reproduce` writes every row of docs/reference.md with its verdict.
 
 #include <gtest/gtest.h>
 

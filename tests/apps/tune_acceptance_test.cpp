@@ -3,13 +3,12 @@
 // the tuner's own verdicts. The run is bounded by evaluations, not by the wall clock
 // (tune.max_time_s raised), so it gives the same result on every machine. Asserted: the
 // validation set is complete, every transport margin is kept, the result is usable (11 of 12 seeds
-// with the ensemble, README), it is no worse on the worst sync time, engagement time and sleeve
-// speed at sync, its mean objective is at least 20 % better (26.0 %), every lost case was rerun
-// longer, and the exit status says whether it lost a case the baseline engages. Printed, not
-// asserted: the lost cases (none for the default seed, 2026-12-18), and issue 12's criteria that do
-// not hold (issue 12 stays open): clean engagements (the thesis controller clashes in every case:
-// the slip regrows under the drag before the dog teeth) and the worst end-stop speed (0.964 against
-// 0.811 m/s).
+// with the ensemble, docs/studies/2026-12-22-tuning-ensemble.md), it is no worse on the worst sync
+// time, engagement time and sleeve speed at sync, its mean objective is at least 20 % better, every
+// lost case was rerun longer, and the exit status says whether it lost a case the baseline engages.
+// Printed, not asserted: the lost cases, and the acceptance criteria that do not hold yet
+// (docs/commands/tune.md): clean engagements (the thesis controller clashes in every case: the slip
+// regrows under the drag before the dog teeth) and the worst end-stop speed.
 // (Release only: the sanitizer pass of scripts/test.sh excludes TuneAcceptance.)
 
 #include <gtest/gtest.h>
@@ -67,23 +66,22 @@ TEST(TuneAcceptance, DefaultTuneOnTheHeldOutCases) {
   for (const auto& point : tune["operating_points"]) usable = usable && point["tuned_usable"].get<bool>();
   EXPECT_EQ(run.status, lost > 0 || !usable ? 1 : 0) << run.err;
   EXPECT_TRUE(usable);
-  // Issue 12 asks that none be lost; the default seed's ensemble loses none (2026-12-18), but a
-  // tune's path follows the last digits of its arithmetic (over twelve seeds 0–7 lost), so the
-  // count is printed, not asserted.
-  std::cout << "held-out cases lost: " << lost << " (issue 12 asks none)\n";
+  // The criterion asks that none be lost, but a tune's path follows the last digits of its
+  // arithmetic (docs/studies/2026-12-22-tuner-path-and-rounding.md), so the count is printed, not asserted.
+  std::cout << "held-out cases lost: " << lost << " (the criterion asks none)\n";
   for (const char* metric : {"worst_sync_time_s", "worst_engagement_time_s"})
     EXPECT_LE(Worst(tuned, metric), Worst(baseline, metric)) << metric;
   EXPECT_LE(Worst(tuned, "worst_sleeve_speed_at_sync_m_per_s"), Worst(baseline, "worst_sleeve_speed_at_sync_m_per_s"));
-  EXPECT_LE(tuned_sum, 0.8 * baseline_sum);  // issue 12: the mean objective at least 20 % better
+  EXPECT_LE(tuned_sum, 0.8 * baseline_sum);  // the mean objective at least 20 % better
   EXPECT_GE(tune["tuned"]["aggregate"]["min_gain_margin_dB"].get<double>(), 6.0);
   EXPECT_GE(tune["tuned"]["aggregate"]["min_phase_margin_deg"].get<double>(), 45.0);
   for (const char* metric : {"worst_sync_time_s", "worst_engagement_time_s", "worst_sleeve_speed_at_sync_m_per_s",
                              "worst_sleeve_speed_at_end_stop_m_per_s"})
     std::cout << metric << ": baseline " << Worst(baseline, metric) << ", tuned " << Worst(tuned, metric) << "\n";
-  std::cout << "not yet held: clean draws " << clean_draws << " of " << draws << " (issue 12 asks >= 95 %); worst "
+  std::cout << "not yet held: clean draws " << clean_draws << " of " << draws << " (the criterion asks >= 95 %); worst "
             << "end-stop speed tuned " << Worst(tuned, "worst_sleeve_speed_at_end_stop_m_per_s") << " vs baseline "
             << Worst(baseline, "worst_sleeve_speed_at_end_stop_m_per_s") << " m/s; mean objective "
-            << baseline_sum / tuned.size() << " -> " << tuned_sum / tuned.size() << " (issue 12 asks <= 0.8x)\n";
+            << baseline_sum / tuned.size() << " -> " << tuned_sum / tuned.size() << " (the criterion asks <= 0.8x)\n";
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Every study in examples/sweeps/ resolves and plans (its cases are run by hand: see the README).
+// Every study in examples/sweeps/ resolves and plans (its cases are run by hand: see docs/commands/sweep.md).
 
 #include <gtest/gtest.h>
 

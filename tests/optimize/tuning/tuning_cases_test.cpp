@@ -35,7 +35,7 @@ TEST(UncertaintySet, RangesAreTheSpreadCutToThePhysicalRanges) {
     EXPECT_DOUBLE_EQ(Named(set, name).low, 0.5) << name;
     EXPECT_DOUBLE_EQ(Named(set, name).high, 1.5) << name;
   }
-  // The cone stops where mu/sin(theta) = 0.95; masses and J_i stay inside REFERENCE.md's ranges.
+  // The cone stops where mu/sin(theta) = 0.95; masses and J_i stay inside the ranges of docs/reference.md.
   const double sin_theta = std::sin(nominal.synchronizer.cone_half_angle_deg * M_PI / 180.0);
   EXPECT_NEAR(Named(set, "cone_friction").high * nominal.synchronizer.cone_friction / sin_theta, 0.95, 1e-12);
   EXPECT_NEAR(Named(set, "fork_mass").low * nominal.fork.mass_kg, 0.3, 1e-12);         // 0.3 kg is the nominal

@@ -26,7 +26,7 @@ TEST(TuningProblem, MarginConstraintRejectsAnUnstableGainSet) {
   const config::Config base = Frozen();
   const std::vector<DesignVariable> vars = {{"controller.transport.before_sync.K_N_per_m", 1.0e3, 2.0e5}};
   const TuningProblem problem(base, NormalOnly(base), vars, GoalOf(base.tune), 1);
-  // T4: the largest stable K of the PID loop is ≈3.1e4 N/m (REFERENCE.md); 1e5 is far beyond it.
+  // T4: the largest stable K of the PID loop is ≈3.1e4 N/m (docs/reference.md); 1e5 is far beyond it.
   const auto unstable = problem.MarginConstraints({1.0e5});
   EXPECT_GT(unstable[0], 0.0);  // before_sync.gain_margin violated
   EXPECT_GT(unstable[1], 0.0);  // before_sync.phase_margin violated

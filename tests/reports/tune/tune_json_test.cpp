@@ -1,4 +1,4 @@
-// tune.json: the CONTRACTS.md fields at the top level, every operating point in full, null for
+// tune.json: the docs/formats.md fields at the top level, every operating point in full, null for
 // non-finite numbers, and nothing but the *wall_s fields depending on timing.
 
 #include "reports/tune/tune_json.hpp"

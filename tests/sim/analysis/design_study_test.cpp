@@ -1,4 +1,4 @@
-// The thesis' linear results (REFERENCE.md T1–T6) and the public reference loops, through the
+// The thesis' linear results (docs/reference.md T1–T6) and the public reference loops, through the
 // same analysis `dctsync design` runs.
 
 #include "sim/analysis/design_study.hpp"
@@ -81,7 +81,7 @@ config::Config UserLoops(const std::string& domain) {
 }
 
 TEST(DesignStudyUserPlant, OctaveMarginReferences) {
-  // GNU Octave control package margin test (REFERENCE.md), within 0.5%.
+  // GNU Octave control package margin test (docs/reference.md), within 0.5%.
   const auto continuous = RunDesignStudy(UserLoops("continuous"));
   const auto& mc = Loop(continuous, "P").analysis.margins;
   EXPECT_NEAR(*mc.gain_margin, 2.50, 0.005 * 2.50);
@@ -103,7 +103,7 @@ TEST(DesignStudyUserPlant, OctaveMarginReferences) {
   EXPECT_NEAR(discrete.ultimate->Ku, 1.412, 0.005 * 1.412);
 }
 
-// The Kalman loop of `dctsync design` (issue 15) on the defaults: present for each loop of the
+// The Kalman loop of `dctsync design` on the defaults: present for each loop of the
 // transport model, stable, its S and T at the plant input add to one; the model's delay error
 // (design.kalman_model_delay_factor) changes it and a user plant has none.
 TEST(DesignStudyPredictors, KalmanLoopOfTheTransportModelAndItsDelayError) {

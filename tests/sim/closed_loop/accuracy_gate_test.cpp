@@ -1,4 +1,4 @@
-// Accuracy gate of the plant integrator (issue 11): for every built-in scenario the closed-loop
+// Accuracy gate of the plant integrator: for every built-in scenario the closed-loop
 // metrics of the production integrator lie within 0.2 % of a reference solution computed with the
 // reference integrator (RK4 in every mode, simulation.free_motion = "rk4") at 1/16 of the step,
 // and every located event happens within 1e-5 s of the reference's.

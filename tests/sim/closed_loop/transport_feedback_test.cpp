@@ -1,7 +1,8 @@
-// Transport feedback options (issue 15) in the closed loop: each engages both gears of the normal
+// Transport feedback options in the closed loop: each engages both gears of the normal
 // case, and the Kalman predictor's feedback is nearer to the fork's position T_ad + T_cd later
 // than the measurement is, also with sensor noise (not with the 0.2 mm backlash of section 5.5:
-// there the model without backlash predicts worse than the measurement, see README).
+// there the model without backlash predicts worse than the measurement,
+// docs/studies/2026-12-22-delay-compensation.md).
 
 #include <gtest/gtest.h>
 
@@ -85,9 +86,9 @@ TEST(TransportFeedback, KalmanFeedbackIsNearerTheFuturePositionThanTheMeasuremen
 
 // With the sensor's noise and the 0.2 mm backlash of section 5.5 (which the filter's model does
 // not have, nor the end stops) the Kalman prediction stays bounded and both gears engage: it is
-// no farther from the future position than twice the measurement itself in RMS (README: 1.34
-// against 1.08 mm with backlash alone), and never farther than the model can move in T_ad + T_cd
-// beyond the true fork — at the fastest sleeve speed of the run plus the speed F_max/c the
+// no farther from the future position than twice the measurement itself in RMS (1.34 against
+// 1.08 mm with backlash alone, docs/studies/2026-12-22-delay-compensation.md), and never farther
+// than the model can move in T_ad + T_cd beyond the true fork — at the fastest sleeve speed of the run plus the speed F_max/c the
 // largest force request (A_1·p_max) gives the model — plus the backlash: a diverging filter would not.
 TEST(TransportFeedback, KalmanStaysBoundedAndEngagesWithSensorNoiseAndBacklash) {
   ClosedLoopOptions options;

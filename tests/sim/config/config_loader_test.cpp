@@ -33,7 +33,7 @@ TEST(ConfigDefaults, AreValidAndRoundTripThroughJson) {
   ApplyPatch(dumped, "dump", reloaded);
   EXPECT_EQ(WriteJson(reloaded.config), dumped);
   EXPECT_TRUE(dumped.contains("seed"));
-  // The fixed paths of CONTRACTS.md exist.
+  // The fixed paths of docs/formats.md (the configuration) exist.
   for (const char* pointer : {"/controller/sample_time_s", "/controller/control_delay_samples",
                               "/plant/hydraulics/delay_s", "/plant/hydraulics/valve_time_constant_s",
                               "/plant/hydraulics/max_pressure_Pa", "/plant/hydraulics/area_1_m2",

@@ -1,4 +1,4 @@
-// Kalman predictor (issue 15): steady-state gain against an independent DARE solution, and exact
+// Kalman predictor: steady-state gain against an independent DARE solution, and exact
 // prediction of a linear plant's future position with a perfect model and no noise.
 #include <gtest/gtest.h>
 

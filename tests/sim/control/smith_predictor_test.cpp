@@ -1,4 +1,4 @@
-// Smith predictor (issue 15): with a perfect model the loop behaves as the delay-free loop.
+// Smith predictor: with a perfect model the loop behaves as the delay-free loop.
 #include <gtest/gtest.h>
 
 #include <algorithm>
