@@ -46,6 +46,10 @@ std::pair<double, double> FrequencyFunction::NaturalRangeOf(const std::vector<st
   return {lo, hi};
 }
 
+double DelayPhaseSpan_rad(const FrequencyFunction& f) {
+  return f.IsDiscrete() || f.delay_s == 0.0 ? 0.0 : f.delay_s * f.NaturalRange().second;
+}
+
 FrequencyFunction ToFrequencyFunction(const TransferFunction& g) {
   ValidateStructure(g);
   return {g.num, g.den, g.input_delay_s, 0.0};

@@ -32,6 +32,14 @@ struct FrequencyFunction {
   std::pair<double, double> NaturalRangeOf(const std::vector<std::complex<double>>& roots) const;
 };
 
+/// Largest delay phase ω·delay_s over the analysed band of a continuous loop: every algorithm
+/// on a delayed loop (margins, k_max, stabilizing regions) samples this phase finely, so its
+/// cost grows with it; 10⁴ rad is 10⁵ margin-grid points.
+inline constexpr double kMaxDelayPhaseSpan_rad = 1.0e4;
+
+/// Returns delay_s times the top of NaturalRange() for a continuous model, 0 for a discrete one.
+double DelayPhaseSpan_rad(const FrequencyFunction& f);
+
 /// Returns the roots NaturalRange considers of p: p.Roots(), or none when p is constant after trimming.
 std::vector<std::complex<double>> DynamicsRoots(const Polynomial& p);
 

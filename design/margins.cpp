@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <Eigen/Eigenvalues>
@@ -15,6 +16,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDegPerRad = 180.0 / kPi;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Returns the argument of the peak of f over the grid (values[i] = f(grid[i])), refined between the neighbours.
 std::pair<double, double> Peak(const std::function<double(double)>& f, const std::vector<double>& grid,
@@ -25,6 +27,17 @@ std::pair<double, double> Peak(const std::function<double(double)>& f, const std
   const double w = MaximizeGolden(f, grid[best - 1], grid[best + 1]);
   const double at_w = f(w);
   return at_w > values[best] ? std::pair{w, at_w} : std::pair{grid[best], values[best]};
+}
+
+// lim sup over ω → ∞ of |S − 1/2| of a continuous loop: 1/2 when L(j∞) is 0 or infinite;
+// |1 − ℓ|/(2|1 + ℓ|) for L(j∞) = ℓ without delay; (1 + |ℓ|)/(2|1 − |ℓ||) with a delay, whose
+// phase ωτ sweeps every angle.
+double DiskPeakAtInfinity(const FrequencyFunction& loop) {
+  const Polynomial num = loop.num.Trimmed(), den = loop.den.Trimmed();
+  if (num.Degree() != den.Degree()) return 0.5;
+  const double l = num.Leading() / den.Leading();
+  if (loop.delay_s == 0.0) return std::abs(1.0 - l) / (2.0 * std::abs(1.0 + l));
+  return (1.0 + std::abs(l)) / (2.0 * std::abs(1.0 - std::abs(l)));
 }
 
 // p(−x): the coefficient of x^i times (−1)^i.
@@ -282,9 +295,13 @@ Margins ComputeMargins(const FrequencyFunction& loop, const MarginGridSamples& s
   };
   std::tie(m.ms_frequency_rad_per_s, m.ms) = peak([](std::complex<double> l) { return 1.0 / std::abs(1.0 + l); });
   std::tie(m.mt_frequency_rad_per_s, m.mt) = peak([](std::complex<double> l) { return std::abs(l / (1.0 + l)); });
-  // S − 1/2 = (1 − L)/(2(1 + L)); its peak sets the symmetric disk margin.
-  const auto [disk_w, disk_peak] =
-      peak([](std::complex<double> l) { return std::abs((1.0 - l) / (2.0 * (1.0 + l))); });
+  // S − 1/2 = (1 − L)/(2(1 + L)); its supremum, the limit ω → ∞ of a continuous loop included,
+  // sets the symmetric disk margin.
+  auto [disk_w, disk_peak] = peak([](std::complex<double> l) { return std::abs((1.0 - l) / (2.0 * (1.0 + l))); });
+  if (!discrete) {
+    const double at_infinity = DiskPeakAtInfinity(loop);
+    if (at_infinity > disk_peak) std::tie(disk_w, disk_peak) = std::pair{kInfinity, at_infinity};
+  }
   m.disk = DiskMarginFromAlpha(1.0 / disk_peak, disk_w);
   return m;
 }

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <complex>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "design/frequency_function.hpp"
+#include "design/root_locus.hpp"
 #include "design/margins.hpp"
 #include "design/scalar_solvers.hpp"
 #include "design/stability.hpp"
@@ -39,6 +41,8 @@ struct Family {
   std::vector<Line> lines;
   std::function<bool(const PidController&)> stable;
   std::function<bool(const PidController&)> meets;
+  // The gain limit of the ray K·C(1, K_i, K_d)·P, the boundary gains beyond any window included.
+  std::function<GainLimit(double Ki)> ray_gain_limit;
   double Kd_s = 0.0;
 };
 
@@ -319,6 +323,23 @@ std::vector<std::pair<double, double>> IntervalsAlong(const Family& f, const std
     if (!intervals.empty() && intervals.back().second == cuts[i - 1]) intervals.back().second = cuts[i];
     else intervals.emplace_back(cuts[i - 1], cuts[i]);
   }
+  // An interval reaching the last cut, stable just beyond it (the window's end, not a crossing),
+  // goes on to the first boundary gain of the ray after which the loop is unstable, or for ever.
+  const double top = cuts.back();
+  if (intervals.empty() || intervals.back().second != top || !f.stable({top * (1.0 + 1e-6), Ki, f.Kd_s}))
+    return intervals;
+  std::vector<double> beyond;
+  for (double g : f.ray_gain_limit(Ki).boundary_gains)
+    if (g > top) beyond.push_back(g);
+  double end = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < beyond.size(); ++i) {
+    const double probe = i + 1 < beyond.size() ? 0.5 * (beyond[i] + beyond[i + 1]) : 2.0 * beyond[i];
+    if (!f.stable({probe, Ki, f.Kd_s})) {
+      end = beyond[i];
+      break;
+    }
+  }
+  intervals.back().second = end;
   return intervals;
 }
 
@@ -418,6 +439,7 @@ std::vector<StabilityRegion> ComputeStabilityRegions(const DiscreteTransferFunct
              {"real_root_z_minus_1", 2 * T * dp(-1.0), (2 * T + 4 * Kd) * np(-1.0), T * T * np(-1.0)}};
   if (f.lines[1].cx == 0.0 && f.lines[1].cy == 0.0) f.lines.pop_back();
   f.stable = [=](const PidController& c) { return IsClosedLoopStable(Series(DiscretePid(c, T), path)); };
+  f.ray_gain_limit = [=](double Ki) { return LargestStableGain(Series(DiscretePid({1.0, Ki, Kd}, T), path)); };
   f.meets = MarginTest([=](const PidController& c) { return ComputeMargins(Series(DiscretePid(c, T), path), ScreeningMargins(options)); },
                        options);
   return Compute(f, loops, options);
@@ -453,6 +475,7 @@ std::vector<StabilityRegion> ComputeStabilityRegions(const TransferFunction& pla
     f.lines.push_back({"infinite_root", tau > 0.0 ? -std::abs(ratio) : ratio, 1.0, 0.0});
   }
   f.stable = [=](const PidController& c) { return IsClosedLoopStable(Series(ContinuousPid(c), plant)); };
+  f.ray_gain_limit = [=](double Ki) { return LargestStableGain(Series(ContinuousPid({1.0, Ki, Kd}), plant)); };
   f.meets = MarginTest([=](const PidController& c) { return ComputeMargins(Series(ContinuousPid(c), plant), ScreeningMargins(options)); },
                        options);
   return Compute(f, loops, options);

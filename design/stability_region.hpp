@@ -39,7 +39,8 @@ struct StabilityRegion {
   /// Extent of each set (min/max K and max K_i over its boundary); nullopt when empty.
   std::optional<std::pair<double, double>> K_range, margin_K_range;
   std::optional<double> Ki_max_per_s, margin_Ki_max_per_s;
-  /// Stabilizing K intervals along K_i = the loop's K_i (only for K_i > 0).
+  /// Stabilizing K intervals along K_i = the loop's K_i (only for K_i > 0); the last ends at
+  /// infinity when the loop is stable for every larger K.
   std::vector<std::pair<double, double>> K_intervals;
   bool loop_inside = false;         ///< the loop's own (K, K_i) is stabilizing
   bool loop_meets_margins = false;  ///< and meets both margins

@@ -59,6 +59,28 @@ TEST(DiskMargin, DiscreteDelayedLoopMatchesDenseSearch) {
   EXPECT_LT(*m.disk.gain_upper, *m.gain_margin);
 }
 
+// L = k/(s + 1), k > 0: (1 − L)/(1 + L) = (jω + 1 − k)/(jω + 1 + k), whose magnitude rises
+// monotonically from |1 − k|/(1 + k) to 1 as ω → ∞: the supremum of |S − 1/2| is the limit 1/2
+// at infinity, α = 2 exactly, never more (the finite grid alone stops short of it).
+TEST(DiskMargin, StrictlyProperLoopTakesTheLimitAtInfinity) {
+  for (double k : {0.1, 1.0, 3.0, 50.0}) {
+    const Margins m = ComputeMargins(TransferFunction{{k}, {1.0, 1.0}, 0.0});
+    EXPECT_DOUBLE_EQ(m.disk.alpha, 2.0) << "k = " << k;
+    EXPECT_FALSE(m.disk.gain_upper) << "k = " << k;  // α = 2: every gain above 1 is tolerated
+  }
+  // With an input delay L(j∞) is still 0: α <= 2.
+  const Margins delayed = ComputeMargins(TransferFunction{{0.5}, {1.0, 1.0}, 0.2});
+  EXPECT_LE(delayed.disk.alpha, 2.0);
+}
+
+// L = ℓ·e^{−sτ}, 0 < ℓ < 1: |S − 1/2| = |1 − ℓe^{−jωτ}|/(2|1 + ℓe^{−jωτ}|) peaks where the phase
+// is π, at (1 + ℓ)/(2(1 − ℓ)): α = 2(1 − ℓ)/(1 + ℓ), 2/3 for ℓ = 1/2, attained at ω = π/τ and at
+// every odd multiple, up to infinity.
+TEST(DiskMargin, BiproperDelayedLoopClosedForm) {
+  const Margins m = ComputeMargins(TransferFunction{{0.5}, {1.0}, 1.0});
+  EXPECT_NEAR(m.disk.alpha, 2.0 / 3.0, 1e-9);
+}
+
 TEST(DiskMargin, UnstableLoopHasNone) {
   // 24/((s+1)(s+2)(s+3)) at gain 4 is beyond its gain margin 2.5.
   const LoopAnalysis a = AnalyzeLoop(TransferFunction{{24.0}, {1.0, 6.0, 11.0, 6.0}, 0.0}, PidController{4.0, 0.0, 0.0});

@@ -32,6 +32,26 @@ double MaxRealPart(const TransferFunction& plant, double K, double Ki, double Kd
   return r;
 }
 
+// PI on 1/(s + 1): s² + (1 + K)s + K·K_i is Hurwitz for every K > 0, K_i > 0, so the stabilizing
+// K interval along K_i has no upper end (written null in design.json, as k_max is).
+TEST(StabilityRegion, UnboundedKIntervalEndsAtInfinity) {
+  const TransferFunction plant{{1.0}, {1.0, 1.0}, 0.0};
+  const StabilityRegion r = ComputeStabilityRegion(plant, {1.0, 0.5, 0.0});
+  ASSERT_EQ(r.K_intervals.size(), 1u);
+  EXPECT_TRUE(std::isinf(r.K_intervals.front().second));
+  EXPECT_EQ(LargestStableGain(Series(ContinuousPid({1.0, 0.5, 0.0}), plant)).status, GainLimitStatus::kUnlimited);
+}
+
+// PI on 1/(s + 1)³: s⁴ + 3s³ + 3s² + (1 + K)s + K·K_i. Routh: K < 8 and (8 − K)(1 + K) > 9K·K_i;
+// at K_i = 0.1, K² − 6.1K − 8 < 0, K < (6.1 + √69.21)/2 = 7.20965... The interval ends there even
+// when the loop's own K (0.05) puts the traced window far below it.
+TEST(StabilityRegion, KIntervalBeyondTheWindowEndsAtTheRouthLimit) {
+  const TransferFunction plant{{1.0}, {1.0, 3.0, 3.0, 1.0}, 0.0};
+  const StabilityRegion r = ComputeStabilityRegion(plant, {0.05, 0.1, 0.0});
+  ASSERT_FALSE(r.K_intervals.empty());
+  EXPECT_NEAR(r.K_intervals.back().second, (6.1 + std::sqrt(6.1 * 6.1 + 32.0)) / 2.0, 1e-6);
+}
+
 // PI on 1/(s + 1)²: s³ + 2s² + (1 + K)s + K·K_i. Routh: stable iff K·K_i > 0 and
 // 2(1 + K) > K·K_i, so the complex-root boundary is K_i = 2(1 + K)/K (ω² = 1 + K) and K_i = 0
 // the real-root one; the margin copies of the first are K_i = 2(1 + γK)/(γK), γ = 10^{GM/20}.
