@@ -1,7 +1,6 @@
 // `dctsync design`: linear analysis of the transport loop (or a user plant).
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -9,6 +8,7 @@
 #include "reports/design/design_html.hpp"
 #include "reports/design/design_report.hpp"
 #include "reports/io/atomic_file.hpp"
+#include "sim/config/input_limits.hpp"
 
 namespace dctsync::apps {
 namespace {
@@ -18,9 +18,11 @@ namespace {
 std::optional<reports::TunedPoint> TunedPointBeside(const std::filesystem::path& folder) {
   const auto path = folder / "tune.json";
   if (!std::filesystem::exists(path)) return std::nullopt;
-  std::ifstream in(path);
-  const auto tune = config::Json::parse(in, nullptr, false);
-  const auto point = tune.is_discarded() ? std::nullopt : reports::TunedPointOf(tune);
+  std::optional<reports::TunedPoint> point;
+  try {
+    point = reports::TunedPointOf(config::ParseJsonText(config::ReadInputFile(path), path.string()));
+  } catch (const config::InputError&) {
+  }
   if (!point) std::cerr << "dctsync design: " << path.string() << " holds no tuned before-sync PID; not marked\n";
   return point;
 }

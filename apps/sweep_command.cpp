@@ -3,10 +3,8 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "apps/cli_common.hpp"
 #include "optimize/sweep/merge.hpp"
@@ -17,6 +15,7 @@
 #include "reports/sweep/sweep_html.hpp"
 #include "reports/sweep/sweep_summary.hpp"
 #include "sim/config/format.hpp"
+#include "sim/config/input_limits.hpp"
 
 namespace dctsync::apps {
 namespace {
@@ -29,13 +28,6 @@ struct SweepFlags {
   std::optional<std::string> shard;
   std::vector<std::string> merge;
 };
-
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
 
 // Shows cases done, cases per second, time left and failures on one stderr line, 4 times a second.
 std::function<void(const sw::SweepProgress&)> StderrProgress() {
@@ -53,7 +45,7 @@ std::function<void(const sw::SweepProgress&)> StderrProgress() {
 // Writes summary.json and sweep.html from results.csv as it is on disk; returns the summary.
 config::Json WriteSummaryAndReport(const std::filesystem::path& folder, const config::Json& config,
                                    const reports::SweepTiming& timing) {
-  const auto results = reports::html::ParseCsv(ReadFile(folder / sw::kResultsFile), (folder / sw::kResultsFile).string());
+  const auto results = reports::html::ParseCsv(config::ReadInputFile(folder / sw::kResultsFile), (folder / sw::kResultsFile).string());
   const config::Json summary = reports::SweepSummaryJson(results, config, timing);
   reports::WriteOutputs(folder, {{"summary.json", summary.dump(2) + "\n"}, {"sweep.html", reports::SweepHtml(results, summary)}});
   return summary;
@@ -74,11 +66,11 @@ int Merge(const CommonOptions& options, const std::vector<std::string>& dirs) {
   reports::SweepTiming timing;  // the shards ran side by side: the longest one's wall time
   for (const auto& shard : shards)
     if (std::filesystem::is_regular_file(shard / "summary.json")) {
-      const auto s = config::Json::parse(ReadFile(shard / "summary.json"));
+      const auto s = config::ParseJsonText(config::ReadInputFile(shard / "summary.json"), (shard / "summary.json").string());
       timing.wall_s = std::max(timing.wall_s, s.value("wall_s", 0.0));
       timing.cases_run += s.value("cases_run", std::size_t{0});
     }
-  const auto run = config::Json::parse(ReadFile(out / sw::kRunFile));
+  const auto run = config::ParseJsonText(config::ReadInputFile(out / sw::kRunFile), (out / sw::kRunFile).string());
   return Finish(WriteSummaryAndReport(out, run.at("config"), timing), out);
 }
 

@@ -1,7 +1,9 @@
 #include "optimize/sweep/merge.hpp"
 
+#include "sim/config/config_loader.hpp"
+#include "sim/config/input_limits.hpp"
+
 #include <fstream>
-#include <sstream>
 
 namespace dctsync::optimize::sweep {
 namespace {
@@ -63,8 +65,8 @@ RunIdentity MergeShards(const std::vector<std::filesystem::path>& shards, const 
   RunIdentity merged = first;
   merged.shard = {};
   std::filesystem::create_directories(out);
-  std::ifstream run_file(shards[0] / kRunFile);
-  const config::Json run = config::Json::parse(run_file);
+  const auto run_path = shards[0] / kRunFile;
+  const config::Json run = config::ParseJsonText(config::ReadInputFile(run_path), run_path.string());
   write_atomically(out / kResultsFile, text);
   write_atomically(out / kRunFile, merged.ToJson(run.at("config")).dump(2) + "\n");
   return merged;

@@ -1,13 +1,14 @@
 #include "optimize/sweep/results_file.hpp"
 
+#include "sim/config/config_loader.hpp"
+#include "sim/config/input_limits.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace dctsync::optimize::sweep {
@@ -34,13 +35,6 @@ std::string Header(const std::vector<std::string>& columns) {
   std::string line;
   for (const auto& c : columns) line.append(line.empty() ? "" : ",").append(c);
   return line + "\n";
-}
-
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
 }
 
 [[noreturn]] void SystemError(const std::string& what, const std::filesystem::path& path) {
@@ -93,7 +87,7 @@ RunIdentity RunIdentity::Read(const std::filesystem::path& folder) {
   if (!std::filesystem::is_regular_file(path))
     throw InputError(path.string() + ": missing; " + folder.string() + " holds no results of `dctsync sweep`");
   try {
-    const Json j = Json::parse(ReadAll(path));
+    const Json j = config::ParseJsonText(config::ReadInputFile(path), path.string());
     RunIdentity id;
     id.config_hash = j.at("config_hash").get<std::string>();
     id.cases = j.at("cases").get<std::size_t>();
@@ -131,7 +125,7 @@ ResultsAppender::ResultsAppender(const std::filesystem::path& folder, const RunI
     if (!difference.empty())
       throw InputError((folder / kRunFile).string() + ": --resume of a different run (" + difference +
                        "); run without --resume to start afresh, or use another --out");
-    const std::string text = has_results ? ReadAll(path_) : "";
+    const std::string text = has_results ? config::ReadInputFile(path_) : "";
     if (text.compare(0, header.size(), header) == 0) {
       // Complete lines only, then whole cases only, each row where the order puts it.
       std::size_t at = header.size(), rows = 0, row_failed = 0, case_end = at, failed_at_case_end = 0;

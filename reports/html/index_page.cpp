@@ -1,9 +1,7 @@
 #include "reports/html/index_page.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <functional>
-#include <sstream>
 
 #include "reports/design/design_html.hpp"
 #include "reports/html/csv_table.hpp"
@@ -13,7 +11,9 @@
 #include "reports/html/trace_section.hpp"
 #include "reports/tune/tune_comparison.hpp"
 #include "reports/tune/tune_html.hpp"
+#include "sim/config/config_loader.hpp"
 #include "sim/config/input_error.hpp"
+#include "sim/config/input_limits.hpp"
 
 namespace dctsync::reports::html {
 namespace {
@@ -32,21 +32,7 @@ constexpr const char* kCompanions[] = {"design.md", "design.html", "reproduction
                                        "gain_table.md", "tune.html", "index.html", "sweep.html",
                                        "sweep_run.json"};
 
-Json ParseJson(const std::string& text, const std::string& path) {
-  try {
-    return Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw config::InputError(path + ": not valid JSON: " + e.what());
-  }
-}
-
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw config::InputError(path.string() + ": cannot read the file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+Json ParseJson(const std::string& text, const std::string& path) { return config::ParseJsonText(text, path); }
 
 void AddJsonFile(HtmlPage& page, const std::string& text, const std::string& path) {
   AddJsonSections(page, ParseJson(text, path), path, 3);
@@ -81,7 +67,7 @@ const std::vector<ResultKind>& Kinds() {
          const auto summary_path = std::filesystem::path(path).parent_path() / "summary.json";
          std::optional<Json> summary;
          if (std::filesystem::is_regular_file(summary_path))
-           summary = ParseJson(ReadFile(summary_path), summary_path.string());
+           summary = ParseJson(config::ReadInputFile(summary_path), summary_path.string());
          AddSweepSection(page, ParseCsv(text, path), path, 3, summary ? &*summary : nullptr);
        }},
   };
@@ -95,7 +81,7 @@ std::vector<std::pair<std::string, Json>> TuneRunsBelow(const std::filesystem::p
   for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
     const auto path = entry.path() / "tune.json";
     if (!entry.is_directory(error) || !std::filesystem::is_regular_file(path, error)) continue;
-    const Json tune = ParseJson(ReadFile(path), path.string());
+    const Json tune = ParseJson(config::ReadInputFile(path), path.string());
     if (!tune.is_object() || !tune.contains("validation"))
       throw config::InputError(path.string() + ": not a tune.json of dctsync tune (no \"validation\")");
     runs.emplace_back(entry.path().filename().string(), tune);
@@ -127,7 +113,7 @@ std::string IndexHtml(const std::filesystem::path& folder) {
     ++found;
     page.Heading(kind.heading);
     try {
-      kind.add(page, ReadFile(path), path.string());
+      kind.add(page, config::ReadInputFile(path), path.string());
     } catch (const Json::exception& e) {  // a field missing or of the wrong type
       throw config::InputError(path.string() + ": malformed: " + e.what());
     }

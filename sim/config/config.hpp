@@ -1,6 +1,7 @@
 #pragma once
 // The whole resolved configuration of a dctsync run (CONTRACTS.md "Configuration").
 
+#include <algorithm>
 #include <cstdint>
 
 #include "sim/config/fields.hpp"
@@ -41,6 +42,27 @@ struct Config {
   void Check(const Checker& c) const {
     sim::CheckAgainstPlant(controller, plant, "controller", c.sources());
     sim::CheckTruePlant(plant, scenario.truth, c.sources());
+    CheckWorkBudget(c);
+  }
+
+ private:
+  // The simulation's size, which no single field's rule bounds: steps and trace rows.
+  void CheckWorkBudget(const Checker& c) const {
+    const double duration_s = scenario.duration_s;
+    const double step_s = std::min(simulation.max_step_s, controller.sample_time_s);
+    const double steps = duration_s / step_s;
+    if (steps > sim::kMaxSimulationSteps)
+      throw InputError(SourceOf(c.sources(), "scenario.duration_s") + ": scenario.duration_s = " + FormatNumber(duration_s) +
+                       " s over a step of " + FormatNumber(step_s) + " s (the smaller of simulation.max_step_s and " +
+                       "controller.sample_time_s) asks for " + FormatNumber(steps) + " integration steps; must be <= " +
+                       FormatNumber(sim::kMaxSimulationSteps) + " (the limit on simulation steps)");
+    const double row_s = simulation.trace_interval_s > 0.0 ? simulation.trace_interval_s : controller.sample_time_s;
+    const double rows = duration_s / row_s;
+    if (rows > sim::kMaxTraceRows)
+      throw InputError(SourceOf(c.sources(), "simulation.trace_interval_s") + ": simulation.trace_interval_s = " +
+                       FormatNumber(simulation.trace_interval_s) + " s over scenario.duration_s = " +
+                       FormatNumber(duration_s) + " s asks for " + FormatNumber(rows) + " trace rows; must be <= " +
+                       FormatNumber(sim::kMaxTraceRows) + " (the limit on trace rows)");
   }
 };
 

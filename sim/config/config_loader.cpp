@@ -1,39 +1,167 @@
 #include "sim/config/config_loader.hpp"
 
+#include "sim/config/input_limits.hpp"
 #include "sim/control/transport_gains.hpp"
 
 #include <cmath>
-#include <fstream>
+#include <iterator>
 #include <sstream>
+#include <unordered_map>
 
 namespace dctsync::config {
 
-Json ParseJsonText(const std::string& text, const std::string& source) {
-  try {
-    return Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    // nlohmann reports the byte offset; convert it to line and column for the user.
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') ++line, column = 1;
-      else ++column;
-    }
-    std::string what = e.what();
-    const auto colon = what.rfind(": ");
-    throw InputError(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                     ": malformed JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
-  } catch (const Json::out_of_range& e) {
-    throw InputError(source + ": a number is out of range (not finite): " + e.what());
+namespace {
+
+/// Text that is not JSON syntax (as opposed to JSON the strict reader refuses).
+class MalformedJson : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+/// A character pointer that records how far the JSON lexer has read, so that SAX events know their line.
+struct TrackedChar {
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+
+  const char* at;
+  const char** furthest;
+
+  reference operator*() const { return *at; }
+  TrackedChar& operator++() {
+    *furthest = ++at;
+    return *this;
   }
+  TrackedChar operator++(int) {
+    TrackedChar before = *this;
+    ++*this;
+    return before;
+  }
+  bool operator==(const TrackedChar& other) const { return at == other.at; }
+};
+
+/// Returns "line:column" of byte `offset` of `text` (both from 1).
+std::string LineColumn(const std::string& text, std::size_t offset) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') ++line, column = 1;
+    else ++column;
+  }
+  return std::to_string(line) + ":" + std::to_string(column);
 }
 
-Json ReadJsonFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file (does it exist and is it readable?)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return ParseJsonText(buffer.str(), path);
+/// Builds the document from nlohmann's SAX events, refusing a key given twice in one object and
+/// nesting deeper than kMaxJsonDepth before either can cost memory or stack.
+class StrictJsonBuilder {
+ public:
+  StrictJsonBuilder(const std::string& text, const std::string& source, const char** furthest)
+      : text_(text), source_(source), furthest_(furthest) {}
+
+  bool null() { return Put(nullptr); }
+  bool boolean(bool b) { return Put(b); }
+  bool number_integer(Json::number_integer_t n) { return Put(n); }
+  bool number_unsigned(Json::number_unsigned_t n) { return Put(n); }
+  bool number_float(Json::number_float_t x, const std::string&) { return Put(x); }
+  bool string(std::string& s) { return Put(std::move(s)); }
+  bool binary(Json::binary_t& b) { return Put(std::move(b)); }
+  bool start_object(std::size_t) { return Open(Json::object()); }
+  bool start_array(std::size_t) { return Open(Json::array()); }
+  bool end_object() { return Close(); }
+  bool end_array() { return Close(); }
+  bool key(std::string& name) {
+    Level& level = open_.back();
+    const std::size_t line = CurrentLine();
+    const auto [it, inserted] = level.key_lines.emplace(name, line);
+    if (!inserted)
+      throw InputError(source_ + ":" + std::to_string(line) + ": " + JoinPath(level.path, name) + ": key '" + name +
+                       "' given twice in one object (lines " + std::to_string(it->second) + " and " +
+                       std::to_string(line) + "); which one is meant is ambiguous, keep one");
+    key_ = std::move(name);
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
+    const std::string where = source_ + ":" + LineColumn(text_, position == 0 ? 0 : position - 1);
+    std::string what = e.what();
+    const auto colon = what.rfind(": ");
+    if (dynamic_cast<const Json::out_of_range*>(&e))
+      throw InputError(where + ": a number is out of range; must be a finite number (" + what + ")");
+    throw MalformedJson(where + ": malformed JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
+  }
+
+  Json Take() { return std::move(root_); }
+
+ private:
+  /// One open object or array: where it is, and for an object the line of each key.
+  struct Level {
+    Json* value;
+    std::string path;
+    std::unordered_map<std::string, std::size_t> key_lines;
+  };
+
+  template <class V>
+  bool Put(V&& v) {
+    Place(Json(std::forward<V>(v)));
+    return true;
+  }
+  // Appends to the open container without a key search (ordered_json's own insert is linear).
+  Json& Place(Json value) {
+    if (open_.empty()) return root_ = std::move(value);
+    Json& parent = *open_.back().value;
+    if (parent.is_array()) {
+      auto& array = parent.get_ref<Json::array_t&>();
+      array.push_back(std::move(value));
+      return array.back();
+    }
+    auto& object = parent.get_ref<Json::object_t&>();
+    object.Container::emplace_back(key_, std::move(value));
+    return object.Container::back().second;
+  }
+  bool Open(Json empty) {
+    if (open_.size() >= kMaxJsonDepth)
+      throw InputError(source_ + ":" + std::to_string(CurrentLine()) + ": JSON nested deeper than " +
+                       std::to_string(kMaxJsonDepth) + " levels (the limit on JSON nesting depth)");
+    std::string path;
+    if (!open_.empty()) {
+      const Level& parent = open_.back();
+      path = parent.value->is_array() ? parent.path + "[" + std::to_string(parent.value->size()) + "]"
+                                      : JoinPath(parent.path, key_);
+    }
+    Json& placed = Place(std::move(empty));
+    open_.push_back({&placed, std::move(path), {}});
+    return true;
+  }
+  bool Close() {
+    open_.pop_back();
+    return true;
+  }
+  std::size_t CurrentLine() {
+    const std::size_t upto = static_cast<std::size_t>(*furthest_ - text_.data());
+    for (; counted_ < upto; ++counted_) line_ += text_[counted_] == '\n';
+    return line_;
+  }
+
+  const std::string& text_;
+  const std::string& source_;
+  const char** furthest_;
+  Json root_;
+  std::vector<Level> open_;
+  std::string key_;
+  std::size_t counted_ = 0;
+  std::size_t line_ = 1;
+};
+
+}  // namespace
+
+Json ParseJsonText(const std::string& text, const std::string& source) {
+  const char* furthest = text.data();
+  StrictJsonBuilder builder(text, source, &furthest);
+  Json::sax_parse(TrackedChar{text.data(), &furthest}, TrackedChar{text.data() + text.size(), &furthest}, &builder);
+  return builder.Take();
 }
+
+Json ReadJsonFile(const std::string& path) { return ParseJsonText(ReadInputFile(path), path); }
 
 void ApplyPatch(const Json& patch, const std::string& source, ResolvedConfig& resolved) {
   ReadJson(patch, resolved.config, "", source, resolved.sources);
@@ -68,13 +196,13 @@ void ApplySet(const std::string& assignment, ResolvedConfig& resolved) {
     throw InputError(source + ": expected PATH=VALUE, e.g. plant.hydraulics.delay_s=0.008");
   const std::string path = assignment.substr(0, equals);
   const std::string text = assignment.substr(equals + 1);
+  // Not JSON syntax: a plain string such as a scenario name. JSON with an overflowing number, a
+  // key given twice or nesting too deep is an error.
   Json value;
   try {
-    value = Json::parse(text);
-  } catch (const Json::parse_error&) {
-    value = text;  // not JSON: a plain string such as a scenario name
-  } catch (const Json::out_of_range&) {
-    throw InputError(source + ": " + path + " = " + text + "; must be a finite number");
+    value = ParseJsonText(text, source);
+  } catch (const MalformedJson&) {
+    value = text;
   }
   // The patch names only the assigned leaf; a list element patches a copy of its whole list,
   // because list elements are read onto defaults.
@@ -122,7 +250,10 @@ ResolvedConfig ResolveConfig(const ConfigRequest& request,
     if (!patch) throw InputError("--scenario " + *request.scenario_name + ": unknown scenario (see `dctsync scenarios`)");
     ApplyPatch(*patch, "scenario '" + *request.scenario_name + "'", resolved);
   }
-  if (request.config_file) ApplyPatch(ReadJsonFile(*request.config_file), *request.config_file, resolved);
+  if (request.config_file) {
+    const std::string& name = *request.config_file;
+    ApplyPatch(request.config_text ? ParseJsonText(*request.config_text, name) : ReadJsonFile(name), name, resolved);
+  }
   for (const auto& assignment : request.sets) ApplySet(assignment, resolved);
   Validate(resolved.config, "", resolved.sources);
   ResolveDerivedFields(resolved);

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -115,12 +116,15 @@ class JsonReader {
   void Integer(const char* name, I& x, const Rule& = {}, const char* unit = "") {
     if (const Json* j = Take(name)) {
       if (!j->is_number_integer()) Fail(name, "expected an integer" + Unit(unit), *j);
-      if constexpr (std::is_unsigned_v<I>) {
-        if (j->is_number_unsigned() || j->get<long long>() >= 0) { x = j->get<I>(); return; }
+      if (std::is_unsigned_v<I> && !j->is_number_unsigned() && j->get<std::int64_t>() < 0)
         Fail(name, "expected a non-negative integer", *j);
-      } else {
-        x = j->get<I>();
-      }
+      const bool fits = j->is_number_unsigned() ? std::in_range<I>(j->get<std::uint64_t>())
+                                                : std::in_range<I>(j->get<std::int64_t>());
+      if (!fits)
+        Fail(name, "expected an integer between " + std::to_string(std::numeric_limits<I>::min()) + " and " +
+                       std::to_string(std::numeric_limits<I>::max()),
+             *j);
+      x = j->get<I>();
     }
   }
   void Flag(const char* name, bool& x) {
@@ -307,6 +311,10 @@ class Validator {
   template <class E>
   void Choice(const char*, const std::optional<E>&, const Choices<E>&) {}
   void Numbers(const char* name, const std::vector<double>& x, const Rule& rule = {}, const char* unit = "") {
+    if (x.size() > rule.max_count)
+      throw InputError(SourceOf(sources_, JoinPath(path_, name)) + ": " + JoinPath(path_, name) + " has " +
+                       std::to_string(x.size()) + " elements; must have at most " + std::to_string(rule.max_count) +
+                       " (the limit on its length)");
     for (std::size_t i = 0; i < x.size(); ++i)
       if (!rule.Admits(x[i])) Fail(JoinPath(path_, name) + "[" + std::to_string(i) + "]", x[i], rule, unit);
   }

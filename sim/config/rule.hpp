@@ -2,18 +2,21 @@
 // Value rules of numeric configuration fields: finiteness and optional (in)clusive bounds.
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <optional>
 #include <string>
 
 namespace dctsync::config {
 
-/// A numeric field's admissible set: always finite, optionally bounded below and above.
+/// A numeric field's admissible set: always finite, optionally bounded below and above; a list
+/// field also has at most `max_count` elements.
 struct Rule {
   std::optional<double> lower;
   bool lower_inclusive = true;
   std::optional<double> upper;
   bool upper_inclusive = true;
+  std::size_t max_count = std::numeric_limits<std::size_t>::max();
 
   /// Returns true when `value` is finite and within the bounds.
   bool Admits(double value) const;
@@ -26,6 +29,12 @@ struct Rule {
   static Rule AtLeast(double v) { return {v, true, std::nullopt, true}; }
   static Rule Between(double lo, double hi) { return {lo, true, hi, true}; }
   static Rule Above(double lo, double hi) { return {lo, false, hi, true}; }  // lo < x <= hi
+  /// Returns this rule for a list of at most `n` elements.
+  Rule AtMostElements(std::size_t n) const {
+    Rule r = *this;
+    r.max_count = n;
+    return r;
+  }
 };
 
 }  // namespace dctsync::config

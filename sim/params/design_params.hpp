@@ -14,6 +14,10 @@ using config::Rule;
 /// The variable a user plant's polynomials are written in.
 enum class PlantVariable { kS, kZ };
 
+/// Highest degree of a user plant's polynomials: root finding and the ZOH are O(n³), and beyond
+/// this degree double-precision coefficients no longer determine the roots.
+inline constexpr std::size_t kMaxPlantDegree = 100;
+
 /// A user's plant, coefficients in descending powers: a continuous transfer function in s with an
 /// input delay, or (variable "z") a discrete one at design.sample_time_s with a delay in samples.
 struct UserPlantParams {
@@ -25,8 +29,8 @@ struct UserPlantParams {
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
-    v.Numbers("num", s.num);
-    v.Numbers("den", s.den);
+    v.Numbers("num", s.num, Rule::Any().AtMostElements(kMaxPlantDegree + 1));
+    v.Numbers("den", s.den, Rule::Any().AtMostElements(kMaxPlantDegree + 1));
     v.Number("input_delay_s", s.input_delay_s, Rule::NonNegative(), "s");
     v.Choice("variable", s.variable, config::Choices<PlantVariable>{{"s", PlantVariable::kS}, {"z", PlantVariable::kZ}});
     v.Integer("delay_samples", s.delay_samples, Rule::Between(0, 1000), "samples");

@@ -108,6 +108,9 @@ struct SensorParams {
   }
 };
 
+/// Most points of the detent table (a measured profile at 1 µm over 10 mm).
+inline constexpr std::size_t kMaxDetentPoints = 10000;
+
 /// Detent force as a function of sleeve position (eq. 2.10), linear between table points.
 struct DetentTable {
   // Shape of fig. 2.8 as the thesis describes it (2.2.1, 5.1, fig. 5.3): pulls towards neutral
@@ -129,8 +132,8 @@ struct DetentTable {
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
-    v.Numbers("positions_m", s.positions_m, Rule::Any(), "m");
-    v.Numbers("forces_N", s.forces_N, Rule::Any(), "N");
+    v.Numbers("positions_m", s.positions_m, Rule::Any().AtMostElements(kMaxDetentPoints), "m");
+    v.Numbers("forces_N", s.forces_N, Rule::Any().AtMostElements(kMaxDetentPoints), "N");
   }
   void Check(const config::Checker& c) const;
   /// Returns the detent force at sleeve position `position_m` (linear interpolation, held flat outside).

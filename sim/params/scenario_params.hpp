@@ -32,6 +32,9 @@ struct GearRequest {
   }
 };
 
+/// Most points of a pressure profile (a 1 kHz log of 100 s).
+inline constexpr std::size_t kMaxProfilePoints = 100000;
+
 /// Pressure requests for open-loop runs, held between points (CONTRACTS.md).
 struct PressureProfile {
   std::vector<double> t_s = {0.0, 0.05, 0.25};
@@ -40,9 +43,9 @@ struct PressureProfile {
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
-    v.Numbers("t_s", s.t_s, Rule::NonNegative(), "s");
-    v.Numbers("p1_req_Pa", s.p1_req_Pa, Rule::NonNegative(), "Pa");
-    v.Numbers("p2_req_Pa", s.p2_req_Pa, Rule::NonNegative(), "Pa");
+    v.Numbers("t_s", s.t_s, Rule::NonNegative().AtMostElements(kMaxProfilePoints), "s");
+    v.Numbers("p1_req_Pa", s.p1_req_Pa, Rule::NonNegative().AtMostElements(kMaxProfilePoints), "Pa");
+    v.Numbers("p2_req_Pa", s.p2_req_Pa, Rule::NonNegative().AtMostElements(kMaxProfilePoints), "Pa");
   }
   void Check(const config::Checker& c) const;
 };
@@ -112,6 +115,9 @@ struct TruthParams {
 /// field and of `scenario.truth` (from `sources`).
 void CheckTruePlant(const PlantParams& nominal, const TruthParams& truth, const config::SourceMap& sources);
 
+/// Longest simulated time: an engagement takes under a second; an hour is a drag coast-down and more.
+inline constexpr double kMaxDuration_s = 3600.0;
+
 /// One simulated case (chapter 5 setup by default: section 5 bullet list).
 struct ScenarioParams {
   std::string name = "normal";
@@ -137,7 +143,7 @@ struct ScenarioParams {
     v.Number("output_speed_rad_per_s", s.output_speed_rad_per_s, Rule::NonNegative(), "rad/s");
     v.Number("initial_slip_rad_per_s", s.initial_slip_rad_per_s, Rule::Any(), "rad/s");
     v.Number("slip_at_sync_start_rad_per_s", s.slip_at_sync_start_rad_per_s, Rule::Any(), "rad/s");
-    v.Number("duration_s", s.duration_s, Rule::Positive(), "s");
+    v.Number("duration_s", s.duration_s, Rule::Above(0.0, kMaxDuration_s), "s");
     v.List("gear_requests", s.gear_requests);
     v.Group("truth", s.truth);
     v.Group("pressure_profile", s.pressure_profile);

@@ -36,6 +36,12 @@ enum class FreeMotion : std::uint8_t {
   kRk4,    // classical RK4 at max_step_s: the reference integrator of the accuracy gate
 };
 
+/// Most integration steps of one simulation, scenario.duration_s over the smaller of max_step_s
+/// and the controller's sample time (seconds of CPU at the measured ~0.1 µs per step).
+inline constexpr double kMaxSimulationSteps = 1.0e8;
+/// Most rows of one trace.csv (about 0.5 GB of CSV).
+inline constexpr double kMaxTraceRows = 2.0e6;
+
 /// Integration and recording options.
 struct SimulationParams {
   // Upper bound on the plant integration step (RK4; valve lag exact; events located; end-stop

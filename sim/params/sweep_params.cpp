@@ -39,6 +39,13 @@ void SweepParams::Check(const config::Checker& c) const {
       c.Require(axes[i].count >= 2, (at + ".count").c_str(), axes[i].count, "",
                 "a grid range needs count >= 2 points (or give values)");
   }
+  if (mode != SweepMode::kGrid) return;
+  double grid_cases = 1.0;
+  for (const auto& axis : axes)
+    grid_cases *= static_cast<double>(axis.values.empty() ? axis.count : static_cast<int>(axis.values.size()));
+  c.Require(grid_cases <= kMaxSweepCases, "axes", grid_cases, "cases",
+            "a grid must have at most " + std::to_string(kMaxSweepCases) +
+                " cases (the limit on sweep cases); split the study or sweep fewer points per axis");
 }
 
 }  // namespace dctsync::sim

@@ -11,6 +11,10 @@ namespace dctsync::sim {
 
 using config::Rule;
 
+/// Most cases of one sweep (grid points or draws): about a core-day of closed-loop runs; split a
+/// larger study into several sweeps.
+inline constexpr int kMaxSweepCases = 1000000;
+
 /// One swept config leaf: a list of values, a range (min, max; count points on a grid), or a
 /// factor range on the leaf's nominal value (uniform draws for monte_carlo / latin_hypercube).
 struct SweepAxisParams {
@@ -25,7 +29,7 @@ struct SweepAxisParams {
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
     v.Text("path", s.path);
-    v.Numbers("values", s.values);
+    v.Numbers("values", s.values, Rule::Any().AtMostElements(kMaxSweepCases));
     v.Number("min", s.min);
     v.Number("max", s.max);
     v.Number("factor_min", s.factor_min);
@@ -56,7 +60,7 @@ struct SweepParams {
                                         {"monte_carlo", SweepMode::kMonteCarlo},
                                         {"latin_hypercube", SweepMode::kLatinHypercube},
                                         {"one_at_a_time", SweepMode::kOneAtATime}});
-    v.Integer("cases", s.cases, Rule::Between(1, 100000000));
+    v.Integer("cases", s.cases, Rule::Between(1, kMaxSweepCases));
     v.Choice("analysis", s.analysis,
              config::Choices<SweepAnalysis>{{"closed_loop", SweepAnalysis::kClosedLoop},
                                             {"margins", SweepAnalysis::kMargins},

@@ -77,6 +77,9 @@ struct TuneScheduleParams {
   }
 };
 
+/// Most Monte Carlo draws of the tuning set: each costs one simulation per scenario per evaluation.
+inline constexpr int kMaxMonteCarloDraws = 10000;
+
 /// The `tune` section.
 struct TuneParams {
   // Controlled random search (CRS2, global, seeded) with the exact-penalty route for the
@@ -166,7 +169,7 @@ struct TuneParams {
     v.Integer("threads", s.threads, Rule::NonNegative());
     v.List("variables", s.variables);
     v.Strings("scenarios", s.scenarios);
-    v.Integer("monte_carlo_draws", s.monte_carlo_draws, Rule::NonNegative());
+    v.Integer("monte_carlo_draws", s.monte_carlo_draws, Rule::Between(0, kMaxMonteCarloDraws));
     v.Number("monte_carlo_factor_low", s.monte_carlo_factor_low, Rule::Positive());
     v.Number("monte_carlo_factor_high", s.monte_carlo_factor_high, Rule::Positive());
     v.Integer("validation_draws", s.validation_draws, Rule::Between(0, 100000));

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sim/config/input_limits.hpp"
 #include "sim/scenarios/builtin_scenarios.hpp"
 
 namespace dctsync::config {
@@ -169,6 +170,59 @@ TEST(ConfigErrors, MalformedFileReportsLineAndColumn) {
   }
   std::filesystem::remove(path);
   EXPECT_THROW(Resolve({}, "/nonexistent/dctsync.json"), InputError);
+}
+
+// Returns the InputError message of parsing `text` strictly ("" if none is thrown).
+std::string ParseErrorOf(const std::string& text) {
+  try {
+    ParseJsonText(text, "t.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(StrictJson, AKeyGivenTwiceInOneObjectIsAnErrorNamingItsPathAndLines) {
+  EXPECT_EQ(ParseErrorOf("{\"a\": [{\"b\": {\n\"c\": 1,\n\n \"c\": 2}}]}"),
+            "t.json:4: a[0].b.c: key 'c' given twice in one object (lines 2 and 4); which one is meant is ambiguous, keep one");
+  // The same key in different objects, and keys that differ, are fine; escapes are decoded first.
+  EXPECT_EQ(ParseErrorOf(R"({"a": {"c": 1}, "b": {"c": 1}, "c": [{"c": 1}, {"c": 2}]})"), "");
+  EXPECT_NE(ParseErrorOf(R"({"ab": 1, "a\u0062": 2})").find("key 'ab' given twice"), std::string::npos);
+}
+
+TEST(StrictJson, KeepsOrderValuesAndTypesAsTheLibraryParserDoes) {
+  const std::string text = R"({"z": [1, -2, 3.5, true, null, "s", {}, []], "a": {"y": 18446744073709551615, "x": -9223372036854775808}})";
+  EXPECT_EQ(ParseJsonText(text, "t.json"), Json::parse(text));
+  EXPECT_EQ(ParseJsonText(text, "t.json").dump(), Json::parse(text).dump());
+  EXPECT_EQ(ParseJsonText("7", "t.json"), Json(7));
+}
+
+TEST(StrictJson, NestingIsLimitedAndNamed) {
+  auto nested = [](std::size_t depth) { return std::string(depth, '[') + std::string(depth, ']'); };
+  EXPECT_EQ(ParseErrorOf(nested(kMaxJsonDepth)), "");
+  EXPECT_NE(ParseErrorOf(nested(kMaxJsonDepth + 1)).find("the limit on JSON nesting depth"), std::string::npos);
+  EXPECT_NE(ParseErrorOf(std::string(1000000, '[')).find("the limit on JSON nesting depth"), std::string::npos);
+}
+
+TEST(StrictJson, OverflowAndSyntaxErrorsNameLineAndColumn) {
+  EXPECT_EQ(ParseErrorOf("{\n  \"a\": 1e999}").rfind("t.json:2:", 0), 0u);
+  EXPECT_NE(ParseErrorOf("{\"a\": 1e999}").find("must be a finite number"), std::string::npos);
+  EXPECT_NE(ParseErrorOf("").find("malformed JSON"), std::string::npos);
+  EXPECT_NE(ParseErrorOf("{\"a\": 1} x").find("malformed JSON"), std::string::npos);
+}
+
+TEST(ConfigErrors, IntegersOutsideTheFieldTypeAreRefused) {
+  EXPECT_NE(ErrorOf({"sweep.cases=1000000000000"}).find("sweep.cases = 1000000000000 (number); expected an integer between"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf({"seed=-1"}).find("expected a non-negative integer"), std::string::npos);
+  EXPECT_EQ(ErrorOf({"seed=18446744073709551615"}), "");
+}
+
+TEST(ConfigErrors, ListsLongerThanTheirLimitAreRefused) {
+  std::string den = "[1";
+  for (std::size_t i = 0; i < sim::kMaxPlantDegree + 1; ++i) den += ",1";
+  EXPECT_NE(ErrorOf({"design.plant={\"num\": [1], \"den\": " + den + "]}"}).find("design.plant.den has 102 elements; must have at most 101"),
+            std::string::npos);
 }
 
 TEST(ConfigErrors, FileValuesAreAttributedToTheFile) {
