@@ -5,7 +5,10 @@
 #include <map>
 #include <stdexcept>
 
+#include "design/frequency_function.hpp"
+#include "design/pid.hpp"
 #include "design/zoh.hpp"
+#include "sim/config/format.hpp"
 #include "sim/config/input_error.hpp"
 #include "sim/control/kalman_predictor.hpp"
 #include "sim/model/transport_model.hpp"
@@ -27,6 +30,20 @@ auto AsInputError(const std::string& field, F&& f) {
   } catch (const std::invalid_argument& e) {
     throw config::InputError(field + ": " + e.what());
   }
+}
+
+// Refuses a continuous loop whose delay phase over its analysed band is beyond the limit
+// (design/frequency_function.hpp): its analysis would take minutes and gigabytes.
+void CheckDelayPhaseSpan(const design::TransferFunction& loop, const std::string& field) {
+  const design::FrequencyFunction f = design::ToFrequencyFunction(loop);
+  const double span = design::DelayPhaseSpan_rad(f);
+  if (span > design::kMaxDelayPhaseSpan_rad)
+    throw config::InputError(field + ": a continuous loop with " + config::FormatNumber(f.delay_s) +
+                             " s of delay and dynamics up to " + config::FormatNumber(f.NaturalRange().second / 100.0) +
+                             " rad/s turns its delay phase through " + config::FormatNumber(span) +
+                             " rad over the analysed band; must be <= " + config::FormatNumber(design::kMaxDelayPhaseSpan_rad) +
+                             " rad (the limit on delay × bandwidth of a continuous analysis); analyse it in the discrete "
+                             "domain (design.domain = \"discrete\"), whose band ends at π/T");
 }
 
 design::TransferFunction UserPlant(const UserPlantParams& p) {
@@ -191,6 +208,7 @@ DesignStudy RunDesignStudy(const config::Config& config) {
   } else {
     continuous_path = *s.continuous;
     continuous_path.input_delay_s += extra_delay_s;
+    CheckDelayPhaseSpan(continuous_path, "design.plant");
     p_limit = design::LargestStableGain(continuous_path);
     s.ultimate = design::FindUltimateCycle(continuous_path);
   }
@@ -225,6 +243,9 @@ DesignStudy RunDesignStudy(const config::Config& config) {
                                " s; a continuous controller with derivative action on a biproper plant (degree(num) "
                                "= degree(den)) makes an improper loop; use a strictly proper plant or the discrete domain");
   }
+  for (std::size_t i = 0; i < controllers.size() && s.domain == DesignDomain::kContinuous; ++i)
+    CheckDelayPhaseSpan(design::Series(design::ContinuousPid(controllers[i].second), continuous_path),
+                        "design.controllers[" + std::to_string(i) + "] (" + controllers[i].first + ")");
   // One region per K_d (the default PID and PD share theirs), traced once for all its loops.
   std::map<double, std::vector<std::size_t>> by_Kd;
   for (std::size_t i = 0; i < controllers.size(); ++i) by_Kd[controllers[i].second.Kd_s].push_back(i);
