@@ -11,6 +11,8 @@ packages=(
   python3-scipy  # the independent SciPy analysis the design cross-check test and bench/compare_scipy.sh run
 )
 if [[ "${DCTSYNC_WITH_MPI:-0}" == 1 ]]; then packages+=(libopenmpi-dev openmpi-bin); fi
+# scripts/fuzz.sh: clang with its libFuzzer and sanitizer runtimes.
+if [[ "${DCTSYNC_WITH_FUZZERS:-0}" == 1 ]]; then packages+=(clang-14 libclang-rt-14-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do
