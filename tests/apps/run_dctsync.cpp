@@ -1,5 +1,6 @@
 #include "tests/apps/run_dctsync.hpp"
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -38,6 +39,31 @@ RunResult RunDctsync(const std::vector<std::string>& arguments, const std::strin
   result.err = ReadText(err_path);
   std::filesystem::remove_all(folder);
   return result;
+}
+
+int StartDctsync(const std::vector<std::string>& arguments) {
+  const pid_t child = ::fork();
+  if (child < 0) throw std::runtime_error("fork failed");
+  if (child == 0) {
+    if (!std::freopen("/dev/null", "r", stdin) || !std::freopen("/dev/null", "w", stdout) ||
+        !std::freopen("/dev/null", "w", stderr))
+      ::_exit(126);
+    std::string exe = DCTSYNC_EXE;
+    std::vector<std::string> copies = arguments;
+    std::vector<char*> argv{exe.data()};
+    for (auto& a : copies) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(exe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return child;
+}
+
+bool KillDctsync(int pid) {
+  ::kill(pid, SIGKILL);
+  int wait_status = 0;
+  ::waitpid(pid, &wait_status, 0);
+  return WIFSIGNALED(wait_status) && WTERMSIG(wait_status) == SIGKILL;
 }
 
 std::string MakeTempFolder(const std::string& stem) {

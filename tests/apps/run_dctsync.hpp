@@ -16,6 +16,12 @@ struct RunResult {
 /// Runs `dctsync <arguments>` (each argument passed verbatim) in `working_dir`; stdin is empty.
 RunResult RunDctsync(const std::vector<std::string>& arguments, const std::string& working_dir = ".");
 
+/// Starts `dctsync <arguments>` in the background (output discarded) and returns its process id.
+int StartDctsync(const std::vector<std::string>& arguments);
+
+/// Kills process `pid` with SIGKILL and reaps it; returns true when the signal ended it (false: it had finished).
+bool KillDctsync(int pid);
+
 /// Returns a fresh empty temporary folder whose name starts with `stem`.
 std::string MakeTempFolder(const std::string& stem);
 
