@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is needed, builds (Release) and runs the whole test suite; then the unit tests
 # once more under AddressSanitizer + UndefinedBehaviorSanitizer, without the minutes-long
-# end-to-end command runs (default tune, tune and sweep commands, the design property test and
-# the report command over real runs), whose code the unit tests run under the sanitizers. The OpenMPI executable is built too, so that the
+# end-to-end command runs (default tune, tune and sweep commands, the design property test,
+# the report command over real runs and the kill-safety test), whose code the unit tests run under the sanitizers. The OpenMPI executable is built too, so that the
 # sweep test compares `mpirun -np 3 dctsync sweep` with the single-process bytes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,5 +14,5 @@ export DCTSYNC_MPI_EXE="$PWD/build/mpi/apps/dctsync"
 if [[ "${DCTSYNC_SKIP_SANITIZERS:-0}" != 1 ]]; then
   scripts/build.sh asan
   (cd build/asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-     ctest --output-on-failure -j "$(nproc)" -E "${DCTSYNC_SANITIZER_EXCLUDE:-TuneAcceptance|TuneCommand|SweepCommand|DesignCommandProperty|ReportCommand}")
+     ctest --output-on-failure -j "$(nproc)" -E "${DCTSYNC_SANITIZER_EXCLUDE:-TuneAcceptance|TuneCommand|SweepCommand|DesignCommandProperty|ReportCommand|KillSafety}")
 fi
