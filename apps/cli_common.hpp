@@ -13,7 +13,7 @@
 
 namespace dctsync::apps {
 
-/// Exit statuses of CONTRACTS.md.
+/// Exit statuses of docs/formats.md.
 enum ExitStatus : int { kSuccess = 0, kResultFailure = 1, kBadInput = 2, kInternalError = 3 };
 
 /// The options shared by every command.

@@ -1,4 +1,4 @@
-// `dctsync reproduce`: every REFERENCE.md row, the thesis' figure beside ours.
+// `dctsync reproduce`: every docs/reference.md row, the thesis' figure beside ours.
 
 #include <iostream>
 #include <memory>

@@ -44,15 +44,15 @@ std::vector<UncertainParameter> UncertaintySet(const sim::PlantParams& nominal, 
   factor("cone_friction", &F::cone_friction, Cut(lo, hi, cone.cone_friction, 0.0, self_locking),
          "table 5.1, cut where mu_cone/sin(theta_cone) reaches 0.95 (self-locking at 1, 2.2.2)");
   factor("fork_mass", &F::fork_mass, Cut(lo, hi, nominal.fork.mass_kg, 0.3, 1.0),
-         "±50 % cut to the fork + piston range 0.3–1.0 kg (REFERENCE.md)");
+         "±50 % cut to the fork + piston range 0.3–1.0 kg (docs/reference.md)");
   factor("sleeve_mass", &F::sleeve_mass, Cut(lo, hi, nominal.sleeve.mass_kg, 0.2, 0.5),
-         "±50 % cut to the sleeve range 0.2–0.5 kg (REFERENCE.md)");
+         "±50 % cut to the sleeve range 0.2–0.5 kg (docs/reference.md)");
   factor("input_inertia", &F::input_inertia, Cut(lo, hi, nominal.shafts.input_inertia_kg_m2, 0.001, 0.004),
-         "±50 % cut to the DCT sub-shaft range 0.001–0.004 kg m2 (REFERENCE.md)");
+         "±50 % cut to the DCT sub-shaft range 0.001–0.004 kg m2 (docs/reference.md)");
   double peak_N = 0.0;
   for (double f : nominal.sleeve.detent.forces_N) peak_N = std::max(peak_N, std::fabs(f));
   factor("detent_force", &F::detent_force, peak_N > 0.0 ? Cut(lo, hi, peak_N, 30.0, 150.0) : spread,
-         "ch. 6: the detent magnitude must be calibrated; ±50 % cut to the peak-force range 30–150 N (REFERENCE.md)");
+         "ch. 6: the detent magnitude must be calibrated; ±50 % cut to the peak-force range 30–150 N (docs/reference.md)");
   // The turning points are machined positions: ±10 % moves the 4.5 mm zero crossing by ±0.45 mm;
   // ±50 % would move the neutral notch's edge past the synchronization position.
   factor("detent_position", &F::detent_position, {0.9, 1.1},
@@ -72,7 +72,7 @@ std::vector<UncertainParameter> UncertaintySet(const sim::PlantParams& nominal, 
   value("plant.sensor.speed_noise_rad_per_s", 0.0, 0.5,
         [](sim::PlantParams& p, double v) { p.sensor.speed_noise_rad_per_s = v; },
         "0 to 0.5 rad/s (estimate: a tenth of the thesis' Omega_end = 5 rad/s)");
-  // The dog teeth (REFERENCE.md estimates; the control software never reads them): the count with the
+  // The dog teeth (docs/reference.md estimates; the control software never reads them): the count with the
   // chamfer angle and radius kept, so that the roof (1.3–1.8 mm) still spans the thesis' zone, the
   // backlash, and the contact's friction and restitution.
   value("plant.sleeve.dog_teeth.tooth_count", 30.0, 42.0,

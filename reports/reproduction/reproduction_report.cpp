@@ -44,7 +44,7 @@ std::string ReproductionHtml(const std::vector<sim::ReproductionRow>& rows, cons
   html::HtmlPage page("dctsync reproduce — the thesis' results, row by row");
   page.Subtitle("dctsync " DCTSYNC_VERSION " · " + std::to_string(passed) + " of " + std::to_string(rows.size()) +
                 " rows pass");
-  page.Heading("Rows (REFERENCE.md)");
+  page.Heading("Rows (docs/reference.md)");
   std::vector<std::vector<html::Cell>> table;
   for (const auto& r : rows) {
     std::vector<html::Cell> cells;
@@ -60,7 +60,7 @@ std::string ReproductionMarkdown(const std::vector<sim::ReproductionRow>& rows) 
   const auto passed = std::count_if(rows.begin(), rows.end(), [](const auto& r) { return r.pass; });
   std::ostringstream md;
   md << "# dctsync reproduce — the thesis' results, row by row\n\n"
-     << passed << " of " << rows.size() << " rows pass. Row ids are those of REFERENCE.md; qualitative rows are "
+     << passed << " of " << rows.size() << " rows pass. Row ids are those of docs/reference.md; qualitative rows are "
      << "decided by the measured numbers shown.\n\n";
   MarkdownTable table(kRowHeader);
   for (const auto& r : rows) {

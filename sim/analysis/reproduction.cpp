@@ -82,7 +82,7 @@ void DesignRows(const config::Config& base, std::vector<ReproductionRow>& rows) 
   const double s_pd = bands[0].first_max_s, s_pid = bands[0].second_max_s;
   const double t_pd = bands[2].first_max_t, t_pid = bands[2].second_max_t;
   const double ms_pd = pd->analysis.margins.ms, ms_pid = pid->analysis.margins.ms;
-  // REFERENCE.md erratum: the thesis' low-frequency half cannot hold (|S_PID| ~ ω² against ~ω for PD
+  // docs/reference.md erratum: the thesis' low-frequency half cannot hold (|S_PID| ~ ω² against ~ω for PD
   // below crossover), so the row checks the half that holds and shows the low band as information.
   rows.push_back(Qualitative(
       "T7", "T at high frequency and peak |S|, PD vs PID",
@@ -173,7 +173,7 @@ std::string Unengaged(const std::string& scenario, const ClosedLoopResult& r) {
 }
 
 // A row passes only on the thesis' whole statement: one that reads a scenario in which a gear
-// did not engage fails with it (REFERENCE.md).
+// did not engage fails with it (docs/reference.md).
 void FailWithUnengaged(ReproductionRow& row, const std::vector<std::string>& scenarios,
                        const std::map<std::string, ClosedLoopResult>& runs) {
   std::string missing;

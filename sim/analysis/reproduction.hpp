@@ -1,5 +1,5 @@
 #pragma once
-// `dctsync reproduce`: every row of REFERENCE.md — the thesis' figure, ours, the tolerance and
+// `dctsync reproduce`: every row of docs/reference.md — the thesis' figure, ours, the tolerance and
 // pass/fail — from the design analysis and the chapter-5 scenarios.
 
 #include <functional>

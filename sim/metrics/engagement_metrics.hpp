@@ -1,5 +1,5 @@
 #pragma once
-// Engagement metrics (CONTRACTS.md metrics.json): the one rule that turns the plant's located
+// Engagement metrics (docs/formats.md, metrics.json): the one rule that turns the plant's located
 // events into per-engagement figures, for the closed loop (one window per gear request) and the
 // open loop (one window per run of arrivals on one side), and the one metrics.json writer of them.
 //
@@ -33,7 +33,7 @@ struct EngagementWindow {
   EngagementWindow();
 };
 
-/// Metrics of one engagement window (CONTRACTS.md metrics.json); NaN where the event did not happen.
+/// Metrics of one engagement window (docs/formats.md, metrics.json); NaN where the event did not happen.
 struct EngagementMetrics {
   Gear gear = Gear::kPositive;
   double requested_at_s;
@@ -47,7 +47,7 @@ struct EngagementMetrics {
   double sleeve_speed_at_end_stop_m_per_s;  // first end-stop impact after engaging
   double peak_sync_force_N;
   int sync_arrivals = 0;  // arrivals at the synchronization position (> 1: released and came back)
-  // Engagement quality (REFERENCE.md): the slip the lock removed in one impact and its impulse on
+  // Engagement quality (docs/reference.md): the slip the lock removed in one impact and its impulse on
   // the input shaft, dog-tooth chamfer touches before the lock, the fastest sleeve speed away from
   // the gear after one, the peak chamfer force over the peak sync force, end-stop impacts after the first.
   double slip_at_lock_rad_per_s;
@@ -114,7 +114,7 @@ struct RunSummary {
   double max_pressure_Pa = 0.0;
 };
 
-/// Returns the metrics.json body of CONTRACTS.md for a run: status, all_engaged,
+/// Returns the metrics.json body of docs/formats.md for a run: status, all_engaged,
 /// all_engaged_cleanly, the engagements and the events (null for NaN); callers add their extras.
 config::Json MetricsJson(const RunSummary& run, const std::vector<EngagementMetrics>& engagements,
                          const std::vector<plant::PlantEvent>& events);

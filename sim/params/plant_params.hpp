@@ -3,7 +3,7 @@
 //
 // This file is the one place where every default is chosen. Each value names its source: the
 // thesis (Gustavsson 2009, LITH-ISY-EX--09/4191--SE), a derivation from its table 4.5 and
-// figures (see shared/REFERENCE.md), or a plausible-range estimate (erratum 8 of DESIGN.md: the
+// figures (see docs/reference.md), or a plausible-range estimate (erratum 8, docs/model.md: the
 // thesis leaves most plant parameters out; these were chosen so that the published figures are
 // reproduced, and `dctsync reproduce` measures how well).
 
@@ -24,10 +24,10 @@ struct HydraulicsParams {
   // a_h. Thesis: below the sample time (5.5). Chosen with the masses so that the discrete loop's
   // largest stable gains land on fig. 4.6 (PID ≈ 3.1e4) and 4.3.1 (PD ≈ 3.5e4).
   double valve_time_constant_s = 1.5e-3;
-  // p_max. Typical gear-actuator line pressure 10–20 bar (REFERENCE.md); 15 bar leaves the
+  // p_max. Typical gear-actuator line pressure 10–20 bar (docs/reference.md); 15 bar leaves the
   // chosen f_max unsaturated on both sides (erratum 7).
   double max_pressure_Pa = 15.0e5;
-  // A_1: piston of Ø20 mm (REFERENCE.md typical 15–25 mm).
+  // A_1: piston of Ø20 mm (docs/reference.md typical 15–25 mm).
   double area_1_m2 = 3.1416e-4;
   // A_2 < A_1 (fig. 2.3): the same piston minus a Ø10 mm rod.
   double area_2_m2 = 2.3562e-4;
@@ -44,7 +44,7 @@ struct HydraulicsParams {
 
 /// Piston and fork as one mass with viscous, static and Coulomb friction (section 2.1.2).
 struct ForkParams {
-  // m_f: REFERENCE.md range 0.3–1.0 kg for fork + piston. With m_s = 0.25 kg, a_h = 1.5 ms and
+  // m_f: docs/reference.md range 0.3–1.0 kg for fork + piston. With m_s = 0.25 kg, a_h = 1.5 ms and
   // k_fs = 1e6 N/m the discrete loop of 4.3.1 has k_max = 3.01e4 (PID) and 3.49e4 (PD),
   // against the thesis' 3.1e4 (fig. 4.6) and 3.5e4.
   double mass_kg = 0.30;
@@ -116,7 +116,7 @@ struct DetentTable {
   // Shape of fig. 2.8 as the thesis describes it (2.2.1, 5.1, fig. 5.3): pulls towards neutral
   // right after neutral (steep), about constant to 3.5 mm where it is smallest, rises through
   // zero at 4.5 mm, pushes towards the end stop (counteracting when disengaging) beyond 4.5 mm.
-  // The push is a 120 N plateau from 5.5 mm to the end stop (REFERENCE.md range 30–150 N): 5.1
+  // The push is a 120 N plateau from 5.5 mm to the end stop (docs/reference.md range 30–150 N): 5.1
   // says the detent accelerates the sleeve "the last interval towards the end stop" to ≈0.4 m/s.
   // The compensation reads the detent T_ad + T_cd late, so on the rise from 4.5 to 5.5 mm it
   // lags the push, and the sleeve leaves the rise fast; fork and sleeve then follow the plateau's
@@ -148,7 +148,7 @@ struct DetentTable {
 /// circumferential backlash c. The roof's circumferential extent per flank is (p − c − f)/2, so its
 /// axial length is h = (p − c − f)/(2·tan α), and the tooth tips stand at l_dogg,end − h.
 /// The thesis gives no tooth geometry (2.2.1 only the zone 3.5–5 mm); the defaults are estimates
-/// (docs: REFERENCE.md "dog teeth as the field models them"), chosen so that the roof spans the
+/// (docs/reference.md, "dog teeth as the field models them"), chosen so that the roof spans the
 /// thesis' zone with a passenger-car tooth count, and all of them are uncertain.
 struct DogTeethParams {
   // N: 36 teeth, the middle of the 25–45 of passenger-car synchronizers (Modelica TDL: 27 at 28 mm).
@@ -190,7 +190,7 @@ struct DogTeethParams {
 
 /// Synchronizer sleeve: mass, friction, geometry, end stops (section 2.2.1).
 struct SleeveParams {
-  // m_s: estimate, REFERENCE.md range 0.2–0.5 kg.
+  // m_s: estimate, docs/reference.md range 0.2–0.5 kg.
   double mass_kg = 0.25;
   // μ_s,df: smaller than μ_a,vf (2.2.1); sum 300 N s/m from table 4.5.
   double dynamic_friction_N_s_per_m = 100.0;
@@ -201,7 +201,7 @@ struct SleeveParams {
   double dogging_end_m = 5.0e-3;
   // End stop just beyond the detent's counteracting zone (4.5–7.5 mm, fig. 5.3).
   double end_stop_m = 8.0e-3;
-  // One-sided end-stop contact (never pulls): REFERENCE.md ranges 1e6–1e9 N/m, 1e3–1e5 N s/m.
+  // One-sided end-stop contact (never pulls): docs/reference.md ranges 1e6–1e9 N/m, 1e3–1e5 N s/m.
   // The plant resolves the impact of the sleeve on this spring–damper in closed form (its
   // duration, ≈0.15 ms, is far below every other time scale): the contact parameters give the
   // coefficient of restitution (≈0.5 here) and the peak penetration per m/s of impact speed.
@@ -232,14 +232,14 @@ struct SleeveParams {
 
 /// Cone synchronizer (section 2.2.2, eq. 2.15).
 struct SynchronizerParams {
-  // μ_cone in oil: REFERENCE.md range 0.05–0.12. 0.09 with r_m = 35 mm gives
+  // μ_cone in oil: docs/reference.md range 0.05–0.12. 0.09 with r_m = 35 mm gives
   // μ r_m/sin θ = 0.028 N m per N of synchronization force, so the warm drag (≈0.5 N m at
   // 300 rad/s, 60 °C) is worth ≈18 N, well below f_end = 35 N: with 0.06 and 25 mm it was worth
   // ≈37 N, the drag compensation cancelled the force at the end of synchronization, the sleeve
   // was released at 16–20 rad/s slip and the positive gear of 5.1 never engaged. Upper end kept
   // below 0.107: table 5.1's factor 1.19 must keep μ/sin θ < 1 (no self-locking, 2.2.2).
   double cone_friction = 0.09;
-  // r_m: REFERENCE.md range 0.022–0.04 m (see cone_friction).
+  // r_m: docs/reference.md range 0.022–0.04 m (see cone_friction).
   double cone_mean_radius_m = 0.035;
   // θ_cone: synchronizer literature 6–7°.
   double cone_half_angle_deg = 6.5;
@@ -274,9 +274,9 @@ struct DragCoefficients {
 /// a script of [7] for an ordinary manual transmission; this form (viscous Couette term, a
 /// churning term and a static part) is nonlinear in ω and τ, as that script's output is, and is
 /// larger than the speed-dependent part at the speeds of chapter 5 (fig. 4.3). Magnitudes:
-/// ≈0.5 N m at 300 rad/s and 60 °C, ≈1.4 N m at 200 rad/s and 10 °C (REFERENCE.md ranges).
+/// ≈0.5 N m at 300 rad/s and 60 °C, ≈1.4 N m at 200 rad/s and 10 °C (docs/reference.md ranges).
 struct DragParams {
-  double viscosity_40C_mm2_per_s = 34.5;   // an ATF data sheet (REFERENCE.md)
+  double viscosity_40C_mm2_per_s = 34.5;   // an ATF data sheet (docs/reference.md)
   double viscosity_100C_mm2_per_s = 7.4;   // the same ATF
   double static_torque_N_m = 0.4;          // m_0 at 40 °C
   double viscous_coefficient_N_m_s = 0.8e-3;  // c_1 at 40 °C, N m per rad/s
@@ -308,7 +308,7 @@ struct DragParams {
 
 /// Input and output shafts (section 2.3).
 struct ShaftParams {
-  // J_i: REFERENCE.md range 0.001–0.004 kg m² (DCT sub-shaft); with the cone parameters it
+  // J_i: docs/reference.md range 0.001–0.004 kg m² (DCT sub-shaft); with the cone parameters it
   // gives the 5.1 synchronization times.
   double input_inertia_kg_m2 = 3.0e-3;
   // i_p, i_n: the positive gear is the lower one; with ω_o = 100 rad/s the slip to the

@@ -9,7 +9,7 @@ namespace dctsync::sim {
 
 using config::Rule;
 
-/// What a clean engagement may show at most (REFERENCE.md, engagement quality), besides meshing with
+/// What a clean engagement may show at most (docs/reference.md, engagement quality), besides meshing with
 /// no tooth ratcheted and no bounce: beyond any of these the gear engaged but clashed, and
 /// metrics.json names the tolerance.
 struct CleanEngagementParams {
@@ -17,7 +17,7 @@ struct CleanEngagementParams {
   // controllers commonly treat the shafts as synchronous; above it the lock is an audible clash.
   double max_slip_at_lock_rad_per_s = 3.0;
   // Peak chamfer force while indexing the dog teeth over the peak synchronization force: the
-  // "double bump" that synchronizer design practice keeps at or below 1/3 (REFERENCE.md).
+  // "double bump" that synchronizer design practice keeps at or below 1/3 (docs/reference.md).
   double max_second_force_peak_ratio = 1.0 / 3.0;
 
   template <class Self, class V>

@@ -1,6 +1,6 @@
 #pragma once
 // The open-loop simulator: the plant alone, driven by scenario.pressure_profile (requests held
-// between points, CONTRACTS.md), e.g. to replay rig pressures. Its engagements are summarized by
+// between points, docs/formats.md), e.g. to replay rig pressures. Its engagements are summarized by
 // sim/metrics like the closed loop's.
 
 #include <optional>

@@ -1,7 +1,7 @@
 #pragma once
 // State, events and per-instant signals of the synchronizer plant (thesis chapter 2).
 //
-// Slip convention (DESIGN.md erratum 5): slip = ω_i − RotSpeedReference with
+// Slip convention (docs/model.md, erratum 5): slip = ω_i − RotSpeedReference with
 // RotSpeedReference = i·ω_o and ω_o ≥ 0 when driving forward. The thesis' eq. 2.14 writes
 // ω_i + i·ω_o with ω_o negative forward; both give the same number, this form is used everywhere.
 

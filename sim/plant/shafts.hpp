@@ -2,7 +2,7 @@
 // Input and output shafts (thesis 2.3): J_i·dω_i/dt = M_a + M_drag (eq. 2.17) with the
 // temperature-dependent truth drag of DragParams (nonlinear in ω and τ; the affine eq. 2.16 is the
 // controller's fit, not the plant). The output shaft speed ω_o ≥ 0 is an input: the vehicle
-// dominates it. Slip = ω_i − i·ω_o (DESIGN.md erratum 5).
+// dominates it. Slip = ω_i − i·ω_o (docs/model.md, erratum 5).
 
 #include "sim/params/plant_params.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 // Records plant trajectories as rows at a fixed interval, with the trace.csv columns of
-// CONTRACTS.md that the plant knows. Rows between integration steps come from Plant::Within, the
+// docs/formats.md that the plant knows. Rows between integration steps come from Plant::Within, the
 // step repeated to the row's time (steps never straddle an event, so no discontinuity is smeared;
 // long held steps keep their closed forms). A closed loop adds its own columns (state,
 // gear_request, controller_force_N, ...) as "extra" columns: it names them at construction and
