@@ -227,9 +227,13 @@ class JsonReader {
     MarkSource(JoinPath(path_, name), *it);
     return &*it;
   }
+  // A list's elements are attributed one by one up to kMaxAttributedElements: every list
+  // field's length limit is below it, so a longer list is refused (naming the list), and a
+  // hostile 10⁷-element list costs no 10⁷ map entries first.
+  static constexpr std::size_t kMaxAttributedElements = 1000000;
   void MarkSource(const std::string& path, const Json& j) {
     sources_[path] = source_;
-    if (j.is_array())
+    if (j.is_array() && j.size() <= kMaxAttributedElements)
       for (std::size_t i = 0; i < j.size(); ++i) sources_[path + "[" + std::to_string(i) + "]"] = source_;
   }
   [[noreturn]] void Fail(const char* name, const std::string& rule, const Json& got) const {
