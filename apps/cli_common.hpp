@@ -50,5 +50,6 @@ void RegisterReportCommand(CLI::App& app, CommandBody& selected);
 void RegisterReproduceCommand(CLI::App& app, CommandBody& selected);
 void RegisterTuneCommand(CLI::App& app, CommandBody& selected);
 void RegisterSweepCommand(CLI::App& app, CommandBody& selected);
+void RegisterCalibrateCommand(CLI::App& app, CommandBody& selected);
 
 }  // namespace dctsync::apps

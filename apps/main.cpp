@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   CommandBody selected;
   for (CommandRegistrar add : {RegisterConfigCommand, RegisterScenariosCommand, RegisterDesignCommand,
                                RegisterSimulateCommand, RegisterReproduceCommand, RegisterTuneCommand,
-                               RegisterSweepCommand, RegisterReportCommand})
+                               RegisterSweepCommand, RegisterCalibrateCommand, RegisterReportCommand})
     add(app, selected);
   try {
     app.parse(argc, argv);

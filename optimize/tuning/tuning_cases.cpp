@@ -1,11 +1,16 @@
 #include "optimize/tuning/tuning_cases.hpp"
 
+#include "optimize/calibration/calibrated_uncertainty.hpp"
+#include "sim/config/config_loader.hpp"
 #include "sim/scenarios/builtin_scenarios.hpp"
 
 namespace dctsync::optimize {
 
 std::vector<UncertainParameter> UncertaintySetOf(const config::Config& config) {
-  return UncertaintySet(config.plant, config.tune.monte_carlo_factor_low, config.tune.monte_carlo_factor_high);
+  auto set = UncertaintySet(config.plant, config.tune.monte_carlo_factor_low, config.tune.monte_carlo_factor_high);
+  const std::string& from = config.tune.uncertainty_from;
+  if (from.empty()) return set;
+  return calibration::NarrowToCalibration(std::move(set), config, config::ReadJsonFile(from), from);
 }
 
 std::vector<TuningCase> DrawnCases(const config::Config& nominal, DrawStream stream, int count,

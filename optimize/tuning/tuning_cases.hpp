@@ -26,7 +26,8 @@ struct TuningCase {
   UncertaintyDraw draw;     // the drawn values when monte_carlo (order of the uncertainty set)
 };
 
-/// Returns the uncertainty set of `config` (its nominal plant, tune.monte_carlo_factor_low/high).
+/// Returns the uncertainty set of `config` (its nominal plant, tune.monte_carlo_factor_low/high),
+/// narrowed to the calibrated intervals of tune.uncertainty_from when given.
 std::vector<UncertainParameter> UncertaintySetOf(const config::Config& config);
 
 /// Returns draws `first` … `first` + `count` − 1 of `stream` on `nominal` (its scenario), draw k

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "sim/config/fields.hpp"
+#include "sim/params/calibrate_params.hpp"
 #include "sim/params/controller_params.hpp"
 #include "sim/params/design_params.hpp"
 #include "sim/params/plant_params.hpp"
@@ -24,6 +25,7 @@ struct Config {
   sim::DesignParams design;
   sim::TuneParams tune;
   sim::SweepParams sweep;
+  sim::CalibrateParams calibrate;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -35,6 +37,7 @@ struct Config {
     v.Group("design", s.design);
     v.Group("tune", s.tune);
     v.Group("sweep", s.sweep);
+    v.Group("calibrate", s.calibrate);
   }
   /// Checks the rules across sections, with the user's sources: the controller against the
   /// nominal plant it believes, and the true plant of the scenario like the nominal one.

@@ -155,6 +155,9 @@ struct TuneParams {
   // Points of the ε-constraint front engagement time vs worst end-stop speed (0: none; --pareto N).
   int pareto_points = 0;
   TuneScheduleParams schedule;
+  // A calibrate.json: its 95 % intervals replace the uncertainty set's range of every truth factor
+  // whose plant leaf it estimated (optimize/calibration/calibrated_uncertainty.hpp); empty: none.
+  std::string uncertainty_from;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -191,6 +194,7 @@ struct TuneParams {
     v.Integer("line_scan_points", s.line_scan_points, Rule::Between(0, 1000));
     v.Integer("pareto_points", s.pareto_points, Rule::Between(0, 100));
     v.Group("schedule", s.schedule);
+    v.Text("uncertainty_from", s.uncertainty_from);
   }
   void Check(const config::Checker& c) const {
     c.Require(monte_carlo_factor_low <= monte_carlo_factor_high, "monte_carlo_factor_low", monte_carlo_factor_low, "",
