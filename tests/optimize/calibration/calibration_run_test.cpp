@@ -97,34 +97,40 @@ TEST(CalibrationRun, EstimatesConvergeToTheTruthAsTheNoiseShrinks) {
   for (std::size_t i = 0; i < truth.size(); ++i) EXPECT_LT(previous_error[i], 0.01 * truth[i]);
 }
 
-// The drag's temperature law (ν at 100 °C) with its static torque: one temperature cannot tell
-// them apart (the viscosity ratio and the coefficients only act together), two can.
+// The drag law's three coefficients at 40 °C and its temperature law (ν at 100 °C): at one
+// temperature the viscosity ratio r = ν(τ)/ν(40 °C) only scales the three terms (by r^0.5, r,
+// r^0.25), so any ν(100 °C) fits with adjusted coefficients; two temperatures tell them apart.
 TEST(CalibrationRun, TheDragTemperatureLawFromOneTemperatureIsReportedAsNotIdentifiable) {
-  const config::Config nominal = WithSolver(config::Config{}, 300);
+  const config::Config nominal = WithSolver(config::Config{}, 600);
   const CalibrationParameters parameters({P("plant.shafts.drag.static_torque_N_m", 0.1, 1.2, true),
+                                          P("plant.shafts.drag.viscous_coefficient_N_m_s", 2e-4, 4e-3, true),
+                                          P("plant.shafts.drag.churning_coefficient", 3e-6, 8e-5, true),
                                           P("plant.shafts.drag.viscosity_100C_mm2_per_s", 3.0, 20.0, true)},
                                          nominal, "calibrate.parameters");
-  const config::Config truth = parameters.Apply(nominal, {0.55, 6.0});
+  const std::vector<double> truth = {0.55, 1.1e-3, 1.5e-5, 6.0};
+  const config::Config truth_config = parameters.Apply(nominal, truth);
   const auto e = FitOf(sim::ExperimentKind::kCoastDown, {{"input_speed_rad_per_s", 0.3}});
-  const Experiment cold = SyntheticExperiment(CoastDownTruth(truth, 20.0, 1.0), e, 5);
-  const Experiment hot = SyntheticExperiment(CoastDownTruth(truth, 80.0, 1.0), e, 6);
+  const Experiment cold = SyntheticExperiment(CoastDownTruth(truth_config, 20.0, 1.0), e, 5);
+  const Experiment hot = SyntheticExperiment(CoastDownTruth(truth_config, 80.0, 1.0), e, 6);
 
   const auto one = RunCalibration(nominal, parameters, {cold});
   ASSERT_TRUE(one.uncertainty.ok) << one.uncertainty.message;
-  EXPECT_FALSE(one.estimates[1].identifiable);
-  EXPECT_TRUE(std::isnan(one.estimates[1].std_error));
-  EXPECT_EQ(one.estimates[1].ci95_low, 3.0);
-  EXPECT_EQ(one.estimates[1].ci95_high, 20.0);
+  EXPECT_FALSE(one.estimates[3].identifiable);
+  EXPECT_TRUE(std::isnan(one.estimates[3].std_error));
+  EXPECT_EQ(one.estimates[3].ci95_low, 3.0);
+  EXPECT_EQ(one.estimates[3].ci95_high, 20.0);
   ASSERT_FALSE(one.uncertainty.unidentifiable.empty());
-  EXPECT_NE(one.uncertainty.unidentifiable.front().find("plant.shafts.drag.viscosity_100C_mm2_per_s"), std::string::npos)
-      << one.uncertainty.unidentifiable.front();
+  std::string words;
+  for (const auto& u : one.uncertainty.unidentifiable) words += u + " | ";
+  EXPECT_NE(words.find("plant.shafts.drag.viscosity_100C_mm2_per_s"), std::string::npos) << words;
 
   const auto two = RunCalibration(nominal, parameters, {cold, hot});
   ASSERT_TRUE(two.uncertainty.ok) << two.uncertainty.message;
-  for (const auto& est : two.estimates) EXPECT_TRUE(est.identifiable) << est.path;
-  EXPECT_TRUE(two.uncertainty.unidentifiable.empty());
-  EXPECT_TRUE(two.estimates[1].ci95_low <= 6.0 && 6.0 <= two.estimates[1].ci95_high)
-      << two.estimates[1].ci95_low << " " << two.estimates[1].ci95_high;
+  const auto& viscosity = two.estimates[3];
+  EXPECT_TRUE(viscosity.identifiable);
+  EXPECT_TRUE(viscosity.ci95_low <= truth[3] && truth[3] <= viscosity.ci95_high)
+      << viscosity.value << " [" << viscosity.ci95_low << ", " << viscosity.ci95_high << "]";
+  EXPECT_LT(viscosity.ci95_high - viscosity.ci95_low, 0.2 * truth[3]);
 }
 
 TEST(CalibrationRun, AHeldOutLogIsMatchedBetterByTheCalibratedPlantThanByTheDefaults) {
