@@ -6,6 +6,7 @@
 
 #include "optimize/tuning/design_vector.hpp"
 #include "sim/config/input_error.hpp"
+#include "sim/config/json_path.hpp"
 
 namespace dctsync::optimize::calibration {
 
@@ -49,7 +50,7 @@ std::vector<UncertainParameter> NarrowToCalibration(std::vector<UncertainParamet
     const config::Json& e = estimates.at(leaf);
     if (!e.value("identifiable", false) || !e.contains("ci95") || !e.at("ci95").is_array() || e.at("ci95").size() != 2) continue;
     const double low = e.at("ci95")[0].get<double>(), high = e.at("ci95")[1].get<double>();
-    const config::Json& value = dump.at(PointerOfPath(leaf));
+    const config::Json& value = dump.at(config::PointerOfPath(leaf));
     const double reference = p.absolute ? 1.0 : value.is_number() ? value.get<double>() : e.at("value").get<double>();
     if (!(reference > 0.0) || !std::isfinite(low) || !std::isfinite(high)) continue;
     p.low = p.absolute ? std::max(0.0, low) : low / reference;

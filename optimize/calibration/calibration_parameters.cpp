@@ -6,6 +6,7 @@
 #include "sim/config/config_loader.hpp"
 #include "sim/config/format.hpp"
 #include "sim/config/input_error.hpp"
+#include "sim/config/json_path.hpp"
 
 namespace dctsync::optimize::calibration {
 
@@ -35,7 +36,7 @@ CalibrationParameters::CalibrationParameters(std::vector<sim::CalibrateParameter
       throw InputError(where + ".path = \"" + path + "\"; must name a plant leaf (plant.…; see `dctsync config --dump`)");
     Json::json_pointer pointer;
     try {
-      pointer = PointerOfPath(path);
+      pointer = config::PointerOfPath(path);
     } catch (const Json::exception&) {
       throw InputError(where + ".path = \"" + path + "\"; is not a configuration path");
     }
@@ -92,7 +93,7 @@ Json CalibrationParameters::LeavesJson(const config::Config& calibrated) const {
   const Json dump = config::WriteJson(calibrated);
   Json out = Json::object();
   for (const auto& p : parameters_) {
-    const auto pointer = PointerOfPath(LeafOfPath(p.spec.path));
+    const auto pointer = config::PointerOfPath(LeafOfPath(p.spec.path));
     out[pointer] = dump.at(pointer);
   }
   return out;

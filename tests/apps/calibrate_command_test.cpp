@@ -112,8 +112,8 @@ TEST(CalibrateCommand, BadUnitsAndColumnMapsExitTwo) {
   EXPECT_NE(e.find("column 4 ('p1_Pa'): calibrate.experiments[0].units.p1_Pa = \"psi\"; the unit does not parse for p1_Pa; "
                    "expected one of Pa, kPa, MPa, bar"),
             std::string::npos) << e;
-  e = BadInputError(kGoodLog, with_experiment("columns", {{"p1_pressure_Pa", "p1"}}));
-  EXPECT_NE(e.find("calibrate.experiments[0].columns.p1_pressure_Pa: unknown key (did you mean 'p1_Pa'?)"), std::string::npos) << e;
+  e = BadInputError(kGoodLog, with_experiment("columns", {{"p1_Pa_", "p1"}}));
+  EXPECT_NE(e.find("calibrate.experiments[0].columns.p1_Pa_: unknown key (did you mean 'p1_Pa'?)"), std::string::npos) << e;
 }
 
 TEST(CalibrateCommand, BadParametersExitTwo) {
