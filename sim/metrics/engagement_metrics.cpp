@@ -147,7 +147,6 @@ EngagementMetrics::EngagementMetrics()
       peak_sync_force_N(kNaN),
       slip_at_lock_rad_per_s(kNaN),
       lock_impulse_N_m_s(kNaN),
-      second_force_peak_ratio(kNaN),
       tooth_offset_at_release_m(kNaN),
       first_touch_depth_m(kNaN),
       first_touch_slip_rad_per_s(kNaN),
@@ -155,6 +154,7 @@ EngagementMetrics::EngagementMetrics()
       slip_at_mesh_rad_per_s(kNaN),
       indexing_slip_rad_per_s(kNaN),
       tooth_energy_dissipated_J(kNaN),
+      second_force_peak_ratio(kNaN),
       slip_at_request_rad_per_s(kNaN),
       sleeve_travel_left_m(kNaN),
       slip_left_rad_per_s(kNaN) {}

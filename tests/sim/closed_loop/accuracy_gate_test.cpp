@@ -139,8 +139,9 @@ TEST_P(AccuracyGate, MetricsAndEventTimesMatchTheRefinedReference) {
     ASSERT_EQ(a.kind, b.kind) << "event " << i << " at " << b.t_s << " s";
     ASSERT_EQ(a.side, b.side) << "event " << i;
     worst_event_s = std::max(worst_event_s, std::abs(a.t_s - b.t_s));
-    if (!kEventTimesShownNotGated.count(GetParam()))
+    if (!kEventTimesShownNotGated.count(GetParam())) {
       EXPECT_NEAR(a.t_s, b.t_s, kEventTime_s) << "event " << i << " " << plant::EventKindName(b.kind);
+    }
   }
   std::printf("[ gate     ] %s: worst metric %s at %.3g of its bound; worst relative deviation %.3g (%s); "
               "worst event-time deviation %.3g s over %zu events\n",

@@ -58,10 +58,13 @@ TEST(PlantTeeth, MirroredEngagementIsTheMirrorImage) {
         EXPECT_EQ(a[i].side, -b[i].side) << i;
         EXPECT_NEAR(a[i].sleeve_position_m, -b[i].sleeve_position_m, scale) << i;
         EXPECT_NEAR(a[i].sleeve_velocity_m_per_s, -b[i].sleeve_velocity_m_per_s, scale) << i;
-        if (a[i].side != 0) EXPECT_NEAR(a[i].slip_rad_per_s, -b[i].slip_rad_per_s, 1e-6) << i;  // fork events: no side
+        if (a[i].side != 0) {  // fork events have no side
+          EXPECT_NEAR(a[i].slip_rad_per_s, -b[i].slip_rad_per_s, 1e-6) << i;
+        }
         EXPECT_EQ(a[i].flank, -b[i].flank) << i;
-        if (std::isfinite(a[i].tooth_offset_m))
+        if (std::isfinite(a[i].tooth_offset_m)) {
           EXPECT_NEAR(a[i].tooth_offset_m, -b[i].tooth_offset_m, scale) << i;
+        }
       }
     }
   EXPECT_GT(touches, 8);  // the cases do reach the teeth
