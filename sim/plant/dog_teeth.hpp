@@ -94,6 +94,14 @@ class DogTeeth {
   /// forces, and sets `normal_N` and `tangential_N` (along t) of it.
   ToothForce FlankHolding(int flank, double applied_q_N, double applied_y_N, double* normal_N,
                           double* tangential_N) const;
+  /// Returns dẏ/dq̇ = −d·tan α on flank `flank`: a sliding contact turns the shaft with the sleeve.
+  double FlankTurn(int flank) const { return -flank * tan_alpha_; }
+  /// Returns the mass in kg the sleeve moves with while sliding in direction `slide` on a flank: with λ
+  /// eliminated from δ̈ = 0, q̈ = (F_q + χ·F_y)/M, M = m_s + (J_i/r²)·tan α·ρ, χ = −d·ρ,
+  /// ρ = (sin α + μ_c·s·cos α)/(cos α − μ_c·s·sin α) (positive: Painlevé's condition is validated).
+  double FlankSlidingMass_kg(int slide) const { return sleeve_mass_kg_ + y_mass_kg_ * tan_alpha_ * FlankRatio(slide); }
+  /// Returns χ of FlankSlidingMass_kg: the axial force the flank makes of each newton along y.
+  double FlankSlidingAxialPerCircumferential(int flank, int slide) const { return -flank * FlankRatio(slide); }
   /// Returns the direction (±1) the applied forces slide a resting tooth along flank `flank`.
   int FlankPushDirection(int flank, double applied_q_N, double applied_y_N) const;
 
@@ -103,6 +111,10 @@ class DogTeeth {
   }
 
  private:
+  // Returns ρ of FlankSlidingMass_kg.
+  double FlankRatio(int slide) const {
+    return (sin_alpha_ + friction_ * slide * cos_alpha_) / (cos_alpha_ - friction_ * slide * sin_alpha_);
+  }
   // Resolves an impact along unit normal (n_q, n_y) and tangent (t_q, t_y).
   ToothImpact Impact(double n_q, double n_y, double t_q, double t_y, const ToothVelocity& before) const;
 

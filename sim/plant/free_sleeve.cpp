@@ -147,10 +147,10 @@ FreeSleeve::Tables FreeSleeve::Build(const Key& key) {
   return t;
 }
 
-FreeSleeve::FreeSleeve(const ForkParams& fork, const CouplingParams& coupling, const SleeveParams& sleeve,
-                       const DetentTable& detent, const HydraulicsParams& hydraulics)
+FreeSleeve::FreeSleeve(const ForkParams& fork, const CouplingParams& coupling, double sleeve_mass_kg,
+                       double sleeve_friction_N_s_per_m, const DetentTable& detent, const HydraulicsParams& hydraulics)
     : fork_mass_kg_(fork.mass_kg),
-      sleeve_mass_kg_(sleeve.mass_kg),
+      sleeve_mass_kg_(sleeve_mass_kg),
       stiffness_N_per_m_(coupling.stiffness_N_per_m),
       coulomb_N_(fork.coulomb_friction_N),
       lag_rate_per_s_(1.0 / hydraulics.valve_time_constant_s) {
@@ -158,8 +158,8 @@ FreeSleeve::FreeSleeve(const ForkParams& fork, const CouplingParams& coupling, c
   // tuning case after its first takes them from the memo; the eigendecompositions were most of a
   // closed loop's construction).
   static Memo<Key, Tables> built(kKeptTables);
-  tables_ = built.Get({fork.mass_kg, sleeve.mass_kg, coupling.stiffness_N_per_m, coupling.damping_N_s_per_m,
-                       fork.viscous_friction_N_s_per_m, sleeve.dynamic_friction_N_s_per_m, lag_rate_per_s_,
+  tables_ = built.Get({fork.mass_kg, sleeve_mass_kg, coupling.stiffness_N_per_m, coupling.damping_N_s_per_m,
+                       fork.viscous_friction_N_s_per_m, sleeve_friction_N_s_per_m, lag_rate_per_s_,
                        detent.positions_m, detent.forces_N},
                       Build);
 }
@@ -171,10 +171,11 @@ bool FreeSleeve::available(std::size_t segment, bool fork_sliding) const {
 
 FreeSleeve::Motion FreeSleeve::After(std::size_t segment, int direction, double t, double decay, double fork_m,
                                      double fork_m_per_s, double sleeve_m, double sleeve_m_per_s,
-                                     double piston_constant_N, double piston_decaying_N) const {
+                                     double piston_constant_N, double piston_decaying_N, double sleeve_force_N) const {
   const Segment_& s = tables_->segments[segment];
-  // The detent as σ·l_s + (F_lo − σ·l_lo); beyond the table σ = 0 and F_lo the end value.
-  const double detent_offset_N = s.force_at_lower_N - (s.slope_N_per_m == 0.0 ? 0.0 : s.slope_N_per_m * s.lower_m);
+  // The detent as σ·l_s + (F_lo − σ·l_lo) (beyond the table σ = 0 and F_lo the end value), with F_e.
+  const double detent_offset_N =
+      s.force_at_lower_N - (s.slope_N_per_m == 0.0 ? 0.0 : s.slope_N_per_m * s.lower_m) + sleeve_force_N;
   Motion out;
   if (direction == 0) {
     // The fork rests at fork_m: k_fs·l_f (its velocity is zero) is a constant force on the sleeve.

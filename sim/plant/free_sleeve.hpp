@@ -4,8 +4,10 @@
 // table (F_s,det = F_lo + σ·(l_s − l_lo)) and with the fork mode fixed, eqs. 2.2–2.10 are linear:
 //   sliding fork:  m_f·v̇_f = F_0 + F_1·e^(−t/a_h) − F_fs − μ_a,vf·v_f,   F_0 = A_1·r_1 − A_2·r_2 − d·f_coulomb
 //   stuck fork:    v_f = 0, l_f fixed
-//   sleeve:        m_s·v̇_s = F_fs − μ_s,df·v_s + F_lo + σ·(l_s − l_lo),   F_fs = k_fs·(l_f − l_s) + c_fs·(v_f − v_s)
-// (F_1: the part of the piston force still following the valve lag). With ż = A·z + b_0 + b_1·e^(−t/a_h),
+//   sleeve:        m·v̇_s = F_fs − μ_s,df·v_s + F_lo + σ·(l_s − l_lo) + F_e,   F_fs = k_fs·(l_f − l_s) + c_fs·(v_f − v_s)
+// (F_1: the part of the piston force still following the valve lag; m the mass moving with the sleeve,
+// m_s when free, more on a dog-tooth flank that turns the input shaft with it (DogTeeth); F_e a
+// constant force of the caller's, such as the drag's share through a flank). With ż = A·z + b_0 + b_1·e^(−t/a_h),
 // A = V·Λ·V⁻¹ once per distinct slope σ, each mode w = V⁻¹z moves as
 //   w(t) = e^(λt)·w(0) + t·φ₁(λt)·V⁻¹b_0 + e^(−t/a_h)·t·φ₁((λ + 1/a_h)t)·V⁻¹b_1,  φ₁(x) = (eˣ − 1)/x,
 // exact for any step length, also where the rigid mode of a flat segment (λ = 0) makes a constant
@@ -34,9 +36,10 @@ class FreeSleeve {
     double sleeve_velocity_m_per_s = 0.0;
   };
 
-  /// Builds the closed forms of every detent segment from validated parameters (`detent`: the true table).
-  FreeSleeve(const ForkParams& fork, const CouplingParams& coupling, const SleeveParams& sleeve,
-             const DetentTable& detent, const HydraulicsParams& hydraulics);
+  /// Builds the closed forms of every detent segment from validated parameters (`detent`: the true
+  /// table) for a sleeve moving with mass `sleeve_mass_kg` and viscous friction `sleeve_friction_N_s_per_m`.
+  FreeSleeve(const ForkParams& fork, const CouplingParams& coupling, double sleeve_mass_kg,
+             double sleeve_friction_N_s_per_m, const DetentTable& detent, const HydraulicsParams& hydraulics);
 
   /// Returns the detent segment holding `position_m`: [lower, upper) bounds, ±inf beyond the table.
   std::size_t Segment(double position_m) const { return tables_->segment(position_m); }
@@ -52,9 +55,11 @@ class FreeSleeve {
 
   /// Returns the fork and sleeve `t_s` after the given state on `segment` (the sleeve must stay inside
   /// it), with the fork sliding in `direction` (±1) or stuck (0), the constant piston force
-  /// `piston_constant_N`, its lagging part `piston_decaying_N` and `decay` = e^(−t/a_h).
+  /// `piston_constant_N`, its lagging part `piston_decaying_N`, `decay` = e^(−t/a_h) and the constant
+  /// force `sleeve_force_N` on the sleeve.
   Motion After(std::size_t segment, int direction, double t_s, double decay, double fork_m, double fork_m_per_s,
-               double sleeve_m, double sleeve_m_per_s, double piston_constant_N, double piston_decaying_N) const;
+               double sleeve_m, double sleeve_m_per_s, double piston_constant_N, double piston_decaying_N,
+               double sleeve_force_N) const;
 
  private:
   // ż = A·z + b_0 + b_1·e^(−t/a) diagonalised: z = Re(V·w); real arithmetic when every λ is real.

@@ -50,13 +50,15 @@ Plant::Plant(const PlantParams& params, const PlantSetup& setup)
     : hydraulics_(params.hydraulics),
       fork_(params.fork),
       anchored_fork_(params.fork, params.coupling, params.hydraulics),
-      free_sleeve_(params.fork, params.coupling, params.sleeve, params.sleeve.detent, params.hydraulics),
+      free_sleeve_(params.fork, params.coupling, params.sleeve.mass_kg, params.sleeve.dynamic_friction_N_s_per_m,
+                   params.sleeve.detent, params.hydraulics),
       coupling_(params.coupling),
       sensor_(params.sensor),
       sleeve_(params.sleeve, params.sleeve.detent),
       teeth_(params.sleeve, params.shafts.input_inertia_kg_m2),
       synchronizer_(params.synchronizer),
       shafts_(params.shafts, setup.oil_temperature_C, setup.output_speed_rad_per_s),
+      flank_motions_(BuildFlankMotions(params, teeth_, shafts_)),
       simulation_(setup.simulation),
       speed_noise_rad_per_s_(params.sensor.speed_noise_rad_per_s),
       seed_(setup.seed),
@@ -194,6 +196,37 @@ bool Plant::Anchored(const PlantModes& m) const {
 bool Plant::ExactFree(const PlantState& s) const {
   return simulation_.free_motion == FreeMotion::kExact && s.mode.sleeve == SleeveMode::kFree &&
          free_sleeve_.available_at(s.x.sleeve_position_m, s.mode.fork == ForkMode::kSliding);
+}
+
+Plant::FlankMotions Plant::BuildFlankMotions(const PlantParams& params, const DogTeeth& teeth, const Shafts& shafts) {
+  FlankMotions out;
+  for (const int side : {-1, 1}) {
+    const double speed = shafts.Reference(side), h = 1e-3 * std::max(1.0, std::abs(speed));
+    const double drag_slope_Nm_s = (shafts.Drag(speed + h) - shafts.Drag(speed - h)) / (2.0 * h);
+    for (const int slide : {-1, 1}) {
+      const double mass_kg = teeth.FlankSlidingMass_kg(slide);
+      if (!(std::isfinite(mass_kg) && mass_kg > 0.0)) continue;
+      // dG/dv_s = χ·FlankTurn·M_drag'/r² = (M − m_s)·M_drag'/J_i (the flank's share of the shaft).
+      const double slope = (mass_kg - params.sleeve.mass_kg) * drag_slope_Nm_s / params.shafts.input_inertia_kg_m2;
+      out[side > 0][slide > 0].emplace(FlankMotion{
+          FreeSleeve(params.fork, params.coupling, mass_kg, params.sleeve.dynamic_friction_N_s_per_m - slope,
+                     params.sleeve.detent, params.hydraulics),
+          slope});
+    }
+  }
+  return out;
+}
+
+const Plant::FlankMotion* Plant::FlankSleeve(const PlantState& s) const {
+  const PlantModes& m = s.mode;
+  if (simulation_.free_motion != FreeMotion::kExact || m.sleeve != SleeveMode::kOnFlank || m.slide == 0) return nullptr;
+  const std::optional<FlankMotion>& flank = flank_motions_[m.side > 0][m.slide > 0];
+  return flank && flank->motion.available_at(s.x.sleeve_position_m, m.fork == ForkMode::kSliding) ? &*flank
+                                                                                                    : nullptr;
+}
+
+double Plant::FlankDragForce(const PlantModes& m, double drag_Nm) const {
+  return m.side * teeth_.FlankSlidingAxialPerCircumferential(m.flank, m.slide) * drag_Nm / teeth_.radius_m();
 }
 
 double Plant::UnwrappedOffset(const PlantState& s, const Kinematics& x, int side) const {

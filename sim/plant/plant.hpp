@@ -28,6 +28,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -157,6 +158,20 @@ class Plant {
   // True when the sleeve is free and FreeSleeve moves fork and sleeve in closed form on the detent
   // segment holding the sleeve at the start of the step (simulation.free_motion = "exact").
   bool ExactFree(const PlantState& s) const;
+  // Fork and sleeve in closed form while the sleeve slides on a flank (carrying the input shaft the
+  // flank turns: DogTeeth::FlankSlidingMass_kg), per gear side and sliding direction. The drag's axial
+  // share G(ω_i) through the flank is linear in v_s to first order: its slope at the gear's reference
+  // speed is a damping inside the closed form, the rest G − slope·v_s a constant force over a step.
+  struct FlankMotion {
+    FreeSleeve motion;
+    double drag_slope_N_s_per_m;  // dG/dv_s at the reference speed
+  };
+  // The FlankMotion of a step from `s`; null where RK4 integrates (simulation.free_motion = "rk4",
+  // defective modes, a flank whose friction reverses the moving mass).
+  const FlankMotion* FlankSleeve(const PlantState& s) const;
+  using FlankMotions = std::array<std::array<std::optional<FlankMotion>, 2>, 2>;  // [side > 0][slide > 0]
+  // The FlankMotions where the moving mass is positive; M_drag' at the reference speed by a central difference.
+  static FlankMotions BuildFlankMotions(const PlantParams& params, const DogTeeth& teeth, const Shafts& shafts);
   Evaluation Evaluate(const PlantModes& mode, const Kinematics& x) const;
   // The RK4 stage rates at `y`; in a held mode only ω_i's, with the other forces taken from `k1`.
   std::array<double, 7> Rates(const PlantModes& mode, const Evaluation& k1, const Kinematics& y) const;
@@ -182,6 +197,12 @@ class Plant {
                     Kinematics& end) const;
   // The closed-form step of Step for an ExactFree state, given the valve decay over dt.
   void StepFree(const PlantState& s, const Evaluation& k1, double dt, double full_decay, Kinematics& end) const;
+  // The closed-form step of Step for a FlankSleeve state, given the valve decays over dt/2 and dt; ω_i
+  // and θ_i follow from the flank's constraint.
+  void StepFlank(const PlantState& s, const FlankMotion& flank, const Evaluation& k1, double dt, double half_decay,
+                 double full_decay, Kinematics& end) const;
+  // Returns G = σ·χ·M_drag/r, the axial force on l_s of the drag torque `drag_Nm` through the flank of `m`.
+  double FlankDragForce(const PlantModes& m, double drag_Nm) const;
   // Sets ω_i and the shaft impulse at the end of a step of length dt from `x` on which the sync torque
   // gives the impulses `half_sync`, `full_sync` over dt/2 and dt in closed form, the drag (torque
   // `drag_Nm` at `x`) by RK4 on ω_i − ∫M_a dt / J_i.
@@ -246,6 +267,7 @@ class Plant {
   DogTeeth teeth_;
   Synchronizer synchronizer_;
   Shafts shafts_;
+  FlankMotions flank_motions_;  // built from teeth_ and shafts_, so declared after them
   SimulationParams simulation_;
   double speed_noise_rad_per_s_;
   std::uint64_t seed_;

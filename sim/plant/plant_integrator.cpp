@@ -36,6 +36,7 @@ void Plant::Step(const PlantState& s, const Evaluation& k1, double dt, Kinematic
   out = end;
   if (Anchored(s.mode)) StepAnchored(s, k1, dt, half_decay, full_decay, out);
   else if (ExactFree(s)) StepFree(s, k1, dt, full_decay, out);
+  else if (const FlankMotion* flank = FlankSleeve(s)) StepFlank(s, *flank, k1, dt, half_decay, full_decay, out);
   else StepRk4(s, k1, dt, mid, out);
   out_eval = Evaluate(s.mode, out);
 }
@@ -162,13 +163,44 @@ void Plant::StepFree(const PlantState& s, const Evaluation& k1, double dt, doubl
   const FreeSleeve::Motion m =
       free_sleeve_.After(free_sleeve_.Segment(x.sleeve_position_m), direction, dt, full_decay, x.fork_position_m,
                          x.fork_velocity_m_per_s, x.sleeve_position_m, x.sleeve_velocity_m_per_s, f.constant_N,
-                         f.decaying_N);
+                         f.decaying_N, 0.0);
   end.fork_position_m = m.fork_position_m;
   end.fork_velocity_m_per_s = m.fork_velocity_m_per_s;
   end.sleeve_position_m = m.sleeve_position_m;
   end.sleeve_velocity_m_per_s = m.sleeve_velocity_m_per_s;
   if (!ShaftHeld(s.mode)) AddShaftImpulse(x, k1.drag_torque_Nm, dt, 0.0, 0.0, end);
   else end.input_angle_rad = x.input_angle_rad + dt * x.input_speed_rad_per_s;
+}
+
+void Plant::StepFlank(const PlantState& s, const FlankMotion& flank, const Evaluation& k1, double dt,
+                      double half_decay, double full_decay, Kinematics& end) const {
+  const Kinematics& x = s.x;
+  const PlantModes& m = s.mode;
+  const PistonForces f = PistonForcesOf(s);
+  const int direction = m.fork == ForkMode::kSliding ? m.fork_direction : 0;
+  const std::size_t segment = flank.motion.Segment(x.sleeve_position_m);
+  // On the flank ẏ = FlankTurn·q̇ with q̇ = σ·v_s and ẏ = r·slip: dω_i/dv_s = σ·FlankTurn/r.
+  const double turn = m.side * teeth_.FlankTurn(m.flank) / teeth_.radius_m();
+  // The drag's share G(ω_i) beyond its linear part (inside the closed form), G − slope·v_s, held at its
+  // midpoint value (ω_i there predicted with the start's): second order in the step.
+  auto after = [&](double t, double decay, double drag_Nm, double velocity_m_per_s) {
+    return flank.motion.After(segment, direction, t, decay, x.fork_position_m, x.fork_velocity_m_per_s,
+                              x.sleeve_position_m, x.sleeve_velocity_m_per_s, f.constant_N, f.decaying_N,
+                              FlankDragForce(m, drag_Nm) - flank.drag_slope_N_s_per_m * velocity_m_per_s);
+  };
+  const FreeSleeve::Motion half = after(0.5 * dt, half_decay, k1.drag_torque_Nm, x.sleeve_velocity_m_per_s);
+  const double half_speed = x.input_speed_rad_per_s + turn * (half.sleeve_velocity_m_per_s - x.sleeve_velocity_m_per_s);
+  const FreeSleeve::Motion full = after(dt, full_decay, shafts_.Drag(half_speed), half.sleeve_velocity_m_per_s);
+  end.fork_position_m = full.fork_position_m;
+  end.fork_velocity_m_per_s = full.fork_velocity_m_per_s;
+  end.sleeve_position_m = full.sleeve_position_m;
+  end.sleeve_velocity_m_per_s = full.sleeve_velocity_m_per_s;
+  const double speed_change = turn * (full.sleeve_velocity_m_per_s - x.sleeve_velocity_m_per_s);
+  end.input_speed_rad_per_s = x.input_speed_rad_per_s + speed_change;
+  end.shaft_impulse_N_m_s = x.shaft_impulse_N_m_s + shafts_.inertia_kg_m2() * speed_change;
+  // θ_i = ∫ω_i dt with ω_i − ω_i(0) = turn·(v_s − v_s(0)).
+  end.input_angle_rad = x.input_angle_rad + dt * x.input_speed_rad_per_s +
+                        turn * (full.sleeve_position_m - x.sleeve_position_m - dt * x.sleeve_velocity_m_per_s);
 }
 
 double Plant::HiddenCrossing(const PlantState& s, const Evaluation& k1, const GuardValues& g0, const GuardValues& d0,
@@ -331,8 +363,9 @@ AdvanceSummary Plant::Advance(PlantState& s, double t_end_s, std::vector<PlantEv
     // A request reaching the valve changes the rate of the piston force, and so the start slopes.
     if (ApplyArrivedRequests(s)) GuardSlopes(s, s.x, k1, d0);
     // Step lengths are exact (not t_next − t) so that full steps reuse the cached valve decay.
-    double dt = Held(s.mode) || Anchored(s.mode) || ExactFree(s) ? kHeldStepFactor * simulation_.max_step_s
-                                                                 : simulation_.max_step_s;
+    double dt = Held(s.mode) || Anchored(s.mode) || ExactFree(s) || FlankSleeve(s)
+                    ? kHeldStepFactor * simulation_.max_step_s
+                    : simulation_.max_step_s;
     double t_next = s.x.t_s + dt;
     auto stop_at = [&](double t) {
       if (t < t_next) {

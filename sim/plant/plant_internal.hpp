@@ -19,10 +19,11 @@ constexpr double kInactive = -1.0;         // guard value of a guard that cannot
 constexpr double kLocateTolerance_s = 2e-13;
 constexpr std::size_t kPendingReserve = 64;
 constexpr std::uint64_t kStallSteps = 20000;  // steps beyond the regular ones before an Advance is stalled
-// A step with the sleeve held (Plant::Held, Plant::Anchored) or free in closed form (Plant::ExactFree)
-// may be this many times max_step_s: fork and sleeve are at rest or in closed form, and only ω_i is
-// integrated, whose rate varies with the drag law alone (relative change < 1e-3 over 3.2 ms at the
-// default step); the accuracy gate (tests/sim/closed_loop/accuracy_gate_test.cpp) checks the result.
+// A step with the sleeve held (Plant::Held, Plant::Anchored), free or sliding on a flank in closed form
+// (Plant::ExactFree, Plant::FlankSleeve) may be this many times max_step_s: fork and sleeve are at rest
+// or in closed form, and only ω_i (or the drag's share through a flank) follows the drag law (relative
+// change < 1e-3 over 3.2 ms at the default step); the accuracy gate
+// (tests/sim/closed_loop/accuracy_gate_test.cpp) checks the result.
 constexpr double kHeldStepFactor = 32.0;
 // Bisections locating the sync-force maximum inside a long blocked step (to dt·2⁻²⁴ ≈ 0.2 ns).
 constexpr int kPeakBisections = 24;

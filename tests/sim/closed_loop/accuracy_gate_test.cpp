@@ -86,10 +86,11 @@ struct Gate {
 };
 
 // A known limit, shown, not gated: in `prediction` the positive gear rattles on the dog teeth for 1 s
-// (30 touches, 7 bounces at 19 rad/s); the production step's small errors compound over the impacts and
-// the mesh ending it comes 1.8e-5 s off the reference (every metric within its bound). The deviation
-// converges with the step: 3.5e-6 s at max_step_s/2, 1.4e-7 s at /4 (2026-12-24). Its event times are
-// printed; the event kinds and order, and every metric, stay gated.
+// (30 touches, 7 bounces at 19 rad/s); the production step's small errors compound over the impacts
+// (4e-7 m of sleeve position by the last separation) and the sleeve then creeps to the mesh at 0.03 m/s,
+// so the mesh comes 1.09e-5 s off the reference (every metric within its bound). The deviation converges
+// with the step: 3.1e-6 s at max_step_s/2, 1.1e-7 s at /4 (2026-12-25). Its event times are printed; the
+// event kinds and order, and every metric, stay gated.
 const std::set<std::string> kEventTimesShownNotGated = {"prediction"};
 
 class AccuracyGate : public ::testing::TestWithParam<std::string> {};

@@ -124,6 +124,42 @@ TEST(DogTeeth, SlidingIndexingMatchesTheHandComputation) {
   EXPECT_NEAR(-std::sin(a) * q_dd - std::cos(a) * y_dd, 0.0, 1e-12);
 }
 
+// The closed form's moving mass for the hand-computed case above: ρ = (0.906308 + 0.08·0.422618) /
+// (0.422618 − 0.08·0.906308) = 0.940117 / 0.350113 = 2.685182, M = 0.25 + 1.25·2.144507·2.685182
+// = 7.44800 kg, so 100 N inward gives q̈ = 13.4264 m/s², the 13.42 of the λ solution.
+TEST(DogTeeth, SlidingMassMatchesTheHandComputation) {
+  SleeveParams s = Sleeve(0.08, 0.3);
+  s.mass_kg = 0.25;
+  const DogTeeth teeth(s, kInertia);
+  EXPECT_NEAR(teeth.FlankSlidingMass_kg(1), 7.44800, 5e-5);
+  EXPECT_NEAR(100.0 / teeth.FlankSlidingMass_kg(1), 13.4264, 5e-4);
+}
+
+// q̈ = (F_q + χ·F_y)/M and ÿ = FlankTurn·q̈ on either flank and sliding direction, against the
+// accelerations of the λ solution (FlankSliding) under random applied forces.
+TEST(DogTeeth, SlidingMassAndAxialShareReproduceTheConstrainedAccelerations) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> force(-200.0, 200.0), friction(0.0, 0.2);
+  SleeveParams s = Sleeve(0.0, 0.3);
+  const double r = s.dog_teeth.pitch_radius_m;
+  for (int trial = 0; trial < 200; ++trial) {
+    s.dog_teeth.chamfer_friction = friction(rng);
+    const DogTeeth teeth(s, kInertia);
+    const double applied_q = force(rng), applied_y = force(rng);
+    for (const int flank : {-1, 1})
+      for (const int slide : {-1, 1}) {
+        double normal = 0.0;
+        const ToothForce f = teeth.FlankSliding(flank, slide, applied_q, applied_y, &normal);
+        const double q_dd = (applied_q + f.q_N) / s.mass_kg;
+        const double y_dd = (applied_y + f.y_N) * r * r / kInertia;
+        const double closed = (applied_q + teeth.FlankSlidingAxialPerCircumferential(flank, slide) * applied_y) /
+                              teeth.FlankSlidingMass_kg(slide);
+        EXPECT_NEAR(closed, q_dd, 1e-9 * (1.0 + std::abs(q_dd)));
+        EXPECT_NEAR(y_dd, teeth.FlankTurn(flank) * q_dd, 1e-9 * (1.0 + std::abs(y_dd)));
+      }
+  }
+}
+
 TEST(DogTeeth, HoldingBalancesTheAppliedForces) {
   const DogTeeth teeth(Sleeve(0.1, 0.3), kInertia);
   double normal = 0.0, tangential = 0.0;

@@ -46,11 +46,12 @@ State Integrate(const Case& c, double t_end, State y, int direction, double cons
 }
 
 void ExpectMatches(const Case& c, double t, const State& start, int direction, double constant_N, double decaying_N) {
-  const FreeSleeve free(c.fork, c.coupling, c.sleeve, c.sleeve.detent, c.hydraulics);
+  const FreeSleeve free(c.fork, c.coupling, c.sleeve.mass_kg, c.sleeve.dynamic_friction_N_s_per_m, c.sleeve.detent,
+                        c.hydraulics);
   const std::size_t segment = free.Segment(start[2]);
   ASSERT_TRUE(free.available_at(start[2], direction != 0));
   const FreeSleeve::Motion m = free.After(segment, direction, t, std::exp(-t / c.hydraulics.valve_time_constant_s),
-                                          start[0], start[1], start[2], start[3], constant_N, decaying_N);
+                                          start[0], start[1], start[2], start[3], constant_N, decaying_N, 0.0);
   const State ref = Integrate(c, t, start, direction, constant_N, decaying_N);
   // The sleeve must not have left the segment, else the reference follows another slope.
   ASSERT_GE(ref[2], free.lower_m(segment));
@@ -63,7 +64,8 @@ void ExpectMatches(const Case& c, double t, const State& start, int direction, d
 
 TEST(FreeSleeve, SegmentsFollowTheDetentTableWithHalfOpenBounds) {
   const Case c;
-  const FreeSleeve free(c.fork, c.coupling, c.sleeve, c.sleeve.detent, c.hydraulics);
+  const FreeSleeve free(c.fork, c.coupling, c.sleeve.mass_kg, c.sleeve.dynamic_friction_N_s_per_m, c.sleeve.detent,
+                        c.hydraulics);
   const std::vector<double>& p = c.sleeve.detent.positions_m;
   EXPECT_EQ(free.Segment(p.front() - 1e-3), 0u);
   EXPECT_EQ(free.Segment(p.front()), 1u);

@@ -117,5 +117,34 @@ TEST(PlantTeeth, SlidingTheTipsRatchetsAtTheRidgeAndDissipatesTheFrictionWork) {
   }
 }
 
+// Sliding on a flank in closed form (the sleeve carrying the input shaft, the drag's slope inside, its
+// curvature held per step) against RK4 at 1e-6 s: a whole engagement from free flight through the touches
+// and the indexing slide to the mesh, with the shafts' drag, at the default step.
+TEST(PlantTeeth, FlankSlidingInClosedFormMatchesFineRk4) {
+  const PlantParams p;
+  for (const double fraction : {0.1, 0.3, 0.45}) {
+    SCOPED_TRACE("y0 " + std::to_string(fraction) + " p");
+    std::vector<std::vector<PlantEvent>> runs;
+    for (const bool exact : {true, false}) {
+      PlantSetup setup;
+      setup.simulation.free_motion = exact ? FreeMotion::kExact : FreeMotion::kRk4;
+      if (!exact) setup.simulation.max_step_s = 1e-6;
+      const Plant plant(p, setup);
+      runs.push_back(Engage(plant, p, 1, 3.0, fraction * plant.teeth().pitch_m()));
+    }
+    const std::vector<PlantEvent>&a = runs[0], &b = runs[1];
+    ASSERT_EQ(a.size(), b.size());
+    bool meshed = false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a[i].kind, b[i].kind) << i;
+      EXPECT_NEAR(a[i].t_s, b[i].t_s, 1e-7) << i;
+      EXPECT_NEAR(a[i].sleeve_velocity_m_per_s, b[i].sleeve_velocity_m_per_s, 1e-6) << i;
+      EXPECT_NEAR(a[i].slip_rad_per_s, b[i].slip_rad_per_s, 1e-4) << i;
+      meshed = meshed || a[i].kind == PlantEventKind::kTeethMeshed;
+    }
+    EXPECT_TRUE(meshed);
+  }
+}
+
 }  // namespace
 }  // namespace dctsync::sim::plant
