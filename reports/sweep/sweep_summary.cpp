@@ -6,19 +6,12 @@
 
 #include "sim/config/input_error.hpp"
 #include "sim/metrics/proportion.hpp"
+#include "sim/metrics/quantile.hpp"
 
 namespace dctsync::reports {
 namespace {
 
 using config::Json;
-
-// Linear interpolation between order statistics (Hyndman–Fan type 7) of sorted `v`.
-double Percentile(const std::vector<double>& v, double p) {
-  const double at = p * static_cast<double>(v.size() - 1);
-  const auto below = static_cast<std::size_t>(std::floor(at));
-  const std::size_t above = std::min(below + 1, v.size() - 1);
-  return v[below] + (at - static_cast<double>(below)) * (v[above] - v[below]);
-}
 
 std::size_t Require(const html::CsvTable& t, const char* name) {
   const auto c = t.Column(name);
@@ -80,8 +73,10 @@ Json SweepSummaryJson(const html::CsvTable& results, const Json& config, const S
     double sum = 0.0;
     for (const double x : v) sum += x;
     metrics[results.header[c]] = {{"count", v.size()},          {"min", v.front()},
-                                  {"p05", Percentile(v, 0.05)}, {"mean", sum / static_cast<double>(v.size())},
-                                  {"p50", Percentile(v, 0.5)},  {"p95", Percentile(v, 0.95)},
+                                  {"p05", sim::metrics::SortedQuantile(v, 0.05)},
+                                  {"mean", sum / static_cast<double>(v.size())},
+                                  {"p50", sim::metrics::SortedQuantile(v, 0.5)},
+                                  {"p95", sim::metrics::SortedQuantile(v, 0.95)},
                                   {"max", v.back()}};
   }
   const double rate = timing.wall_s > 0.0 ? static_cast<double>(timing.cases_run) / timing.wall_s : 0.0;

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "sim/config/json_number.hpp"
+#include "sim/metrics/quantile.hpp"
 
 namespace dctsync::sim {
 
@@ -14,16 +15,6 @@ namespace {
 using closed_loop::EngagementMetrics;
 
 const char* GearName(Gear gear) { return gear == Gear::kPositive ? "positive" : "negative"; }
-
-// Returns the q-quantile of `values` (linear between order statistics; NaN if empty).
-double Quantile(std::vector<double> values, double q) {
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  const double at = q * static_cast<double>(values.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(at));
-  const std::size_t hi = std::min(lo + 1, values.size() - 1);
-  return values[lo] + (at - static_cast<double>(lo)) * (values[hi] - values[lo]);
-}
 
 void ProportionJson(config::Json& out, const char* what, const metrics::Proportion& p) {
   out[std::string(what) + "_probability"] = config::NumberOrNull(p.share);
@@ -88,10 +79,11 @@ config::Json ToothOffsetsJson(const ToothOffsetStudy& study) {
       std::vector<double> values;
       for (const EngagementMetrics& e : g.runs)
         if (const double v = get(e); std::isfinite(v)) values.push_back(v);
-      stats[name] = {{"min", config::NumberOrNull(Quantile(values, 0.0))},
-                     {"p50", config::NumberOrNull(Quantile(values, 0.5))},
-                     {"p95", config::NumberOrNull(Quantile(values, 0.95))},
-                     {"max", config::NumberOrNull(Quantile(values, 1.0))}};
+      std::sort(values.begin(), values.end());
+      stats[name] = {{"min", config::NumberOrNull(metrics::SortedQuantile(values, 0.0))},
+                     {"p50", config::NumberOrNull(metrics::SortedQuantile(values, 0.5))},
+                     {"p95", config::NumberOrNull(metrics::SortedQuantile(values, 0.95))},
+                     {"max", config::NumberOrNull(metrics::SortedQuantile(values, 1.0))}};
     }
     out["metrics"] = std::move(stats);
     per_gear[GearName(g.gear)] = std::move(out);
