@@ -58,11 +58,13 @@ ToothImpact DogTeeth::Impact(double n_q, double n_y, double t_q, double t_y, con
 }
 
 ToothImpact DogTeeth::FlankImpact(int flank, const ToothVelocity& before) const {
-  return Impact(-sin_alpha_, -flank * cos_alpha_, cos_alpha_, -flank * sin_alpha_, before);
+  const Frame f = FlankFrame(flank);
+  return Impact(f.n_q, f.n_y, f.t_q, f.t_y, before);
 }
 
 ToothVelocity DogTeeth::OntoFlank(int flank, const ToothVelocity& v) const {
-  const double n_q = -sin_alpha_, n_y = -flank * cos_alpha_;
+  const Frame f = FlankFrame(flank);
+  const double n_q = f.n_q, n_y = f.n_y;
   const double w_nn = inv_q_ * n_q * n_q + inv_y_ * n_y * n_y;
   const double p_n = -(n_q * v.q_m_per_s + n_y * v.y_m_per_s) / w_nn;
   return {v.q_m_per_s + inv_q_ * p_n * n_q, v.y_m_per_s + inv_y_ * p_n * n_y};
@@ -74,9 +76,8 @@ ToothImpact DogTeeth::TipImpact(const ToothVelocity& before) const {
 
 ToothForce DogTeeth::FlankSliding(int flank, int slide, double applied_q_N, double applied_y_N,
                                   double* normal_N) const {
-  // n = (−sin α, −d·cos α), t = (cos α, −d·sin α); contact force λ·n − μ·s·λ·t, and δ̈ = n·a = 0.
-  const double n_q = -sin_alpha_, n_y = -flank * cos_alpha_;
-  const double t_q = cos_alpha_, t_y = -flank * sin_alpha_;
+  // Contact force λ·n − μ·s·λ·t, and δ̈ = n·a = 0.
+  const auto [n_q, n_y, t_q, t_y] = FlankFrame(flank);
   const double f_q = n_q - friction_ * slide * t_q, f_y = n_y - friction_ * slide * t_y;
   const double lambda = -(n_q * inv_q_ * applied_q_N + n_y * inv_y_ * applied_y_N) / (n_q * inv_q_ * f_q + n_y * inv_y_ * f_y);
   *normal_N = lambda;
@@ -85,8 +86,7 @@ ToothForce DogTeeth::FlankSliding(int flank, int slide, double applied_q_N, doub
 
 ToothForce DogTeeth::FlankHolding(int flank, double applied_q_N, double applied_y_N, double* normal_N,
                                   double* tangential_N) const {
-  const double n_q = -sin_alpha_, n_y = -flank * cos_alpha_;
-  const double t_q = cos_alpha_, t_y = -flank * sin_alpha_;
+  const auto [n_q, n_y, t_q, t_y] = FlankFrame(flank);
   *normal_N = -(n_q * applied_q_N + n_y * applied_y_N);
   *tangential_N = -(t_q * applied_q_N + t_y * applied_y_N);
   return {-applied_q_N, -applied_y_N};

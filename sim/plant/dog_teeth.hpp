@@ -111,6 +111,12 @@ class DogTeeth {
   }
 
  private:
+  // The unit normal n (into free space) and tangent t of flank d: n = (−sin α, −d·cos α),
+  // t = (cos α, −d·sin α) in the (q, y) plane.
+  struct Frame {
+    double n_q, n_y, t_q, t_y;
+  };
+  Frame FlankFrame(int flank) const { return {-sin_alpha_, -flank * cos_alpha_, cos_alpha_, -flank * sin_alpha_}; }
   // Returns ρ of FlankSlidingMass_kg.
   double FlankRatio(int slide) const {
     return (sin_alpha_ + friction_ * slide * cos_alpha_) / (cos_alpha_ - friction_ * slide * sin_alpha_);

@@ -241,6 +241,10 @@ class Plant {
   void Touch(PlantState& s, int side, int flank, std::vector<PlantEvent>* events) const;
   // A tooth contact whose sliding stopped (or a held one breaking away): held, or sliding the way it is pushed.
   void Restick(PlantState& s) const;
+  // Of a held tooth contact in `m` (flank or land) evaluated as `e`: the tangential force beyond what
+  // friction holds, μ_c·N (positive: it breaks away), and the direction (±1) it then slides.
+  double HoldMargin(const PlantModes& m, const Evaluation& e) const;
+  int PushDirection(const PlantModes& m, const Evaluation& e) const;
   // The splines: the gear locks (the residual slip as one impact) or unlocks.
   void OnSplines(PlantState& s, int guard, std::vector<PlantEvent>* events) const;
   // The sleeve's end stops: an impact (rebound or rest) or the release from rest.

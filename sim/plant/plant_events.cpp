@@ -70,7 +70,7 @@ void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e
       const double q = m.side * position;
       g[kContactRelease] = -e.chamfer_force_N;
       if (m.slide == 0) {
-        g[kContactSlide] = std::abs(e.tooth_tangential_N) - teeth_.friction() * e.chamfer_force_N;
+        g[kContactSlide] = HoldMargin(m, e);
         break;
       }
       g[kContactSlide] = -m.slide * m.side * x.sleeve_velocity_m_per_s;
@@ -82,7 +82,7 @@ void Plant::Guards(const PlantState& s, const Kinematics& x, const Evaluation& e
     case SleeveMode::kOnTip: {
       g[kContactRelease] = -e.chamfer_force_N;
       if (m.slide == 0) {
-        g[kContactSlide] = std::abs(e.drag_torque_Nm) - teeth_.friction() * teeth_.radius_m() * e.chamfer_force_N;
+        g[kContactSlide] = HoldMargin(m, e);
         break;
       }
       g[kContactSlide] = -m.slide * Slip(x, m.side);
@@ -315,19 +315,21 @@ void Plant::Restick(PlantState& s) const {
   PlantModes& m = s.mode;
   m.slide = 0;
   s.x.sleeve_velocity_m_per_s = 0.0;
-  if (m.sleeve == SleeveMode::kOnFlank) {
-    Jolt(s, shafts_.Reference(m.side));
-    const Evaluation held = Evaluate(m, s.x);
-    if (std::abs(held.tooth_tangential_N) <= teeth_.friction() * held.chamfer_force_N) return;
-    m.slide = teeth_.FlankPushDirection(m.flank, m.side * held.sleeve_other_N,
-                                        held.drag_torque_Nm / teeth_.radius_m());
-    return;
-  }
-  // On the land the slip has reached zero: held while the drag stays within the land's friction.
+  // At rest against the gear (on the land the slip has reached zero), held while friction holds.
   Jolt(s, shafts_.Reference(m.side));
   const Evaluation held = Evaluate(m, s.x);
-  if (std::abs(held.drag_torque_Nm) <= teeth_.friction() * teeth_.radius_m() * held.chamfer_force_N) return;
-  m.slide = held.drag_torque_Nm > 0.0 ? 1 : -1;
+  if (HoldMargin(m, held) > 0.0) m.slide = PushDirection(m, held);
+}
+
+double Plant::HoldMargin(const PlantModes& m, const Evaluation& e) const {
+  if (m.sleeve == SleeveMode::kOnFlank) return std::abs(e.tooth_tangential_N) - teeth_.friction() * e.chamfer_force_N;
+  return std::abs(e.drag_torque_Nm) - teeth_.friction() * teeth_.radius_m() * e.chamfer_force_N;
+}
+
+int Plant::PushDirection(const PlantModes& m, const Evaluation& e) const {
+  if (m.sleeve == SleeveMode::kOnFlank)
+    return teeth_.FlankPushDirection(m.flank, m.side * e.sleeve_other_N, e.drag_torque_Nm / teeth_.radius_m());
+  return e.drag_torque_Nm > 0.0 ? 1 : -1;
 }
 
 void Plant::OnTeeth(PlantState& s, int guard, std::vector<PlantEvent>* events) const {
@@ -366,12 +368,7 @@ void Plant::OnTeeth(PlantState& s, int guard, std::vector<PlantEvent>* events) c
     case kContactSlide:
       if (m.slide != 0) return Restick(s);
       // A held contact breaks away the way the applied forces push it.
-      if (m.sleeve == SleeveMode::kOnFlank) {
-        const Evaluation e = Evaluate(m, x);
-        m.slide = teeth_.FlankPushDirection(m.flank, side * e.sleeve_other_N, e.drag_torque_Nm / teeth_.radius_m());
-      } else {
-        m.slide = shafts_.Drag(x.input_speed_rad_per_s) > 0.0 ? 1 : -1;
-      }
+      m.slide = PushDirection(m, Evaluate(m, x));
       return;
     case kLandEdge:
       // Off the land onto the chamfer's edge, moving towards the gap: the flank falls away below it.
