@@ -13,6 +13,22 @@ namespace {
 
 using config::Json;
 
+// A share summary.json reports with its Wilson interval: result columns ending in `suffix` (one per
+// gear), the event's name (empty: the column's own) and which values count as the event. Only these:
+// a numeric column that happens to hold only 0 and 1 (a count, a time) is no probability.
+struct Share {
+  const char* suffix;
+  const char* event;
+  bool (*counts)(double value);
+};
+constexpr Share kShares[] = {
+    {".engaged", "", [](double x) { return x == 1.0; }},
+    {".engaged_cleanly", "", [](double x) { return x == 1.0; }},
+    {".blocked", "", [](double x) { return x == 1.0; }},
+    {".dog_teeth.teeth_ratcheted", ".clash", [](double x) { return x >= 1.0; }},  // a tooth tipped over
+    {".dog_teeth.bounces", ".bounced", [](double x) { return x >= 1.0; }},        // back behind the tips
+};
+
 std::size_t Require(const html::CsvTable& t, const char* name) {
   const auto c = t.Column(name);
   if (!c) throw config::InputError(std::string("results.csv: no column '") + name + "'");
@@ -53,7 +69,7 @@ Json SweepSummaryJson(const html::CsvTable& results, const Json& config, const S
   }
   const auto completed = static_cast<std::size_t>(std::count_if(case_ok.begin(), case_ok.end(), [](const auto& c) { return c.second; }));
   Json metrics = Json::object();
-  Json probabilities = Json::object();  // the 0/1 columns (engaged, engaged_cleanly, ...) as shares of rows
+  Json probabilities = Json::object();  // kShares' events as shares of rows
   for (const std::size_t c : MetricColumns(results)) {
     if (!results.IsNumeric(c)) continue;
     std::vector<double> v;
@@ -64,11 +80,16 @@ Json SweepSummaryJson(const html::CsvTable& results, const Json& config, const S
       continue;
     }
     std::sort(v.begin(), v.end());
-    if (v.front() >= 0.0 && v.back() <= 1.0 && std::all_of(v.begin(), v.end(), [](double x) { return x == 0.0 || x == 1.0; })) {
-      const auto ones = static_cast<int>(std::count(v.begin(), v.end(), 1.0));
-      const auto p = sim::metrics::WilsonProportion(ones, static_cast<int>(v.size()));
-      probabilities[results.header[c] + "_probability"] = p.share;
-      probabilities[results.header[c] + "_wilson95"] = {p.lower, p.upper};
+    const std::string& name = results.header[c];
+    for (const Share& share : kShares) {
+      const std::string suffix = share.suffix;
+      if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+        continue;
+      const std::string event = *share.event ? name.substr(0, name.size() - suffix.size()) + share.event : name;
+      const auto events = static_cast<int>(std::count_if(v.begin(), v.end(), share.counts));
+      const auto p = sim::metrics::WilsonProportion(events, static_cast<int>(v.size()));
+      probabilities[event + "_probability"] = p.share;
+      probabilities[event + "_wilson95"] = {p.lower, p.upper};
     }
     double sum = 0.0;
     for (const double x : v) sum += x;
