@@ -64,7 +64,7 @@ const std::vector<ObjectRule>& ObjectRules() {
       {"tuned_config", Members::kConfig, "tuned_config"},
       {"loops", Members::kUserNamed, "<controller name>"},
       {"metrics", Members::kUserNamed, "<column>"},
-      {"probabilities", Members::kUserNamed, "<column>_probability"},
+      {"probabilities", Members::kUserNamed, "<event>_probability"},
       {"parameters", Members::kUserNamed, "<config path>"},
       {"draw", Members::kUserNamed, "<config path>"},
       {"draws", Members::kUserNamed, "<case name>"},
