@@ -66,10 +66,10 @@ std::vector<std::string> EngagementLabels(const sim::ScenarioParams& scenario) {
   return labels;
 }
 
-void AddClosedLoopCells(const Json& metrics, const sim::ScenarioParams& scenario, Cells& cells,
-                        std::vector<std::string>* names) {
+void AddClosedLoopCells(const std::vector<sim::metrics::EngagementMetrics>& metrics,
+                        const sim::ScenarioParams& scenario, Cells& cells, std::vector<std::string>* names) {
   const auto labels = EngagementLabels(scenario);
-  const Json& engagements = metrics.at("engagements");
+  const Json engagements = sim::metrics::EngagementsJson(metrics);
   for (std::size_t k = 0; k < std::min(labels.size(), engagements.size()); ++k)
     Flatten(engagements[k], labels[k], cells, names);
 }
@@ -157,7 +157,7 @@ std::vector<std::string> SweepColumns(const config::Config& base, const std::vec
       for (const auto& r : b.config.scenario.gear_requests)
         if (r.gear != sim::Gear::kNeutral) dry.engagements.emplace_back().gear = r.gear;
       std::vector<std::string> names;
-      AddClosedLoopCells(sim::closed_loop::MetricsJson(dry), b.config.scenario, ignored, &names);
+      AddClosedLoopCells(dry.engagements, b.config.scenario, ignored, &names);
       add_unique(names);
     }
   if (WantsMargins(base)) {
@@ -187,7 +187,7 @@ CaseOutput RunSweepCase(const SweepSetup& setup, std::size_t case_index) {
       const config::Config c = CaseConfig(setup, s, values).config;
       if (WantsClosedLoop(c)) {
         const auto result = sim::closed_loop::RunClosedLoop(c);
-        AddClosedLoopCells(sim::closed_loop::MetricsJson(result), c.scenario, cells, nullptr);
+        AddClosedLoopCells(result.engagements, c.scenario, cells, nullptr);
         if (result.status != sim::closed_loop::RunStatus::kOk) {
           status = sim::closed_loop::RunStatusName(result.status);
           message = result.message;

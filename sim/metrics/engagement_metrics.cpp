@@ -274,12 +274,16 @@ config::Json EventsJson(const std::vector<PlantEvent>& events) {
 
 }  // namespace
 
+config::Json EngagementsJson(const std::vector<EngagementMetrics>& engagements) {
+  config::Json list = config::Json::array();
+  for (const EngagementMetrics& m : engagements) list.push_back(EngagementJson(m));
+  return list;
+}
+
 config::Json MetricsJson(const RunSummary& run, const std::vector<EngagementMetrics>& engagements,
                          const std::vector<PlantEvent>& events) {
   const bool ok = std::string(run.status) == "ok";
   const auto all = [&](auto pred) { return ok && std::all_of(engagements.begin(), engagements.end(), pred); };
-  config::Json list = config::Json::array();
-  for (const EngagementMetrics& m : engagements) list.push_back(EngagementJson(m));
   return {{"status", run.status},
           {"message", run.message},
           {"all_engaged", all([](const EngagementMetrics& m) { return m.engaged; })},
@@ -288,7 +292,7 @@ config::Json MetricsJson(const RunSummary& run, const std::vector<EngagementMetr
           {"integration_steps", run.integration_steps},
           {"max_pressure_Pa", run.max_pressure_Pa},
           {"max_end_stop_penetration_m", MaxEndStopPenetration(events)},
-          {"engagements", std::move(list)},
+          {"engagements", EngagementsJson(engagements)},
           {"events", EventsJson(events)}};
 }
 

@@ -114,6 +114,9 @@ struct RunSummary {
   double max_pressure_Pa = 0.0;
 };
 
+/// Returns metrics.json's `engagements` list for `engagements` (what a sweep's result row flattens).
+config::Json EngagementsJson(const std::vector<EngagementMetrics>& engagements);
+
 /// Returns the metrics.json body of docs/formats.md for a run: status, all_engaged,
 /// all_engaged_cleanly, the engagements and the events (null for NaN); callers add their extras.
 config::Json MetricsJson(const RunSummary& run, const std::vector<EngagementMetrics>& engagements,
