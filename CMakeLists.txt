@@ -48,6 +48,21 @@ if(DCTSYNC_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
+# The Python module `dctsync` (python/): on by default where pybind11 is installed, off under the
+# sanitizers (an instrumented module cannot load into an uninstrumented interpreter).
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 CONFIG QUIET)
+set(dctsync_python_default OFF)
+if(pybind11_FOUND AND NOT DCTSYNC_SANITIZE)
+  set(dctsync_python_default ON)
+endif()
+option(DCTSYNC_BUILD_PYTHON "Build the Python module dctsync (needs pybind11, Python 3, NumPy)" ${dctsync_python_default})
+if(DCTSYNC_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "DCTSYNC_BUILD_PYTHON is ON but pybind11 was not found (Debian: pybind11-dev python3-dev)")
+  endif()
+endif()
+
 include(cmake/DctsyncModule.cmake)
 
 add_subdirectory(design)
@@ -55,11 +70,17 @@ add_subdirectory(sim)
 add_subdirectory(optimize)
 add_subdirectory(reports)
 add_subdirectory(apps)
+if(DCTSYNC_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
+include(cmake/DctsyncInstall.cmake)
 
 if(DCTSYNC_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(tests/package)
 endif()
 
 if(DCTSYNC_BUILD_BENCH)

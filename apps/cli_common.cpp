@@ -2,7 +2,7 @@
 
 #include <unistd.h>
 
-#include "sim/scenarios/builtin_scenarios.hpp"
+#include <iostream>
 
 namespace dctsync::apps {
 
@@ -17,9 +17,22 @@ void AddCommonOptions(CLI::App& command, CommonOptions& options) {
   command.add_flag("--verbose", options.verbose, "Show progress on stderr even when it is not a terminal");
 }
 
+config::ConfigRequest Request(const CommonOptions& options, const std::optional<std::string>& scenario) {
+  config::ConfigRequest request;
+  request.scenario_name = scenario;
+  request.config_file = options.config_file;
+  request.sets = options.sets;
+  return request;
+}
+
 config::ResolvedConfig LoadConfig(const CommonOptions& options, const std::optional<std::string>& scenario) {
-  config::ConfigRequest request{scenario, options.config_file, options.sets};
-  return config::ResolveConfig(request, sim::BuiltinScenarioPatch);
+  return ResolveRequest(Request(options, scenario));
+}
+
+int Finish(const std::filesystem::path& folder, const RunOutput& output) {
+  WriteRunOutput(folder, output);
+  for (const auto& line : output.messages) std::cerr << line << "\n";
+  return output.status;
 }
 
 std::filesystem::path OutputFolder(const CommonOptions& options, const std::string& command) {

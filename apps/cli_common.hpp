@@ -9,12 +9,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "sim/config/config_loader.hpp"
+#include "apps/entry/entry_points.hpp"
 
 namespace dctsync::apps {
-
-/// Exit statuses of CONTRACTS.md.
-enum ExitStatus : int { kSuccess = 0, kResultFailure = 1, kBadInput = 2, kInternalError = 3 };
 
 /// The options shared by every command.
 struct CommonOptions {
@@ -30,8 +27,14 @@ using CommandBody = std::function<int()>;
 /// Adds --config, --set, --out and --verbose to `command`.
 void AddCommonOptions(CLI::App& command, CommonOptions& options);
 
+/// Returns what --config and --set (and a --scenario) ask of the configuration.
+config::ConfigRequest Request(const CommonOptions& options, const std::optional<std::string>& scenario = {});
+
 /// Resolves the configuration of a command (baseline, scenario, --config, --set); throws InputError.
 config::ResolvedConfig LoadConfig(const CommonOptions& options, const std::optional<std::string>& scenario = {});
+
+/// Writes an entry point's files into `folder`, prints its closing lines on stderr; returns its status.
+int Finish(const std::filesystem::path& folder, const RunOutput& output);
 
 /// Returns --out, or ./dctsync-out/<command>.
 std::filesystem::path OutputFolder(const CommonOptions& options, const std::string& command);

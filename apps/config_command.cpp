@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "apps/cli_common.hpp"
+#include "sim/config/json_text.hpp"
 
 namespace dctsync::apps {
 
@@ -21,7 +22,7 @@ void RegisterConfigCommand(CLI::App& app, CommandBody& selected) {
   command->callback([options, &selected] {
     selected = [options] {
       const auto resolved = LoadConfig(options->common, options->scenario);
-      if (options->dump) std::cout << config::WriteJson(resolved.config).dump(2) << "\n";
+      if (options->dump) std::cout << config::JsonText(config::WriteJson(resolved.config));
       else std::cerr << "configuration is valid (use --dump to print it)\n";
       return kSuccess;
     };

@@ -1,31 +1,11 @@
 // `dctsync design`: linear analysis of the transport loop (or a user plant).
 
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "apps/cli_common.hpp"
-#include "reports/design/design_html.hpp"
-#include "reports/design/design_report.hpp"
-#include "reports/io/atomic_file.hpp"
 
 namespace dctsync::apps {
-namespace {
-
-// The tuned point of a tune.json already in the output folder, to mark in the region plots;
-// nothing when there is none, and a note (not a failure) when it cannot be read.
-std::optional<reports::TunedPoint> TunedPointBeside(const std::filesystem::path& folder) {
-  const auto path = folder / "tune.json";
-  if (!std::filesystem::exists(path)) return std::nullopt;
-  std::ifstream in(path);
-  const auto tune = config::Json::parse(in, nullptr, false);
-  const auto point = tune.is_discarded() ? std::nullopt : reports::TunedPointOf(tune);
-  if (!point) std::cerr << "dctsync design: " << path.string() << " holds no tuned before-sync PID; not marked\n";
-  return point;
-}
-
-}  // namespace
 
 void RegisterDesignCommand(CLI::App& app, CommandBody& selected) {
   auto options = std::make_shared<CommonOptions>();
@@ -34,17 +14,12 @@ void RegisterDesignCommand(CLI::App& app, CommandBody& selected) {
   AddCommonOptions(*command, *options);
   command->callback([options, &selected] {
     selected = [options] {
-      const auto resolved = LoadConfig(*options);
+      const auto request = Request(*options);
+      ResolveRequest(request);  // bad input is reported before the progress line
       if (ShowProgress(*options))
         std::cerr << "dctsync design: analysing the loops (margins, k_max, steps, stabilizing regions) ...\n";
-      const auto study = sim::RunDesignStudy(resolved.config);
       const auto folder = OutputFolder(*options, "design");
-      const auto json = reports::DesignJson(study, resolved.config);
-      reports::WriteOutputs(folder, {{"design.json", json.dump(2) + "\n"},
-                                     {"design.md", reports::DesignMarkdown(study)},
-                                     {"design.html", reports::DesignHtml(json, TunedPointBeside(folder))}});
-      std::cerr << "dctsync design: wrote " << (folder / "design.json").string() << ", design.md and design.html\n";
-      return kSuccess;
+      return Finish(folder, RunDesignCommand(request, folder));
     };
   });
 }

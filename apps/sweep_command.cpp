@@ -1,22 +1,12 @@
 // `dctsync sweep`: a parameter study over config leaves (grid, Monte Carlo, Latin hypercube,
 // one-at-a-time) on every core, sharded or on MPI ranks; `--merge` joins shard folders.
 
-#include <chrono>
 #include <cstdio>
-#include <fstream>
-#include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "apps/cli_common.hpp"
-#include "optimize/sweep/merge.hpp"
+#include "apps/entry/progress_line.hpp"
 #include "optimize/sweep/mpi_world.hpp"
-#include "optimize/sweep/sweep_run.hpp"
-#include "reports/html/csv_table.hpp"
-#include "reports/io/atomic_file.hpp"
-#include "reports/sweep/sweep_html.hpp"
-#include "reports/sweep/sweep_summary.hpp"
-#include "sim/config/format.hpp"
 
 namespace dctsync::apps {
 namespace {
@@ -30,56 +20,19 @@ struct SweepFlags {
   std::vector<std::string> merge;
 };
 
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
 // Shows cases done, cases per second, time left and failures on one stderr line, 4 times a second.
-std::function<void(const sw::SweepProgress&)> StderrProgress() {
+std::function<void(const sw::SweepProgress&)> StderrProgress(std::shared_ptr<ProgressLine> line) {
   auto last_s = std::make_shared<double>(-1.0);
-  return [last_s](const sw::SweepProgress& p) {
+  return [last_s, line](const sw::SweepProgress& p) {
     const bool last = p.done_cases == p.total_cases;
     if (!last && p.elapsed_s - *last_s < 0.25) return;
     *last_s = p.elapsed_s;
     const double rate = p.run_cases / std::max(p.elapsed_s, 1e-9);
-    std::fprintf(stderr, "\rdctsync sweep: %zu/%zu cases, %.1f cases/s, ~%.0f s left, %zu failed rows   ", p.done_cases,
-                 p.total_cases, rate, (p.total_cases - p.done_cases) / std::max(rate, 1e-9), p.failed_rows);
+    char text[160];
+    std::snprintf(text, sizeof text, "dctsync sweep: %zu/%zu cases, %.1f cases/s, ~%.0f s left, %zu failed rows",
+                  p.done_cases, p.total_cases, rate, (p.total_cases - p.done_cases) / std::max(rate, 1e-9), p.failed_rows);
+    line->Show(text, last);
   };
-}
-
-// Writes summary.json and sweep.html from results.csv as it is on disk; returns the summary.
-config::Json WriteSummaryAndReport(const std::filesystem::path& folder, const config::Json& config,
-                                   const reports::SweepTiming& timing) {
-  const auto results = reports::html::ParseCsv(ReadFile(folder / sw::kResultsFile), (folder / sw::kResultsFile).string());
-  const config::Json summary = reports::SweepSummaryJson(results, config, timing);
-  reports::WriteOutputs(folder, {{"summary.json", summary.dump(2) + "\n"}, {"sweep.html", reports::SweepHtml(results, summary)}});
-  return summary;
-}
-
-int Finish(const config::Json& summary, const std::filesystem::path& folder) {
-  std::cerr << "dctsync sweep: " << summary.at("cases").get<std::size_t>() << " cases, "
-            << summary.at("failed").get<std::size_t>() << " failed, "
-            << config::FormatNumber(summary.at("cases_per_s").get<double>()) << " cases/s; wrote "
-            << (folder / sw::kResultsFile).string() << ", summary.json, sweep.html\n";
-  return summary.at("failed").get<std::size_t>() > 0 ? kResultFailure : kSuccess;
-}
-
-int Merge(const CommonOptions& options, const std::vector<std::string>& dirs) {
-  const auto out = OutputFolder(options, "sweep");
-  std::vector<std::filesystem::path> shards(dirs.begin(), dirs.end());
-  sw::MergeShards(shards, out, reports::WriteFileAtomically);
-  reports::SweepTiming timing;  // the shards ran side by side: the longest one's wall time
-  for (const auto& shard : shards)
-    if (std::filesystem::is_regular_file(shard / "summary.json")) {
-      const auto s = config::Json::parse(ReadFile(shard / "summary.json"));
-      timing.wall_s = std::max(timing.wall_s, s.value("wall_s", 0.0));
-      timing.cases_run += s.value("cases_run", std::size_t{0});
-    }
-  const auto run = config::Json::parse(ReadFile(out / sw::kRunFile));
-  return Finish(WriteSummaryAndReport(out, run.at("config"), timing), out);
 }
 
 int Sweep(const CommonOptions& options, const SweepFlags& flags) {
@@ -88,13 +41,12 @@ int Sweep(const CommonOptions& options, const SweepFlags& flags) {
   if (flags.shard) run.shard = sw::ParseShard(*flags.shard);
   run.jobs = flags.jobs.value_or(0);
   run.resume = flags.resume;
-  const sw::SweepSetup setup = sw::PrepareSweep({std::nullopt, options.config_file, options.sets});
-  if (world.rank == 0 && ShowProgress(options)) run.progress = StderrProgress();
+  const auto line = std::make_shared<ProgressLine>();
+  if (world.rank == 0 && ShowProgress(options)) run.progress = StderrProgress(line);
   const auto folder = OutputFolder(options, "sweep");
-  const sw::SweepRunSummary done = sw::RunSweep(setup, folder, run, reports::WriteFileAtomically);
-  if (run.progress) std::cerr << "\n";
-  if (!done.writer) return kSuccess;
-  return Finish(WriteSummaryAndReport(folder, config::WriteJson(setup.base), {done.wall_s, done.run_cases}), folder);
+  const RunOutput output = RunSweepCommand(Request(options), folder, run);
+  line->End();
+  return Finish(folder, output);
 }
 
 // MPI is started for the command and stopped however it ends.
@@ -124,7 +76,10 @@ void RegisterSweepCommand(CLI::App& app, CommandBody& selected) {
       ->excludes(shard);
   command->callback([options, flags, &selected] {
     selected = [options, flags] {
-      if (!flags->merge.empty()) return Merge(*options, flags->merge);
+      if (!flags->merge.empty()) {
+        const auto out = OutputFolder(*options, "sweep");
+        return Finish(out, RunSweepMerge({flags->merge.begin(), flags->merge.end()}, out));
+      }
       MpiSession mpi;
       try {
         return Sweep(*options, *flags);

@@ -1,14 +1,23 @@
+# dctsync_position_independent(TARGET): a library the Python module links is compiled with -fPIC
+# (only the libraries: the executables keep their flags and their cached objects).
+function(dctsync_position_independent target)
+  if(DCTSYNC_BUILD_PYTHON)
+    set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
+endfunction()
+
 # dctsync_module(NAME DIR DEPS...): one library per top-level module, from every .cpp below DIR.
 # Headers are included by their path from the repository root ("design/polynomial.hpp").
 function(dctsync_module name dir)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/${dir}/*.cpp")
   if(sources)
     add_library(${name} STATIC ${sources})
-    target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
+    target_include_directories(${name} PUBLIC "$<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>")
     target_link_libraries(${name} PUBLIC ${ARGN})
+    dctsync_position_independent(${name})
   else()
     add_library(${name} INTERFACE)
-    target_include_directories(${name} INTERFACE ${CMAKE_SOURCE_DIR})
+    target_include_directories(${name} INTERFACE "$<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>")
     target_link_libraries(${name} INTERFACE ${ARGN})
   endif()
 endfunction()

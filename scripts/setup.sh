@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libbenchmark-dev
   chromium  # headless-browser checks of sweep.html and design.html (tests/reports)
   python3-scipy  # the independent SciPy analysis the design cross-check test and bench/compare_scipy.sh run
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
+  python3-matplotlib  # examples/python (headless, Agg)
 )
 if [[ "${DCTSYNC_WITH_MPI:-0}" == 1 ]]; then packages+=(libopenmpi-dev openmpi-bin); fi
 

@@ -4,7 +4,7 @@ dctsync_test_suite(tests_sim sim dctsync_sim)
 dctsync_test_suite(tests_optimize optimize dctsync_optimize)
 dctsync_test_suite(tests_reports reports dctsync_reports)
 # Command-line tests run the built executable as a user would.
-dctsync_test_suite(tests_apps apps dctsync_reports)
+dctsync_test_suite(tests_apps apps dctsync_app)
 if(TARGET tests_apps)
   add_dependencies(tests_apps dctsync)
   target_compile_definitions(tests_apps PRIVATE DCTSYNC_EXE="$<TARGET_FILE:dctsync>")

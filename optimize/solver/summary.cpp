@@ -12,7 +12,7 @@ std::string Summary::BriefReport() const {
   out += feasible ? ", feasible" : ", infeasible (max violation " + FormatNumber(max_violation) + ")";
   out += ", " + std::to_string(evaluations) + " evaluations";
   if (failed_evaluations > 0) out += " (" + std::to_string(failed_evaluations) + " failed)";
-  out += ", " + FormatNumber(wall_s) + " s";
+  out += ", " + FormatNumber(wall_s, 3) + " s";
   return out;
 }
 

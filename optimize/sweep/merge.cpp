@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "sim/config/json_text.hpp"
+
 namespace dctsync::optimize::sweep {
 namespace {
 
@@ -66,7 +68,7 @@ RunIdentity MergeShards(const std::vector<std::filesystem::path>& shards, const 
   std::ifstream run_file(shards[0] / kRunFile);
   const config::Json run = config::Json::parse(run_file);
   write_atomically(out / kResultsFile, text);
-  write_atomically(out / kRunFile, merged.ToJson(run.at("config")).dump(2) + "\n");
+  write_atomically(out / kRunFile, config::JsonText(merged.ToJson(run.at("config"))));
   return merged;
 }
 

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/config/json_text.hpp"
+
 namespace dctsync::optimize::sweep {
 namespace {
 
@@ -162,7 +164,7 @@ ResultsAppender::ResultsAppender(const std::filesystem::path& folder, const RunI
   if (kept_bytes.empty()) {  // afresh: the run file first, then results.csv with its header
     for (const char* name : {kResultsFile, "summary.json", "sweep.html", kRunFile})
       std::filesystem::remove(folder / name);
-    write_atomically(folder / kRunFile, identity.ToJson(config::WriteJson(config)).dump(2) + "\n");
+    write_atomically(folder / kRunFile, config::JsonText(identity.ToJson(config::WriteJson(config))));
     fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd_ < 0) SystemError("cannot create", path_);
     Append(header);

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 
 #include "sim/analysis/transport_margins.hpp"
 #include "sim/closed_loop/closed_loop.hpp"
+#include "sim/config/format.hpp"
 #include "sim/plant/plant.hpp"
 #include "sim/scenarios/builtin_scenarios.hpp"
 
@@ -109,9 +109,7 @@ config::ResolvedConfig CaseConfig(const SweepSetup& setup, std::size_t scenario,
 
 std::string CsvNumber(double value) {
   if (!std::isfinite(value)) return "";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
+  return config::ShortestNumber(value);
 }
 
 SweepSetup PrepareSweep(const config::ConfigRequest& request) {

@@ -42,7 +42,7 @@ std::vector<std::string> SweepColumns(const config::Config& base, const std::vec
 /// wall_clock_limit, not_engaged, unstable_loop, analysis_error).
 CaseOutput RunSweepCase(const SweepSetup& setup, std::size_t case_index);
 
-/// Returns `value` for a CSV cell: 17 significant digits (round-trips), empty when not finite.
+/// Returns `value` for a CSV cell: the shortest form that round-trips, empty when not finite.
 std::string CsvNumber(double value);
 
 }  // namespace dctsync::optimize::sweep

@@ -112,6 +112,7 @@ Summary Solve(const TuningProblem& problem, const std::vector<double>& start, Op
                           const TuneProgressCallback& progress, TuneProgress state) {
   Problem p = problem.ToProblem();
   p.start = start;
+  bool stopped = false;
   if (progress) {
     // Evaluations run in sequence (OptimizerOptions: threads = 1), so the state needs no lock.
     double best = std::numeric_limits<double>::infinity();
@@ -125,10 +126,13 @@ Summary Solve(const TuningProblem& problem, const std::vector<double>& start, Op
     };
     options.progress = [&](const Progress& solver) {
       state.solver = solver;
-      return progress(state);
+      stopped = stopped || !progress(state);
+      return !stopped;
     };
   }
-  return Minimize(p, options);
+  const Summary summary = Minimize(p, options);
+  if (stopped) throw TuneStopped();
+  return summary;
 }
 
 std::vector<LineScanPoint> LineScan(const TuningProblem& problem, const std::vector<double>& from,
@@ -386,8 +390,8 @@ std::vector<std::vector<std::string>> OperatingPoints(const sim::TuneSchedulePar
   for (const auto& ts : or_unset(schedule.sample_times_s))
     for (const auto& temperature : or_unset(schedule.oil_temperatures_C)) {
       std::vector<std::string> sets;
-      if (ts) sets.push_back("controller.sample_time_s=" + config::FormatNumber(*ts));
-      if (temperature) sets.push_back("scenario.oil_temperature_C=" + config::FormatNumber(*temperature));
+      if (ts) sets.push_back("controller.sample_time_s=" + config::ShortestNumber(*ts));
+      if (temperature) sets.push_back("scenario.oil_temperature_C=" + config::ShortestNumber(*temperature));
       points.push_back(sets);
     }
   return points;

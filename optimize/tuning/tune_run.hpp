@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -112,8 +113,14 @@ struct TuneProgress {
   std::string unclean;
 };
 
-/// Receives a TuneProgress after every solver evaluation; return false to stop the solve.
+/// Receives a TuneProgress after every solver evaluation; return false to stop the run: the solve
+/// ends at once and RunTune throws TuneStopped.
 using TuneProgressCallback = std::function<bool(const TuneProgress&)>;
+
+/// Thrown by RunTune when its progress callback asked it to stop; nothing of the run is kept.
+struct TuneStopped : std::runtime_error {
+  TuneStopped() : std::runtime_error("tune: stopped by its progress callback") {}
+};
 
 /// Returns the operating points of `schedule`: every (sample time, oil temperature) combination as
 /// "PATH=VALUE" overrides; one empty point when the schedule is empty.

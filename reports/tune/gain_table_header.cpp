@@ -2,10 +2,10 @@
 
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "reports/tune/gain_parameters.hpp"
+#include "sim/config/format.hpp"
 
 namespace dctsync::reports {
 namespace {
@@ -13,9 +13,7 @@ namespace {
 // A C double literal that round-trips; non-finite values (an invalid point) become 0.0 with a comment.
 std::string CDouble(double v) {
   if (!std::isfinite(v)) return "0.0 /* not finite in the tune result */";
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  std::string text = buffer;
+  std::string text = config::ShortestNumber(v);
   if (text.find_first_of(".eE") == std::string::npos) text += ".0";
   return text;
 }

@@ -123,6 +123,7 @@ ResolvedConfig ResolveConfig(const ConfigRequest& request,
     ApplyPatch(*patch, "scenario '" + *request.scenario_name + "'", resolved);
   }
   if (request.config_file) ApplyPatch(ReadJsonFile(*request.config_file), *request.config_file, resolved);
+  if (request.config_document) ApplyPatch(*request.config_document, "config", resolved);
   for (const auto& assignment : request.sets) ApplySet(assignment, resolved);
   Validate(resolved.config, "", resolved.sources);
   ResolveDerivedFields(resolved);

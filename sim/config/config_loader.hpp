@@ -15,6 +15,7 @@ struct ConfigRequest {
   std::optional<std::string> scenario_name;  // a built-in scenario, applied before the file
   std::optional<std::string> config_file;    // JSON merged onto the baseline
   std::vector<std::string> sets;             // "PATH=VALUE", applied last, in order
+  std::optional<Json> config_document;       // JSON merged like config_file, after it (source "config")
 };
 
 /// A resolved configuration and where each value came from.

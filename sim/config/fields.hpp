@@ -64,13 +64,14 @@ class Checker {
     const std::string path = JoinPath(path_, field);
     std::string text = FormatNumber(value);
     if (unit && *unit) text += std::string(" ") + unit;
-    throw InputError(SourceOf(sources_, path) + ": " + path + " = " + text + "; " + rule);
+    throw InputError(SourceOf(sources_, path) + ": " + path + " = " + text + "; " + rule,
+                     {path, FormatNumber(value), unit ? unit : "", rule});
   }
   /// Throws unless `ok`, for rules on a field that is not a single number.
   void RequireThat(bool ok, const char* field, const std::string& rule) const {
     if (ok) return;
     const std::string path = JoinPath(path_, field);
-    throw InputError(SourceOf(sources_, path) + ": " + path + ": " + rule);
+    throw InputError(SourceOf(sources_, path) + ": " + path + ": " + rule, {path, "", "", rule});
   }
   const std::string& path() const { return path_; }
   /// Returns where each leaf value came from, for rules that check other structs.
@@ -211,7 +212,8 @@ class JsonReader {
       bool known = false;
       for (const auto& name : names_) known = known || name == key;
       if (!known)
-        throw InputError(source_ + ": " + JoinPath(path_, key) + ": unknown key" + DidYouMean(key, names_));
+        throw InputError(source_ + ": " + JoinPath(path_, key) + ": unknown key" + DidYouMean(key, names_),
+                         {JoinPath(path_, key), "", "", "unknown key" + DidYouMean(key, names_)});
     }
   }
 
@@ -230,7 +232,7 @@ class JsonReader {
   }
   [[noreturn]] void Fail(const char* name, const std::string& rule, const Json& got) const {
     throw InputError(source_ + ": " + JoinPath(path_, name) + " = " + got.dump() + " (" + JsonTypeName(got) +
-                     "); " + rule);
+                     "); " + rule, {JoinPath(path_, name), got.dump(), "", rule});
   }
   static std::string Unit(const char* unit) { return unit && *unit ? std::string(" in ") + unit : ""; }
   static std::string List(const std::vector<std::string>& names) {
@@ -328,7 +330,8 @@ class Validator {
   [[noreturn]] void Fail(const std::string& path, double value, const Rule& rule, const char* unit) const {
     std::string text = FormatNumber(value);
     if (unit && *unit) text += std::string(" ") + unit;
-    throw InputError(SourceOf(sources_, path) + ": " + path + " = " + text + "; " + rule.Describe());
+    throw InputError(SourceOf(sources_, path) + ": " + path + " = " + text + "; " + rule.Describe(),
+                     {path, FormatNumber(value), unit ? unit : "", rule.Describe()});
   }
   std::string path_;
   const SourceMap& sources_;

@@ -1,17 +1,26 @@
 #include "sim/config/format.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace dctsync::config {
 
-std::string FormatNumber(double value) {
+std::string ShortestNumber(double value) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", value);
-  return buffer;
+  char buffer[32];  // the longest shortest double, "-2.2250738585072014e-308", has 24 characters
+  const auto written = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, written.ptr);
+}
+
+std::string FormatNumber(double value, int significant_digits) {
+  if (!std::isfinite(value) || value == 0.0) return ShortestNumber(value);
+  char buffer[48];  // "%.*e" rounds to the digits; parsing it back gives the nearest double to that decimal
+  std::snprintf(buffer, sizeof buffer, "%.*e", std::clamp(significant_digits, 1, 17) - 1, value);
+  return ShortestNumber(std::strtod(buffer, nullptr));
 }
 
 std::size_t EditDistance(const std::string& a, const std::string& b) {

@@ -6,8 +6,13 @@
 
 namespace dctsync::config {
 
-/// Formats a number compactly with up to 10 significant digits ("0.003125", "-0.4", "inf").
-std::string FormatNumber(double value);
+/// Formats a number in the shortest form that parses back to the same double ("0.6", not
+/// "0.59999999999999998"; "1e-05", "inf", "nan"): the number format of CSV and JSON files.
+std::string ShortestNumber(double value);
+
+/// Formats a number for a message: rounded to `significant_digits` (1..17), then as ShortestNumber
+/// ("0.003125", "-0.4"; FormatNumber(1181.915813, 4) is "1182").
+std::string FormatNumber(double value, int significant_digits = 10);
 
 /// Returns the Levenshtein distance between `a` and `b` (insertions, deletions, substitutions).
 std::size_t EditDistance(const std::string& a, const std::string& b);

@@ -1,8 +1,9 @@
 #include "sim/plant/trace_recorder.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <stdexcept>
+
+#include "sim/config/format.hpp"
 
 namespace dctsync::sim::plant {
 
@@ -88,10 +89,8 @@ std::string TraceRecorder::ToCsv() const {
   std::string out;
   for (std::size_t c = 0; c < columns_.size(); ++c) out += (c ? "," : "") + columns_[c];
   out += "\n";
-  char buffer[32];
   for (std::size_t i = 0; i < values_.size(); ++i) {
-    std::snprintf(buffer, sizeof buffer, "%.10g", values_[i]);
-    out += buffer;
+    out += config::ShortestNumber(values_[i]);
     out += (i + 1) % columns_.size() == 0 ? "\n" : ",";
   }
   return out;

@@ -1,0 +1,241 @@
+// _dctsync: the native half of the Python package `dctsync`, a thin layer over apps/entry.
+// Runs release the GIL on a worker thread while the calling thread watches for Ctrl-C; a progress
+// callback that raises (KeyboardInterrupt included) stops a tune at its next evaluation, and the
+// exception reaches the caller with nothing written.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "apps/entry/entry_points.hpp"
+#include "sim/config/input_error.hpp"
+#include "sim/config/json_text.hpp"
+#include "sim/scenarios/builtin_scenarios.hpp"
+
+namespace py = pybind11;
+
+namespace dctsync::python {
+namespace {
+
+using Request = std::tuple<std::optional<std::string>, std::optional<std::string>, std::optional<std::string>,
+                           std::vector<std::string>>;
+
+// (scenario, config file, config JSON text, sets) as the entry points take it.
+config::ConfigRequest ToRequest(const Request& r) {
+  config::ConfigRequest request;
+  request.scenario_name = std::get<0>(r);
+  request.config_file = std::get<1>(r);
+  if (const auto& text = std::get<2>(r)) request.config_document = config::ParseJsonText(*text, "config");
+  request.sets = std::get<3>(r);
+  return request;
+}
+
+// A Python exception raised by a callback on the worker thread or by Ctrl-C; the first one wins.
+class PendingError {
+ public:
+  void Keep(py::error_already_set error) {
+    std::lock_guard lock(mutex_);
+    if (!error_) error_.emplace(std::move(error));
+    stop_ = true;
+  }
+  bool stop() const { return stop_; }
+  void RaiseIfAny() {
+    if (error_) throw std::move(*error_);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::optional<py::error_already_set> error_;
+  std::atomic<bool> stop_ = false;
+};
+
+// Runs `work` on a worker thread without the GIL; meanwhile checks for signals every 50 ms so that
+// Ctrl-C stops the run (through `pending`). Raises the pending Python exception, else rethrows
+// what `work` threw, else returns its result.
+template <class Work>
+apps::RunOutput RunWithoutGil(Work work, PendingError& pending) {
+  std::optional<apps::RunOutput> result;
+  std::exception_ptr failure;
+  std::mutex mutex;
+  std::condition_variable finished;
+  bool done = false;
+  {
+    py::gil_scoped_release release;
+    std::thread worker([&] {
+      try {
+        result.emplace(work());
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      std::lock_guard lock(mutex);
+      done = true;
+      finished.notify_all();
+    });
+    std::unique_lock lock(mutex);
+    while (!finished.wait_for(lock, std::chrono::milliseconds(50), [&] { return done; })) {
+      lock.unlock();
+      {
+        py::gil_scoped_acquire gil;
+        if (PyErr_CheckSignals() != 0) pending.Keep(py::error_already_set());
+      }
+      lock.lock();
+    }
+    lock.unlock();
+    worker.join();
+  }
+  pending.RaiseIfAny();
+  if (failure) std::rethrow_exception(failure);
+  return std::move(*result);
+}
+
+// Calls a Python progress callback with `info` under the GIL; an exception it raises stops the run.
+void Report(const py::object& callback, PendingError& pending, const std::function<py::dict()>& info) {
+  if (callback.is_none() || pending.stop()) return;
+  py::gil_scoped_acquire gil;
+  try {
+    callback(info());
+  } catch (py::error_already_set& e) {
+    pending.Keep(std::move(e));
+  }
+}
+
+// (status, {file name: bytes}, [closing lines], {trace column: array} or None).
+py::tuple ToPython(const apps::RunOutput& output) {
+  py::dict files;
+  for (const auto& f : output.files) files[py::str(f.name)] = py::bytes(f.content);
+  py::object trace = py::none();
+  if (output.trace) {
+    py::dict columns;
+    const std::size_t rows = output.trace->rows();
+    for (const auto& name : output.trace->columns()) {
+      py::array_t<double> column(static_cast<py::ssize_t>(rows));
+      auto values = column.mutable_unchecked<1>();
+      for (std::size_t i = 0; i < rows; ++i) values(static_cast<py::ssize_t>(i)) = output.trace->Value(i, name);
+      columns[py::str(name)] = column;
+    }
+    trace = columns;
+  }
+  return py::make_tuple(output.status, files, output.messages, trace);
+}
+
+std::filesystem::path Folder(const std::optional<std::string>& out) { return out ? *out : std::string(); }
+
+py::tuple Design(const Request& r, const std::optional<std::string>& out) {
+  PendingError pending;
+  const auto request = ToRequest(r);
+  return ToPython(RunWithoutGil([&] { return apps::RunDesignCommand(request, Folder(out)); }, pending));
+}
+
+py::tuple Simulate(const Request& r, bool open_loop, bool trace) {
+  const auto request = ToRequest(r);
+  std::optional<apps::RunOutput> output;
+  {
+    py::gil_scoped_release release;  // a simulation is short: it runs on this thread
+    output.emplace(apps::RunSimulateCommand(request, {.open_loop = open_loop, .record_trace = trace}));
+  }
+  return ToPython(*output);
+}
+
+py::tuple Reproduce(const Request& r, const std::optional<std::string>& out) {
+  PendingError pending;
+  const auto request = ToRequest(r);
+  return ToPython(RunWithoutGil([&] { return apps::RunReproduceCommand(request, Folder(out)); }, pending));
+}
+
+py::tuple Tune(const Request& r, const std::optional<std::string>& out, const py::object& progress) {
+  PendingError pending;
+  const auto request = ToRequest(r);
+  const apps::TuneProgressFactory factory = [&](const config::Config& base) -> optimize::TuneProgressCallback {
+    const int budget = base.tune.max_evaluations / base.tune.ensemble;  // each tune's share, as the CLI shows it
+    return [&pending, &progress, budget](const optimize::TuneProgress& t) {
+      Report(progress, pending, [&] {
+        py::dict d;
+        d["point"] = t.point;
+        d["points"] = t.points;
+        d["member"] = t.member;
+        d["members"] = t.members;
+        d["round"] = t.round;
+        d["rounds"] = t.rounds;
+        d["evaluations"] = t.evaluations_before + t.solver.evaluations;
+        d["max_evaluations"] = budget;
+        d["best_objective"] = t.solver.best_objective;
+        d["elapsed_s"] = t.elapsed_before_s + t.solver.elapsed_s;
+        d["worst_case"] = t.worst_case;
+        return d;
+      });
+      return !pending.stop();
+    };
+  };
+  // The factory is needed for signals too: without a callback, Ctrl-C must still stop the solve.
+  return ToPython(RunWithoutGil([&] { return apps::RunTuneCommand(request, Folder(out), factory); }, pending));
+}
+
+py::tuple Sweep(const Request& r, const std::string& out, int jobs, const py::object& progress) {
+  PendingError pending;
+  const auto request = ToRequest(r);
+  optimize::sweep::SweepRunOptions options;
+  options.jobs = jobs;
+  if (!progress.is_none())
+    options.progress = [&](const optimize::sweep::SweepProgress& p) {
+      Report(progress, pending, [&] {
+        py::dict d;
+        d["done_cases"] = p.done_cases;
+        d["total_cases"] = p.total_cases;
+        d["failed_rows"] = p.failed_rows;
+        d["elapsed_s"] = p.elapsed_s;
+        return d;
+      });
+    };
+  return ToPython(RunWithoutGil([&] { return apps::RunSweepCommand(request, out, options); }, pending));
+}
+
+std::string Dump(const Request& r) { return config::JsonText(config::WriteJson(apps::ResolveRequest(ToRequest(r)).config)); }
+
+std::vector<std::pair<std::string, std::string>> Scenarios() {
+  std::vector<std::pair<std::string, std::string>> list;
+  for (const auto& s : sim::BuiltinScenarios()) list.emplace_back(s.name, s.summary);
+  return list;
+}
+
+}  // namespace
+}  // namespace dctsync::python
+
+PYBIND11_MODULE(_dctsync, m) {
+  using namespace dctsync::python;
+  m.doc() = "Native entry points of dctsync; use the `dctsync` package, which wraps them.";
+  m.attr("version") = DCTSYNC_VERSION;
+  // config::InputError becomes dctsync.InputError(message, field, value, unit, rule).
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const dctsync::config::InputError& e) {
+      const auto& d = e.detail();
+      const py::object type = py::module_::import("dctsync._errors").attr("InputError");
+      const auto text = [](const std::string& s) -> py::object {
+        if (s.empty()) return py::none();
+        return py::str(s);
+      };
+      PyErr_SetObject(type.ptr(), py::make_tuple(e.what(), text(d.field), text(d.value), text(d.unit), text(d.rule)).ptr());
+    }
+  });
+  m.def("design", &Design, py::arg("request"), py::arg("out"));
+  m.def("simulate", &Simulate, py::arg("request"), py::arg("open_loop"), py::arg("trace"));
+  m.def("reproduce", &Reproduce, py::arg("request"), py::arg("out"));
+  m.def("tune", &Tune, py::arg("request"), py::arg("out"), py::arg("progress"));
+  m.def("sweep", &Sweep, py::arg("request"), py::arg("out"), py::arg("jobs"), py::arg("progress"));
+  m.def("dump", &Dump, py::arg("request"));
+  m.def("scenarios", &Scenarios);
+  m.def("write_outputs", [](const std::string& folder, const std::vector<std::pair<std::string, std::string>>& files) {
+    std::vector<dctsync::reports::OutputFile> outputs;
+    for (const auto& [name, content] : files) outputs.push_back({name, content});
+    dctsync::reports::WriteOutputs(folder, outputs);
+  });
+}
