@@ -3,6 +3,9 @@
 # include/dctsync, dctsync.pc, the executable, the Python package and the examples (docs/install.md).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+# `cmake --install` and `cpack` take the build as it is (build first) instead of building every
+# target, the tests included.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 
 set(DCTSYNC_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/dctsync" CACHE STRING "Where dctsyncConfig.cmake goes")
 set(DCTSYNC_INSTALL_PYTHONDIR "lib/python3/dist-packages" CACHE STRING "Where the Python package goes (Debian layout)")

@@ -5,7 +5,6 @@ and fork friction move away from the controller's model (examples/sweeps/margin_
 """
 
 import argparse
-import json
 import os
 
 import matplotlib
@@ -24,13 +23,10 @@ def main():
     parser.add_argument("out", nargs="?", default="margin_map.png")
     parser.add_argument("--count", type=int, default=None, help="grid points per axis (default: the example's)")
     args = parser.parse_args()
-    with open(os.path.join(HERE, "..", "sweeps", "margin_map.json"), encoding="utf-8") as f:
-        config = json.load(f)
-    if args.count:
-        for axis in config["sweep"]["axes"]:
-            axis["count"] = args.count
-    x_path, y_path = (axis["path"] for axis in config["sweep"]["axes"])
-    results = dctsync.sweep(config)["results"]
+    config = os.path.join(HERE, "..", "sweeps", "margin_map.json")
+    counts = {f"sweep.axes[{i}].count": args.count for i in (0, 1)} if args.count else {}
+    x_path, y_path = (axis["path"] for axis in dctsync.config.dump(config, counts)["sweep"]["axes"])
+    results = dctsync.sweep(config, counts)["results"]
     state = "before_sync"
     x, y, pm = results[x_path], results[y_path], results[f"{state}.phase_margin_deg"]
     xs, ys = np.unique(x), np.unique(y)

@@ -21,6 +21,7 @@
 #include "sim/scenarios/builtin_scenarios.hpp"
 
 namespace py = pybind11;
+using namespace pybind11::literals;
 
 namespace dctsync::python {
 namespace {
@@ -157,19 +158,11 @@ py::tuple Tune(const Request& r, const std::optional<std::string>& out, const py
     const int budget = base.tune.max_evaluations / base.tune.ensemble;  // each tune's share, as the CLI shows it
     return [&pending, &progress, budget](const optimize::TuneProgress& t) {
       Report(progress, pending, [&] {
-        py::dict d;
-        d["point"] = t.point;
-        d["points"] = t.points;
-        d["member"] = t.member;
-        d["members"] = t.members;
-        d["round"] = t.round;
-        d["rounds"] = t.rounds;
-        d["evaluations"] = t.evaluations_before + t.solver.evaluations;
-        d["max_evaluations"] = budget;
-        d["best_objective"] = t.solver.best_objective;
-        d["elapsed_s"] = t.elapsed_before_s + t.solver.elapsed_s;
-        d["worst_case"] = t.worst_case;
-        return d;
+        return py::dict("point"_a = t.point, "points"_a = t.points, "member"_a = t.member, "members"_a = t.members,
+                        "round"_a = t.round, "rounds"_a = t.rounds,
+                        "evaluations"_a = t.evaluations_before + t.solver.evaluations, "max_evaluations"_a = budget,
+                        "best_objective"_a = t.solver.best_objective,
+                        "elapsed_s"_a = t.elapsed_before_s + t.solver.elapsed_s, "worst_case"_a = t.worst_case);
       });
       return !pending.stop();
     };
@@ -186,12 +179,8 @@ py::tuple Sweep(const Request& r, const std::string& out, int jobs, const py::ob
   if (!progress.is_none())
     options.progress = [&](const optimize::sweep::SweepProgress& p) {
       Report(progress, pending, [&] {
-        py::dict d;
-        d["done_cases"] = p.done_cases;
-        d["total_cases"] = p.total_cases;
-        d["failed_rows"] = p.failed_rows;
-        d["elapsed_s"] = p.elapsed_s;
-        return d;
+        return py::dict("done_cases"_a = p.done_cases, "total_cases"_a = p.total_cases, "failed_rows"_a = p.failed_rows,
+                        "elapsed_s"_a = p.elapsed_s);
       });
     };
   return ToPython(RunWithoutGil([&] { return apps::RunSweepCommand(request, out, options); }, pending));

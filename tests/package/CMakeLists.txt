@@ -13,6 +13,10 @@ if(TARGET _dctsync)
   endforeach()
 endif()
 
+# A consumer cannot link sanitizer-instrumented libraries without the sanitizer runtime.
+if(DCTSYNC_SANITIZE)
+  return()
+endif()
 add_test(NAME Package.FindPackageConsumer
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}"
                  "${CMAKE_BINARY_DIR}/package-tests/consumer")
