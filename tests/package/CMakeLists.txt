@@ -21,7 +21,7 @@ add_test(NAME Package.FindPackageConsumer
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}"
                  "${CMAKE_BINARY_DIR}/package-tests/consumer")
 add_test(NAME Package.Deb COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh" "${CMAKE_BINARY_DIR}"
-                                  "${CMAKE_BINARY_DIR}/package-tests/deb")
+                                  "${CMAKE_BINARY_DIR}/package-tests/deb" "${Python_EXECUTABLE}")
 # Both install the whole build tree; they run one at a time (cpack installs into the build folder).
 set_tests_properties(Package.FindPackageConsumer Package.Deb PROPERTIES TIMEOUT 900 RESOURCE_LOCK build_tree_install)
 if(NOT TARGET _dctsync)

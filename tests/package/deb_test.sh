@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Makes the .deb with cpack, unpacks it into a scratch root (dpkg-deb -x) and runs the packaged
 # `dctsync design` and a Python `import dctsync` from there; checks the package's dependencies.
-# Usage: deb_test.sh BINARY_DIR SCRATCH_DIR
+# Usage: deb_test.sh BINARY_DIR SCRATCH_DIR [PYTHON]   (PYTHON: the interpreter the module was built for)
 set -euo pipefail
-binary_dir=$1 scratch=$2
+binary_dir=$1 scratch=$2 python=${3:-python3}
 rm -rf "$scratch" && mkdir -p "$scratch"
 (cd "$scratch" && cpack --config "$binary_dir/CPackConfig.cmake" -G DEB -B "$scratch/package" >/dev/null)
 deb=$(find "$scratch/package" -maxdepth 1 -name 'dctsync_*.deb' | head -1)
@@ -20,8 +20,8 @@ for path in usr/bin/dctsync usr/include/dctsync/sim/closed_loop/closed_loop.hpp 
   [[ -e "$root/$path" ]] || { echo "deb_test: the package lacks /$path" >&2; exit 1; }
 done
 "$root/usr/bin/dctsync" design --out "$scratch/design" 2>/dev/null
-python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["loops"], d' "$scratch/design/design.json"
-(cd "$scratch" && PYTHONPATH="$root/usr/lib/python3/dist-packages" python3 -c '
+"$python" -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["loops"], d' "$scratch/design/design.json"
+(cd "$scratch" && PYTHONPATH="$root/usr/lib/python3/dist-packages" "$python" -c '
 import dctsync, sys
 assert dctsync.__file__.startswith(sys.argv[1]), dctsync.__file__
 print("deb_test: import dctsync", dctsync.__version__, "from", dctsync.__file__)
