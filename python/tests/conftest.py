@@ -39,10 +39,11 @@ def read_bytes(path):
 
 
 def csv_columns(path):
-    """Returns a numeric CSV file as a dict of column -> float array, read independently of dctsync."""
+    """Returns a numeric CSV file as a dict of column -> float array (NaN for an empty cell), read
+    independently of dctsync."""
     with open(path, encoding="utf-8") as f:
         header = f.readline().strip().split(",")
-    table = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    table = np.genfromtxt(path, delimiter=",", skip_header=1, ndmin=2)  # an empty cell is NaN
     return {name: table[:, j] for j, name in enumerate(header)}
 
 
