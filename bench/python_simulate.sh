@@ -1,17 +1,23 @@
 #!/usr/bin/env bash
 # The cost of calling the closed loop from Python: dctsync.simulate(scenario="normal", trace=False)
-# (config resolution, the run, metrics.json to a dict) against BM_ClosedLoopNormalBuildAndRun (the
-# C++ closed loop on a resolved config), measured back to back, alternating, `rounds` times.
-# Usage: bench/python_simulate.sh [BUILD_DIR] [ROUNDS]   (target: Python <= 1.2 x C++)
+# (config resolution, the run, metrics.json's document as Python objects) against
+# BM_ClosedLoopNormalBuildAndRun (the C++ closed loop on a resolved config; the issue's target:
+# Python <= 1.2 x this) and BM_SimulateEntryNormal (the same work as the Python call, in C++:
+# resolution, run, metrics document), measured back to back, alternating, `rounds` times.
+# Usage: bench/python_simulate.sh [BUILD_DIR] [ROUNDS] [PYTHON]
 set -euo pipefail
-build=${1:-build/release} rounds=${2:-3}
-bench="$build/bench/bench_closed_loop_bench"
-[[ -x "$bench" ]] || { echo "python_simulate.sh: build $bench first (target bench_closed_loop_bench)" >&2; exit 2; }
+build=${1:-build/release} rounds=${2:-3} python=${3:-/usr/bin/python3}
+median_ms() {  # the median real time (ms, the benchmarks' unit) of benchmark $2 of program $1
+  "$build/bench/$1" --benchmark_filter="$2\$" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+    --benchmark_format=csv 2>/dev/null | awk -F, '/_median/ {print $3}' | head -1
+}
+for b in bench_closed_loop_bench bench_simulate_entry_bench; do
+  [[ -x "$build/bench/$b" ]] || { echo "python_simulate.sh: build $build/bench/$b first" >&2; exit 2; }
+done
 for ((r = 1; r <= rounds; ++r)); do
-  cpp_ms=$("$bench" --benchmark_filter='BM_ClosedLoopNormalBuildAndRun$' --benchmark_repetitions=5 \
-             --benchmark_report_aggregates_only=true --benchmark_format=csv 2>/dev/null |
-           awk -F, '/_median/ {print $3}' | head -1)  # real_time, in ms (the benchmark's unit)
-  py_ms=$(PYTHONPATH="$build/python" python3 - <<'PY'
+  loop_ms=$(median_ms bench_closed_loop_bench BM_ClosedLoopNormalBuildAndRun)
+  entry_ms=$(median_ms bench_simulate_entry_bench BM_SimulateEntryNormal)
+  py_ms=$(PYTHONPATH="$build/python" "$python" - <<'PY'
 import statistics, time
 import dctsync
 dctsync.simulate(scenario="normal", trace=False)
@@ -26,6 +32,7 @@ for _ in range(5):
 print(f"{1e3 * statistics.median(medians):.4f}")
 PY
 )
-  python3 -c "import sys; c, p = map(float, sys.argv[1:]); print(f'round {sys.argv[3]}: C++ {c:.3f} ms, Python {p:.3f} ms, ratio {p / c:.3f}')" \
-    "$cpp_ms" "$py_ms" "$r"
+  "$python" -c "import sys; l, e, p = map(float, sys.argv[1:4]); print(f'round {sys.argv[4]}: closed loop {l:.3f} ms, '
+f'C++ entry {e:.3f} ms, Python {p:.3f} ms; Python / closed loop {p / l:.3f}, Python / C++ entry {p / e:.3f}')" \
+    "$loop_ms" "$entry_ms" "$py_ms" "$r"
 done

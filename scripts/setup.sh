@@ -13,6 +13,8 @@ packages=(
   python3-matplotlib  # examples/python (headless, Agg)
 )
 if [[ "${DCTSYNC_WITH_MPI:-0}" == 1 ]]; then packages+=(libopenmpi-dev openmpi-bin); fi
+# scripts/fuzz.sh: clang with its libFuzzer and sanitizer runtimes.
+if [[ "${DCTSYNC_WITH_FUZZERS:-0}" == 1 ]]; then packages+=(clang-14 libclang-rt-14-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,9 +1,7 @@
-#include <fstream>
-
 #include "apps/entry/entry_points.hpp"
 #include "reports/design/design_html.hpp"
 #include "reports/design/design_report.hpp"
-#include "sim/config/json_text.hpp"
+#include "sim/config/input_limits.hpp"
 
 namespace dctsync::apps {
 namespace {
@@ -13,9 +11,11 @@ namespace {
 std::optional<reports::TunedPoint> TunedPointBeside(const std::filesystem::path& folder, RunOutput& output) {
   const auto path = folder / "tune.json";
   if (folder.empty() || !std::filesystem::exists(path)) return std::nullopt;
-  std::ifstream in(path);
-  const auto tune = config::Json::parse(in, nullptr, false);
-  const auto point = tune.is_discarded() ? std::nullopt : reports::TunedPointOf(tune);
+  std::optional<reports::TunedPoint> point;
+  try {
+    point = reports::TunedPointOf(config::ParseJsonText(config::ReadInputFile(path), path.string()));
+  } catch (const config::InputError&) {
+  }
   if (!point) output.messages.push_back("dctsync design: " + path.string() + " holds no tuned before-sync PID; not marked");
   return point;
 }
@@ -28,9 +28,9 @@ RunOutput RunDesignCommand(const config::ConfigRequest& request, const std::file
   const auto json = reports::DesignJson(study, resolved.config);
   RunOutput output;
   const auto tuned = TunedPointBeside(folder, output);
-  output.files = {{"design.json", config::JsonText(json)},
-                  {"design.md", reports::DesignMarkdown(study)},
+  output.files = {{"design.md", reports::DesignMarkdown(study)},
                   {"design.html", reports::DesignHtml(json, tuned)}};
+  output.documents = {{"design.json", json}};
   output.messages.push_back("dctsync design: wrote " + (folder / "design.json").string() + ", design.md and design.html");
   return output;
 }

@@ -1,7 +1,6 @@
 #include "apps/entry/entry_points.hpp"
 #include "reports/reproduction/delay_compensation_report.hpp"
 #include "reports/reproduction/reproduction_report.hpp"
-#include "sim/config/json_text.hpp"
 
 namespace dctsync::apps {
 
@@ -17,9 +16,9 @@ RunOutput RunReproduceCommand(const config::ConfigRequest& request, const std::f
   auto json = reports::ReproductionJson(rows, base.config);
   json["delay_compensation"] = reports::DelayCompensationJson(studies);
   RunOutput output;
-  output.files = {{"reproduction.json", config::JsonText(json)},
-                  {"reproduction.md", reports::ReproductionMarkdown(rows) + reports::DelayCompensationMarkdown(studies)},
+  output.files = {{"reproduction.md", reports::ReproductionMarkdown(rows) + reports::DelayCompensationMarkdown(studies)},
                   {"reproduction.html", reports::ReproductionHtml(rows, studies)}};
+  output.documents = {{"reproduction.json", std::move(json)}};
   std::size_t failed = 0;
   for (const auto& r : rows) failed += r.pass ? 0 : 1;
   output.messages.push_back("dctsync reproduce: " + std::to_string(rows.size() - failed) + " of " +

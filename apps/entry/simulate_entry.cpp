@@ -1,6 +1,6 @@
 #include "apps/entry/entry_points.hpp"
+#include "sim/analysis/tooth_offsets.hpp"
 #include "sim/config/format.hpp"
-#include "sim/config/json_text.hpp"
 #include "sim/metrics/engagement_metrics.hpp"
 #include "sim/plant/open_loop.hpp"
 #include "sim/scenarios/builtin_scenarios.hpp"
@@ -17,10 +17,15 @@ void CheckScenarioName(const std::optional<std::string>& scenario) {
                              sim::BuiltinScenarioNames());
 }
 
+// Appends the members of `from` to `to` without copying them (Json::update copies).
+void MoveMembers(Json from, Json& to) {
+  for (auto it = from.begin(); it != from.end(); ++it) to[it.key()] = std::move(*it);
+}
+
 // metrics.json and (with a trace) trace.csv.
-RunOutput Outputs(const Json& metrics, std::optional<sim::plant::TraceRecorder>& trace) {
+RunOutput Outputs(Json metrics, std::optional<sim::plant::TraceRecorder>& trace) {
   RunOutput output;
-  output.files.push_back({"metrics.json", config::JsonText(metrics)});
+  output.documents.push_back({"metrics.json", std::move(metrics)});
   if (trace) {
     output.files.push_back({"trace.csv", trace->ToCsv()});
     output.trace = std::make_shared<const sim::plant::TraceRecorder>(std::move(*trace));
@@ -35,11 +40,12 @@ RunOutput RunOpenLoop(const config::ResolvedConfig& resolved, bool record_trace)
   const auto engagements = sim::metrics::Summarize(events, sim::metrics::ArrivalWindows(events),
                                                    resolved.config.simulation.clean_engagement);
   Json metrics{{"dctsync_version", DCTSYNC_VERSION}, {"scenario", resolved.config.scenario.name}, {"open_loop", true}};
-  metrics.update(sim::metrics::MetricsJson({ok ? "ok" : "diverged", result.summary.message, result.final_state.x.t_s,
-                                            result.final_state.steps, result.final_state.peak_pressure_Pa},
-                                           engagements, events));
+  MoveMembers(sim::metrics::MetricsJson({ok ? "ok" : "diverged", result.summary.message, result.final_state.x.t_s,
+                                         result.final_state.steps, result.final_state.peak_pressure_Pa},
+                                        engagements, events),
+              metrics);
   metrics["config"] = config::WriteJson(resolved.config);
-  RunOutput output = Outputs(metrics, result.trace);
+  RunOutput output = Outputs(std::move(metrics), result.trace);
   if (!ok) {
     output.messages.push_back("dctsync: simulation diverged at t = " + config::FormatNumber(result.final_state.x.t_s, 6) + " s");
     output.status = kResultFailure;
@@ -47,14 +53,15 @@ RunOutput RunOpenLoop(const config::ResolvedConfig& resolved, bool record_trace)
   return output;
 }
 
-RunOutput RunClosedLoop(const config::ResolvedConfig& resolved, bool record_trace) {
+RunOutput RunClosedLoop(const config::ResolvedConfig& resolved, bool record_trace, int tooth_offsets) {
   sim::closed_loop::ClosedLoopOptions options;
   options.record_trace = record_trace;
   auto result = sim::closed_loop::RunClosedLoop(resolved.config, options);
   Json metrics{{"dctsync_version", DCTSYNC_VERSION}, {"scenario", resolved.config.scenario.name}, {"open_loop", false}};
-  metrics.update(sim::closed_loop::MetricsJson(result));
+  MoveMembers(sim::closed_loop::MetricsJson(result), metrics);
+  if (tooth_offsets > 0) metrics["tooth_offsets"] = sim::ToothOffsetsJson(sim::RunToothOffsets(resolved.config, tooth_offsets));
   metrics["config"] = config::WriteJson(resolved.config);
-  RunOutput output = Outputs(metrics, result.trace);
+  RunOutput output = Outputs(std::move(metrics), result.trace);
   if (result.status != sim::closed_loop::RunStatus::kOk) {
     output.messages.push_back("dctsync: simulation " + std::string(sim::closed_loop::RunStatusName(result.status)) +
                               " at t = " + config::FormatNumber(result.end_time_s, 6) + " s: " + result.message);
@@ -75,7 +82,7 @@ RunOutput RunClosedLoop(const config::ResolvedConfig& resolved, bool record_trac
 RunOutput RunSimulateCommand(const config::ConfigRequest& request, const SimulateOptions& options) {
   CheckScenarioName(request.scenario_name);
   const auto resolved = ResolveRequest(request);
-  return options.open_loop ? RunOpenLoop(resolved, options.record_trace) : RunClosedLoop(resolved, options.record_trace);
+  return options.open_loop ? RunOpenLoop(resolved, options.record_trace) : RunClosedLoop(resolved, options.record_trace, options.tooth_offsets);
 }
 
 }  // namespace dctsync::apps

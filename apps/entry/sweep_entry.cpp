@@ -1,12 +1,10 @@
-#include <fstream>
-#include <sstream>
-
 #include "apps/entry/entry_points.hpp"
 #include "optimize/sweep/merge.hpp"
 #include "reports/html/csv_table.hpp"
 #include "reports/sweep/sweep_html.hpp"
 #include "reports/sweep/sweep_summary.hpp"
 #include "sim/config/format.hpp"
+#include "sim/config/input_limits.hpp"
 #include "sim/config/json_text.hpp"
 
 namespace dctsync::apps {
@@ -14,16 +12,9 @@ namespace {
 
 namespace sw = optimize::sweep;
 
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
 // Writes summary.json and sweep.html from results.csv as it is on disk; returns the closing line and status.
 RunOutput Finish(const std::filesystem::path& folder, const config::Json& config, const reports::SweepTiming& timing) {
-  const auto results = reports::html::ParseCsv(ReadFile(folder / sw::kResultsFile), (folder / sw::kResultsFile).string());
+  const auto results = reports::html::ParseCsv(config::ReadInputFile(folder / sw::kResultsFile), (folder / sw::kResultsFile).string());
   const config::Json summary = reports::SweepSummaryJson(results, config, timing);
   reports::WriteOutputs(folder, {{"summary.json", config::JsonText(summary)}, {"sweep.html", reports::SweepHtml(results, summary)}});
   RunOutput output;
@@ -50,11 +41,11 @@ RunOutput RunSweepMerge(const std::vector<std::filesystem::path>& shards, const 
   reports::SweepTiming timing;  // the shards ran side by side: the longest one's wall time
   for (const auto& shard : shards)
     if (std::filesystem::is_regular_file(shard / "summary.json")) {
-      const auto s = config::Json::parse(ReadFile(shard / "summary.json"));
+      const auto s = config::ParseJsonText(config::ReadInputFile(shard / "summary.json"), (shard / "summary.json").string());
       timing.wall_s = std::max(timing.wall_s, s.value("wall_s", 0.0));
       timing.cases_run += s.value("cases_run", std::size_t{0});
     }
-  const auto run = config::Json::parse(ReadFile(folder / sw::kRunFile));
+  const auto run = config::ParseJsonText(config::ReadInputFile(folder / sw::kRunFile), (folder / sw::kRunFile).string());
   return Finish(folder, run.at("config"), timing);
 }
 

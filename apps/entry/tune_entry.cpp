@@ -6,7 +6,6 @@
 #include "reports/tune/tune_html.hpp"
 #include "reports/tune/tune_json.hpp"
 #include "sim/config/format.hpp"
-#include "sim/config/json_text.hpp"
 
 namespace dctsync::apps {
 namespace {
@@ -67,13 +66,13 @@ RunOutput RunTuneCommand(const config::ConfigRequest& request, const std::filesy
   const auto gain_table = reports::GainTableJson(result, base);
   const std::string version = json.at("dctsync_version").get<std::string>();
   RunOutput output;
-  output.files = {{"tune.json", config::JsonText(json)},
-                  {"gain_table.csv", reports::GainTableCsv(result)},
+  output.files = {{"gain_table.csv", reports::GainTableCsv(result)},
                   {"gain_table.md", reports::GainTableMarkdown(result)},
-                  {"gain_table.json", config::JsonText(gain_table)},
                   {"gain_table.h", reports::GainTableHeader(result, version)},
-                  {"tuned_config.json", config::JsonText(reports::TunedConfigJson(result.points.front()))},
                   {"tune.html", reports::TuneHtml(json, gain_table)}};
+  output.documents = {{"tune.json", json},
+                      {"gain_table.json", gain_table},
+                      {"tuned_config.json", reports::TunedConfigJson(result.points.front())}};
   bool regressed = false;
   output.messages = TuneMessages(result, folder, regressed);
   output.status = result.AllUsable() && !regressed ? kSuccess : kResultFailure;

@@ -21,7 +21,8 @@ from ._errors import InputError
 from ._request import config_request
 
 __version__ = _dctsync.version
-__all__ = ["InputError", "Result", "config", "design", "simulate", "reproduce", "tune", "sweep", "scenarios"]
+__all__ = ["InputError", "Result", "config", "design", "simulate", "reproduce", "tune", "calibrate", "sweep",
+           "scenarios"]
 
 
 class Result(dict):
@@ -35,11 +36,12 @@ class Result(dict):
 
 
 def _finish(result, out, document):
-    """Writes the files into ``out`` (if given); returns the parsed ``document``, the files, the trace."""
-    status, files, messages, trace = result
+    """Writes the files into ``out`` (if given); returns ``document`` as a Result, every JSON
+    document by file name, the trace."""
+    status, documents, files, messages, trace = result
     if out is not None:
         _dctsync.write_outputs(os.fspath(out), list(files.items()))
-    return Result(json.loads(files[document]), status, messages), files, trace
+    return Result(documents[document], status, messages), documents, trace
 
 
 def design(config=None, set=None, *, out=None):
@@ -51,14 +53,18 @@ def design(config=None, set=None, *, out=None):
     return _finish(result, out, "design.json")[0]
 
 
-def simulate(config=None, set=None, *, scenario=None, open_loop=False, trace=True, out=None):
+def simulate(config=None, set=None, *, scenario=None, open_loop=False, trace=True, tooth_offsets=None, out=None):
     """Runs ``dctsync simulate``: a built-in ``scenario`` (or the configured one) in closed loop,
-    or the plant alone with ``open_loop``.
+    or the plant alone with ``open_loop``; ``tooth_offsets=N`` also runs the closed loop at N
+    dog-tooth offsets over one pitch (``--tooth-offsets N``: metrics.json's ``tooth_offsets``).
 
     Returns metrics.json as a dict; with ``trace`` its ``"trace"`` holds the trace.csv columns as
     NumPy arrays (``result["trace"]["t_s"]``).
     """
-    result = _dctsync.simulate(config_request(config, set, scenario), open_loop, trace)
+    offsets = 0 if tooth_offsets is None else int(tooth_offsets)
+    if tooth_offsets is not None and not 1 <= offsets <= 100000:
+        raise ValueError(f"tooth_offsets = {tooth_offsets}; must be in [1, 100000] (as --tooth-offsets)")
+    result = _dctsync.simulate(config_request(config, set, scenario), open_loop, trace, offsets, out is not None)
     metrics, _, columns = _finish(result, out, "metrics.json")
     if columns is not None:
         metrics["trace"] = columns
@@ -66,7 +72,7 @@ def simulate(config=None, set=None, *, scenario=None, open_loop=False, trace=Tru
 
 
 def reproduce(config=None, set=None, *, out=None):
-    """Runs ``dctsync reproduce``: every REFERENCE.md row, the thesis' value beside ours.
+    """Runs ``dctsync reproduce``: every docs/reference.md row, the thesis' value beside ours.
 
     Returns reproduction.json as a dict.
     """
@@ -94,9 +100,32 @@ def tune(config=None, set=None, *, solver=None, max_evals=None, seed=None, paret
     if pareto is not None:
         flags.append(f"tune.pareto_points={int(pareto)}")
     result = _dctsync.tune(config_request(config, set, None, flags), None if out is None else os.fspath(out), progress)
-    document, files, _ = _finish(result, out, "tune.json")
-    document["gain_table"] = json.loads(files["gain_table.json"])
-    document["tuned_config"] = json.loads(files["tuned_config.json"])
+    document, documents, _ = _finish(result, out, "tune.json")
+    document["gain_table"] = documents["gain_table.json"]
+    document["tuned_config"] = documents["tuned_config.json"]
+    return document
+
+
+def calibrate(config=None, set=None, *, solver=None, max_evals=None, seed=None, progress=None, out=None):
+    """Runs ``dctsync calibrate`` (config section ``calibrate``; ``solver``, ``max_evals``, ``seed``
+    as its flags): the plant leaves fitted to measured logs, with their uncertainty.
+
+    ``progress(info)`` is called after each evaluation with a dict (``evaluations``,
+    ``max_evaluations``, ``best_objective`` (chi2), ``elapsed_s``); if it raises, the solve stops
+    at its next evaluation and the exception propagates, as does KeyboardInterrupt (Ctrl-C), with
+    nothing written. Returns calibrate.json as a dict, with ``"calibrated_config"``
+    (calibrated_config.json) added.
+    """
+    flags = []
+    if solver is not None:
+        flags.append(f"calibrate.solver.algorithm={json.dumps(solver)}")
+    if max_evals is not None:
+        flags.append(f"calibrate.solver.max_evaluations={int(max_evals)}")
+    if seed is not None:
+        flags.append(f"calibrate.seed={int(seed)}")
+    result = _dctsync.calibrate(config_request(config, set, None, flags), None if out is None else os.fspath(out), progress)
+    document, documents, _ = _finish(result, out, "calibrate.json")
+    document["calibrated_config"] = documents["calibrated_config.json"]
     return document
 
 
@@ -125,7 +154,7 @@ def sweep(config=None, set=None, *, jobs=None, progress=None, out=None):
     """
     with tempfile.TemporaryDirectory(prefix="dctsync-sweep-") as scratch:
         folder = os.fspath(out) if out is not None else scratch
-        status, _, messages, _ = _dctsync.sweep(config_request(config, set), folder, int(jobs or 0), progress)
+        status, _, _, messages, _ = _dctsync.sweep(config_request(config, set), folder, int(jobs or 0), progress)
         with open(os.path.join(folder, "summary.json"), encoding="utf-8") as f:
             summary = Result(json.load(f), status, messages)
         with open(os.path.join(folder, "results.csv"), encoding="utf-8") as f:

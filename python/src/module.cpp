@@ -1,7 +1,7 @@
 // _dctsync: the native half of the Python package `dctsync`, a thin layer over apps/entry.
 // Runs release the GIL on a worker thread while the calling thread watches for Ctrl-C; a progress
-// callback that raises (KeyboardInterrupt included) stops a tune at its next evaluation, and the
-// exception reaches the caller with nothing written.
+// callback that raises (KeyboardInterrupt included) stops a tune or a calibration's solve at its next
+// evaluation, and the exception reaches the caller with nothing written.
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -9,11 +9,13 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <unordered_map>
 
 #include "apps/entry/entry_points.hpp"
 #include "sim/config/input_error.hpp"
@@ -29,12 +31,16 @@ namespace {
 using Request = std::tuple<std::optional<std::string>, std::optional<std::string>, std::optional<std::string>,
                            std::vector<std::string>>;
 
-// (scenario, config file, config JSON text, sets) as the entry points take it.
+// (scenario, config file, config JSON text, sets) as the entry points take it; a dict's text is
+// read as a --config file named "config".
 config::ConfigRequest ToRequest(const Request& r) {
   config::ConfigRequest request;
   request.scenario_name = std::get<0>(r);
   request.config_file = std::get<1>(r);
-  if (const auto& text = std::get<2>(r)) request.config_document = config::ParseJsonText(*text, "config");
+  if (const auto& text = std::get<2>(r)) {
+    request.config_file = "config";
+    request.config_text = *text;
+  }
   request.sets = std::get<3>(r);
   return request;
 }
@@ -108,10 +114,53 @@ void Report(const py::object& callback, PendingError& pending, const std::functi
   }
 }
 
-// (status, {file name: bytes}, [closing lines], {trace column: array} or None).
-py::tuple ToPython(const apps::RunOutput& output) {
+// Converts JSON documents into Python objects, the objects json.loads makes of config::JsonText's
+// bytes (a non-finite double, written as null, is None); each key string is made once.
+class PythonObjects {
+ public:
+  py::object Of(const config::Json& j) {
+    switch (j.type()) {
+      case config::Json::value_t::object: {
+        py::dict out;
+        for (auto it = j.begin(); it != j.end(); ++it)
+          if (PyDict_SetItem(out.ptr(), Key(it.key()).ptr(), Of(*it).ptr()) != 0) throw py::error_already_set();
+        return std::move(out);
+      }
+      case config::Json::value_t::array: {
+        py::list out(j.size());
+        for (std::size_t i = 0; i < j.size(); ++i) PyList_SET_ITEM(out.ptr(), static_cast<py::ssize_t>(i), Of(j[i]).release().ptr());
+        return std::move(out);
+      }
+      case config::Json::value_t::number_float: {
+        const double v = j.get<double>();
+        return std::isfinite(v) ? py::object(py::float_(v)) : py::object(py::none());
+      }
+      case config::Json::value_t::number_integer: return py::int_(j.get<std::int64_t>());
+      case config::Json::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
+      case config::Json::value_t::boolean: return py::bool_(j.get<bool>());
+      case config::Json::value_t::string: return py::str(j.get_ref<const std::string&>());
+      default: return py::none();  // null (no document holds binary values)
+    }
+  }
+
+ private:
+  const py::str& Key(const std::string& key) {
+    auto it = keys_.find(key);
+    if (it == keys_.end()) it = keys_.emplace(key, py::str(key)).first;
+    return it->second;
+  }
+  std::unordered_map<std::string, py::str> keys_;
+};
+
+// (status, {JSON file name: document as Python objects}, {file name: bytes} (with the JSON files'
+// bytes only when `render`), [closing lines], {trace column: array} or None).
+py::tuple ToPython(const apps::RunOutput& output, bool render) {
+  py::dict documents;
+  PythonObjects objects;
+  for (const auto& d : output.documents) documents[py::str(d.name)] = objects.Of(d.document);
   py::dict files;
-  for (const auto& f : output.files) files[py::str(f.name)] = py::bytes(f.content);
+  const auto rendered = render ? apps::RenderedFiles(output) : std::vector<reports::OutputFile>{};
+  for (const auto& f : render ? rendered : output.files) files[py::str(f.name)] = py::bytes(f.content);
   py::object trace = py::none();
   if (output.trace) {
     py::dict columns;
@@ -124,7 +173,7 @@ py::tuple ToPython(const apps::RunOutput& output) {
     }
     trace = columns;
   }
-  return py::make_tuple(output.status, files, output.messages, trace);
+  return py::make_tuple(output.status, documents, files, output.messages, trace);
 }
 
 std::filesystem::path Folder(const std::optional<std::string>& out) { return out ? *out : std::string(); }
@@ -132,23 +181,24 @@ std::filesystem::path Folder(const std::optional<std::string>& out) { return out
 py::tuple Design(const Request& r, const std::optional<std::string>& out) {
   PendingError pending;
   const auto request = ToRequest(r);
-  return ToPython(RunWithoutGil([&] { return apps::RunDesignCommand(request, Folder(out)); }, pending));
+  return ToPython(RunWithoutGil([&] { return apps::RunDesignCommand(request, Folder(out)); }, pending), out.has_value());
 }
 
-py::tuple Simulate(const Request& r, bool open_loop, bool trace) {
+py::tuple Simulate(const Request& r, bool open_loop, bool trace, int tooth_offsets, bool render) {
   const auto request = ToRequest(r);
   std::optional<apps::RunOutput> output;
   {
     py::gil_scoped_release release;  // a simulation is short: it runs on this thread
-    output.emplace(apps::RunSimulateCommand(request, {.open_loop = open_loop, .record_trace = trace}));
+    output.emplace(apps::RunSimulateCommand(
+        request, {.open_loop = open_loop, .record_trace = trace, .tooth_offsets = tooth_offsets}));
   }
-  return ToPython(*output);
+  return ToPython(*output, render);
 }
 
 py::tuple Reproduce(const Request& r, const std::optional<std::string>& out) {
   PendingError pending;
   const auto request = ToRequest(r);
-  return ToPython(RunWithoutGil([&] { return apps::RunReproduceCommand(request, Folder(out)); }, pending));
+  return ToPython(RunWithoutGil([&] { return apps::RunReproduceCommand(request, Folder(out)); }, pending), out.has_value());
 }
 
 py::tuple Tune(const Request& r, const std::optional<std::string>& out, const py::object& progress) {
@@ -168,7 +218,23 @@ py::tuple Tune(const Request& r, const std::optional<std::string>& out, const py
     };
   };
   // The factory is needed for signals too: without a callback, Ctrl-C must still stop the solve.
-  return ToPython(RunWithoutGil([&] { return apps::RunTuneCommand(request, Folder(out), factory); }, pending));
+  return ToPython(RunWithoutGil([&] { return apps::RunTuneCommand(request, Folder(out), factory); }, pending), out.has_value());
+}
+
+py::tuple Calibrate(const Request& r, const std::optional<std::string>& out, const py::object& progress) {
+  PendingError pending;
+  const auto request = ToRequest(r);
+  const apps::CalibrateProgressFactory factory = [&](const config::Config& base) -> optimize::ProgressCallback {
+    const int budget = base.calibrate.solver.max_evaluations;
+    return [&pending, &progress, budget](const optimize::Progress& p) {
+      Report(progress, pending, [&] {
+        return py::dict("evaluations"_a = p.evaluations, "max_evaluations"_a = budget,
+                        "best_objective"_a = p.best_objective, "elapsed_s"_a = p.elapsed_s);
+      });
+      return !pending.stop();
+    };
+  };
+  return ToPython(RunWithoutGil([&] { return apps::RunCalibrateCommand(request, Folder(out), factory); }, pending), out.has_value());
 }
 
 py::tuple Sweep(const Request& r, const std::string& out, int jobs, const py::object& progress) {
@@ -183,7 +249,7 @@ py::tuple Sweep(const Request& r, const std::string& out, int jobs, const py::ob
                         "elapsed_s"_a = p.elapsed_s);
       });
     };
-  return ToPython(RunWithoutGil([&] { return apps::RunSweepCommand(request, out, options); }, pending));
+  return ToPython(RunWithoutGil([&] { return apps::RunSweepCommand(request, out, options); }, pending), false);
 }
 
 std::string Dump(const Request& r) { return config::JsonText(config::WriteJson(apps::ResolveRequest(ToRequest(r)).config)); }
@@ -216,9 +282,10 @@ PYBIND11_MODULE(_dctsync, m) {
     }
   });
   m.def("design", &Design, py::arg("request"), py::arg("out"));
-  m.def("simulate", &Simulate, py::arg("request"), py::arg("open_loop"), py::arg("trace"));
+  m.def("simulate", &Simulate, py::arg("request"), py::arg("open_loop"), py::arg("trace"), py::arg("tooth_offsets"), py::arg("render"));
   m.def("reproduce", &Reproduce, py::arg("request"), py::arg("out"));
   m.def("tune", &Tune, py::arg("request"), py::arg("out"), py::arg("progress"));
+  m.def("calibrate", &Calibrate, py::arg("request"), py::arg("out"), py::arg("progress"));
   m.def("sweep", &Sweep, py::arg("request"), py::arg("out"), py::arg("jobs"), py::arg("progress"));
   m.def("dump", &Dump, py::arg("request"));
   m.def("scenarios", &Scenarios);

@@ -47,6 +47,15 @@ def csv_columns(path):
     return {name: table[:, j] for j, name in enumerate(header)}
 
 
+def without_timing(document):
+    """The document without its wall-clock fields, at any depth (the only ones a rerun changes)."""
+    if isinstance(document, dict):
+        return {k: without_timing(v) for k, v in document.items() if k not in ("wall_s", "cases_per_s")}
+    if isinstance(document, list):
+        return [without_timing(v) for v in document]
+    return document
+
+
 @pytest.fixture
 def folder(tmp_path):
     """A fresh folder for one side's outputs: folder("cli"), folder("py")."""

@@ -1,10 +1,11 @@
 """The examples in examples/python run headless and produce what they say."""
 
+import json
 import os
 import subprocess
 import sys
 
-from conftest import SOURCE_DIR
+from conftest import SOURCE_DIR, run_cli
 
 EXAMPLES = os.path.join(SOURCE_DIR, "examples", "python")
 
@@ -23,10 +24,17 @@ def test_margin_map_draws_a_png(tmp_path):
     assert "25 cases" in done.stdout
 
 
-def test_sweep_arrays_prints_the_table():
+def test_sweep_arrays_prints_the_table(tmp_path):
     done = run_example("sweep_arrays.py", "--values", 2)
     lines = done.stdout.splitlines()
-    assert lines[0].startswith("4 cases, 0 failed")
+    with open(os.path.join(SOURCE_DIR, "examples", "sweeps", "temperature_slip.json"), encoding="utf-8") as f:
+        config = json.load(f)
+    for axis in config["sweep"]["axes"]:
+        axis["values"] = axis["values"][:2]
+    (tmp_path / "grid.json").write_text(json.dumps(config))
+    run_cli("sweep", "--config", tmp_path / "grid.json", "--out", tmp_path / "cli")
+    failed = json.loads((tmp_path / "cli" / "summary.json").read_text())["failed"]  # the cold cases do not engage
+    assert lines[0].startswith(f"4 cases, {failed} failed")
     assert len(lines) == 2 + 4 + 1
 
 

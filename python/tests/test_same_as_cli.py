@@ -5,7 +5,7 @@ import json
 import numpy as np
 
 import dctsync
-from conftest import SMALL_TUNE, csv_columns, read_bytes, run_cli, set_args
+from conftest import SMALL_TUNE, csv_columns, read_bytes, run_cli, set_args, without_timing
 
 DELAY = {"plant.hydraulics.delay_s": 0.008}
 
@@ -40,15 +40,6 @@ def test_design_writes_the_cli_bytes(folder):
     assert result.exit_status == 0
 
 
-def without_timing(document):
-    """The document without its wall-clock fields, at any depth (the only ones a rerun changes)."""
-    if isinstance(document, dict):
-        return {k: without_timing(v) for k, v in document.items() if k not in ("wall_s", "cases_per_s")}
-    if isinstance(document, list):
-        return [without_timing(v) for v in document]
-    return document
-
-
 def metrics_lines(path):
     """metrics.json's lines but its wall-clock time."""
     return [line for line in read_bytes(path).splitlines() if not line.lstrip().startswith(b'"wall_s"')]
@@ -75,6 +66,16 @@ def test_simulate_without_trace_has_the_same_metrics():
     with_trace.pop("trace")
     assert "trace" not in without
     assert without_timing(without) == without_timing(with_trace)
+
+
+def test_simulate_over_tooth_offsets_gives_the_cli_probabilities(folder):
+    cli, py = folder("cli"), folder("py")
+    run_cli("simulate", "--tooth-offsets", 4, "--out", cli)
+    result = dctsync.simulate(tooth_offsets=4, trace=False, out=py)
+    assert metrics_lines(py / "metrics.json") == metrics_lines(cli / "metrics.json")
+    offsets = result["tooth_offsets"]
+    assert offsets == json.loads(read_bytes(cli / "metrics.json"))["tooth_offsets"]
+    assert offsets["n"] == 4 and all(g["offsets"] == 4 for g in offsets["per_gear"].values())
 
 
 def test_open_loop_simulate_gives_the_cli_metrics(folder):

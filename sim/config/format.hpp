@@ -10,8 +10,8 @@ namespace dctsync::config {
 /// "0.59999999999999998"; "1e-05", "inf", "nan"): the number format of CSV and JSON files.
 std::string ShortestNumber(double value);
 
-/// Formats a number for a message: rounded to `significant_digits` (1..17), then as ShortestNumber
-/// ("0.003125", "-0.4"; FormatNumber(1181.915813, 4) is "1182").
+/// Formats a number for a message as "%.<significant_digits>g" (1..17) without digits the double
+/// does not need ("0.0005", "-0.4", "1e-05"; FormatNumber(1181.915813, 4) is "1182").
 std::string FormatNumber(double value, int significant_digits = 10);
 
 /// Returns the Levenshtein distance between `a` and `b` (insertions, deletions, substitutions).

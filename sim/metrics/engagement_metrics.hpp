@@ -1,14 +1,17 @@
 #pragma once
-// Engagement metrics (CONTRACTS.md metrics.json): the one rule that turns the plant's located
+// Engagement metrics (docs/formats.md, metrics.json): the one rule that turns the plant's located
 // events into per-engagement figures, for the closed loop (one window per gear request) and the
 // open loop (one window per run of arrivals on one side), and the one metrics.json writer of them.
 //
 // Inside a window [from_s, until_s) only the events of its gear's side count. Before the lock:
-// the first arrival at ±l_synch starts the synchronization, `synchronized` ends it, every chamfer
-// touch is a contact, a touch that leaves the sleeve moving outward-negative is a throw-back, and
-// the chamfer contacts' peak forces are the second ("double bump") force peak. The lock gives the
-// slip at lock and its impact impulse; after it, the first end-stop impact gives the end-stop
-// speed and every further impact is a bounce.
+// the first arrival at ±l_synch starts the synchronization, `synchronized` ends it; of the dog teeth
+// (DogTeeth) every touch of a flank or the tip land is a chamfer contact, every retreat behind the
+// tips after a touch a bounce (its speed the throw-back speed), every ridge passed on the land a
+// ratcheted tooth, and the teeth's peak axial force the second ("double bump") force peak. The mesh
+// gives the slip split into the indexing's and the synchronization's, the lock the slip at lock and
+// its impulse; after it, the first end-stop impact gives the end-stop speed and every further impact
+// is an end-stop bounce. Clean: engaged, no tooth ratcheted, no bounce, the second bump and the slip
+// at lock within simulation.clean_engagement.
 
 #include <cstdint>
 #include <string>
@@ -30,7 +33,7 @@ struct EngagementWindow {
   EngagementWindow();
 };
 
-/// Metrics of one engagement window (CONTRACTS.md metrics.json); NaN where the event did not happen.
+/// Metrics of one engagement window (docs/formats.md, metrics.json); NaN where the event did not happen.
 struct EngagementMetrics {
   Gear gear = Gear::kPositive;
   double requested_at_s;
@@ -44,14 +47,28 @@ struct EngagementMetrics {
   double sleeve_speed_at_end_stop_m_per_s;  // first end-stop impact after engaging
   double peak_sync_force_N;
   int sync_arrivals = 0;  // arrivals at the synchronization position (> 1: released and came back)
-  // Engagement quality (REFERENCE.md): the slip the lock removed in one impact and its impulse on
+  // Engagement quality (docs/reference.md): the slip the lock removed in one impact and its impulse on
   // the input shaft, dog-tooth chamfer touches before the lock, the fastest sleeve speed away from
   // the gear after one, the peak chamfer force over the peak sync force, end-stop impacts after the first.
   double slip_at_lock_rad_per_s;
   double lock_impulse_N_m_s;
   int chamfer_contacts = 0;
   double max_throw_back_speed_m_per_s = 0.0;
-  double peak_chamfer_force_N = 0.0;
+  double peak_chamfer_force_N = 0.0;  // the peak indexing force
+  // The geometric dog teeth (metrics.json `dog_teeth`): the offset drawn at the last release, the
+  // tip-overs and bounces, the first touch, the slip at the mesh split into what the synchronization
+  // left and what the flank's indexing imposed, and the energy the teeth dissipated.
+  double tooth_offset_at_release_m;
+  int teeth_ratcheted = 0;
+  int bounces = 0;
+  bool touched = false;
+  double first_touch_depth_m;
+  int first_touch_flank = 0;  // ±1 a flank, 0 the tip land
+  double first_touch_slip_rad_per_s;
+  double first_touch_sleeve_speed_m_per_s;
+  double slip_at_mesh_rad_per_s;
+  double indexing_slip_rad_per_s;
+  double tooth_energy_dissipated_J;
   double second_force_peak_ratio;  // NaN without a synchronization force to compare with
   int end_stop_bounces = 0;
   bool engaged_cleanly = false;
@@ -97,7 +114,7 @@ struct RunSummary {
   double max_pressure_Pa = 0.0;
 };
 
-/// Returns the metrics.json body of CONTRACTS.md for a run: status, all_engaged,
+/// Returns the metrics.json body of docs/formats.md for a run: status, all_engaged,
 /// all_engaged_cleanly, the engagements and the events (null for NaN); callers add their extras.
 config::Json MetricsJson(const RunSummary& run, const std::vector<EngagementMetrics>& engagements,
                          const std::vector<plant::PlantEvent>& events);

@@ -14,6 +14,10 @@ using config::Rule;
 /// The variable a user plant's polynomials are written in.
 enum class PlantVariable { kS, kZ };
 
+/// Highest degree of a user plant's polynomials: root finding and the ZOH are O(n³), and beyond
+/// this degree double-precision coefficients no longer determine the roots.
+inline constexpr std::size_t kMaxPlantDegree = 100;
+
 /// A user's plant, coefficients in descending powers: a continuous transfer function in s with an
 /// input delay, or (variable "z") a discrete one at design.sample_time_s with a delay in samples.
 struct UserPlantParams {
@@ -25,8 +29,8 @@ struct UserPlantParams {
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
-    v.Numbers("num", s.num);
-    v.Numbers("den", s.den);
+    v.Numbers("num", s.num, Rule::Any().AtMostElements(kMaxPlantDegree + 1));
+    v.Numbers("den", s.den, Rule::Any().AtMostElements(kMaxPlantDegree + 1));
     v.Number("input_delay_s", s.input_delay_s, Rule::NonNegative(), "s");
     v.Choice("variable", s.variable, config::Choices<PlantVariable>{{"s", PlantVariable::kS}, {"z", PlantVariable::kZ}});
     v.Integer("delay_samples", s.delay_samples, Rule::Between(0, 1000), "samples");
@@ -67,7 +71,7 @@ struct DesignControllerParams {
 /// Analysis domain of the loops.
 enum class DesignDomain { kContinuous, kDiscrete };
 
-/// The `design` section (CONTRACTS.md, design.json).
+/// The `design` section (docs/commands/design.md, docs/formats.md design.json).
 struct DesignParams {
   // Absent: the transport model G_t(s) of the `plant` section; present: the user's plant.
   std::optional<UserPlantParams> plant;
@@ -84,11 +88,11 @@ struct DesignParams {
   double min_gain_margin_dB = 6.0;
   double min_phase_margin_deg = 45.0;
   int region_points = 150;  // initial samples per D-decomposition boundary curve
-  // Each discrete loop of a plant in s is also analysed with a Smith predictor (issue 15) whose
+  // Each discrete loop of a plant in s is also analysed with a Smith predictor whose
   // model has this times the plant's input delay (1: a perfect model; the control delay is exact).
   double smith_model_delay_factor = 1.0;
   // Each discrete loop of the transport model is also analysed with the Kalman predictor of
-  // controller.transport.kalman (issue 15) whose model has this times the plant's T_ad (1: the
+  // controller.transport.kalman, whose model has this times the plant's T_ad (1: the
   // nominal delay; T_cd is exact). Its fork model omits the spring and backlash whatever this is.
   double kalman_model_delay_factor = 1.0;
 

@@ -3,7 +3,7 @@
 //
 // This file is the one place where every default is chosen. Each value names its source: the
 // thesis (Gustavsson 2009, LITH-ISY-EX--09/4191--SE), a derivation from its table 4.5 and
-// figures (see shared/REFERENCE.md), or a plausible-range estimate (erratum 8 of DESIGN.md: the
+// figures (see docs/reference.md), or a plausible-range estimate (erratum 8, docs/model.md: the
 // thesis leaves most plant parameters out; these were chosen so that the published figures are
 // reproduced, and `dctsync reproduce` measures how well).
 
@@ -24,10 +24,10 @@ struct HydraulicsParams {
   // a_h. Thesis: below the sample time (5.5). Chosen with the masses so that the discrete loop's
   // largest stable gains land on fig. 4.6 (PID ≈ 3.1e4) and 4.3.1 (PD ≈ 3.5e4).
   double valve_time_constant_s = 1.5e-3;
-  // p_max. Typical gear-actuator line pressure 10–20 bar (REFERENCE.md); 15 bar leaves the
+  // p_max. Typical gear-actuator line pressure 10–20 bar (docs/reference.md); 15 bar leaves the
   // chosen f_max unsaturated on both sides (erratum 7).
   double max_pressure_Pa = 15.0e5;
-  // A_1: piston of Ø20 mm (REFERENCE.md typical 15–25 mm).
+  // A_1: piston of Ø20 mm (docs/reference.md typical 15–25 mm).
   double area_1_m2 = 3.1416e-4;
   // A_2 < A_1 (fig. 2.3): the same piston minus a Ø10 mm rod.
   double area_2_m2 = 2.3562e-4;
@@ -44,7 +44,7 @@ struct HydraulicsParams {
 
 /// Piston and fork as one mass with viscous, static and Coulomb friction (section 2.1.2).
 struct ForkParams {
-  // m_f: REFERENCE.md range 0.3–1.0 kg for fork + piston. With m_s = 0.25 kg, a_h = 1.5 ms and
+  // m_f: docs/reference.md range 0.3–1.0 kg for fork + piston. With m_s = 0.25 kg, a_h = 1.5 ms and
   // k_fs = 1e6 N/m the discrete loop of 4.3.1 has k_max = 3.01e4 (PID) and 3.49e4 (PD),
   // against the thesis' 3.1e4 (fig. 4.6) and 3.5e4.
   double mass_kg = 0.30;
@@ -108,12 +108,15 @@ struct SensorParams {
   }
 };
 
+/// Most points of the detent table (a measured profile at 1 µm over 10 mm).
+inline constexpr std::size_t kMaxDetentPoints = 10000;
+
 /// Detent force as a function of sleeve position (eq. 2.10), linear between table points.
 struct DetentTable {
   // Shape of fig. 2.8 as the thesis describes it (2.2.1, 5.1, fig. 5.3): pulls towards neutral
   // right after neutral (steep), about constant to 3.5 mm where it is smallest, rises through
   // zero at 4.5 mm, pushes towards the end stop (counteracting when disengaging) beyond 4.5 mm.
-  // The push is a 120 N plateau from 5.5 mm to the end stop (REFERENCE.md range 30–150 N): 5.1
+  // The push is a 120 N plateau from 5.5 mm to the end stop (docs/reference.md range 30–150 N): 5.1
   // says the detent accelerates the sleeve "the last interval towards the end stop" to ≈0.4 m/s.
   // The compensation reads the detent T_ad + T_cd late, so on the rise from 4.5 to 5.5 mm it
   // lags the push, and the sleeve leaves the rise fast; fork and sleeve then follow the plateau's
@@ -129,8 +132,8 @@ struct DetentTable {
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
-    v.Numbers("positions_m", s.positions_m, Rule::Any(), "m");
-    v.Numbers("forces_N", s.forces_N, Rule::Any(), "N");
+    v.Numbers("positions_m", s.positions_m, Rule::Any().AtMostElements(kMaxDetentPoints), "m");
+    v.Numbers("forces_N", s.forces_N, Rule::Any().AtMostElements(kMaxDetentPoints), "N");
   }
   void Check(const config::Checker& c) const;
   /// Returns the detent force at sleeve position `position_m` (linear interpolation, held flat outside).
@@ -139,42 +142,66 @@ struct DetentTable {
   double ForceAt(double position_m, std::size_t upper) const;
 };
 
-/// Dogging between the sleeve and gear-wheel teeth (eqs. 2.11–2.12).
-///
-/// Model (sim/plant/dogging.hpp): from the seeded start l̃ of eq. 2.11 to l_dogg,end the sleeve
-/// teeth slide along a gear-tooth chamfer, which forces the input shaft to turn relative to the
-/// gear by dφ = k·dl, k = 1/(r·tan β). The chamfer contact is kinematic (plastic at first touch)
-/// and one-sided: the axial dogging force is what it takes to turn J_i against the drag, so it
-/// depends on sleeve speed (the entry impulse), position (the zone) and slip (eq. 2.12).
-struct DoggingParams {
-  // r: effective radius of the sleeve splines (estimate, of the order of the cone radius).
-  double spline_radius_m = 0.04;
-  // β: angle between a chamfer flank and the circumferential direction (the tooth's end face);
-  // 90° = a knife edge (no turning), small = a blunt tooth (hard dogging). 60° (a 60° roof) is
-  // an estimate; with r and J_i it reflects J_i·k² ≈ 0.6 kg onto the sleeve while in contact.
-  double chamfer_angle_deg = 60.0;
+/// The dog teeth of sleeve and gear wheel as geometry (sim/plant/dog_teeth.hpp): N teeth on the
+/// pitch radius r, pitch p = 2πr/N; each tooth end is a roof of two chamfers at α from the axial
+/// direction with a tip land between them, and the sleeve tooth fits the gear gap with the
+/// circumferential backlash c. The roof's circumferential extent per flank is (p − c − f)/2, so its
+/// axial length is h = (p − c − f)/(2·tan α), and the tooth tips stand at l_dogg,end − h.
+/// The thesis gives no tooth geometry (2.2.1 only the zone 3.5–5 mm); the defaults are estimates
+/// (docs/reference.md, "dog teeth as the field models them"), chosen so that the roof spans the
+/// thesis' zone with a passenger-car tooth count, and all of them are uncertain.
+struct DogTeethParams {
+  // N: 36 teeth, the middle of the 25–45 of passenger-car synchronizers (Modelica TDL: 27 at 28 mm).
+  int tooth_count = 36;
+  // r: pitch radius of the dog teeth, of the order of the cone radius (35 mm); range 28–45 mm.
+  double pitch_radius_m = 0.04;
+  // α from the axial direction: 65° makes the roof 1.51 mm long at N = 36, r = 40 mm, c = 0.2 mm,
+  // f = 0.3 mm, so the tips stand at 3.49 mm, the thesis' dogging start (range 55–70°).
+  double chamfer_angle_from_axial_deg = 65.0;
+  // c: circumferential backlash of the sleeve tooth in the gear gap (range 0.05–0.5 mm).
+  double backlash_m = 0.2e-3;
+  // f: circumferential width of the tip land between a tooth's two chamfers (sleeve and gear tooth
+  // together): a sharp roof wears to a land of a few tenths of a millimetre.
+  double tip_flat_m = 0.3e-3;
+  // μ_c: friction of the chamfer faces in oil, steel on steel (range 0–0.15).
+  double chamfer_friction = 0.08;
+  // e_n: normal restitution of a tooth impact: hardened steel through an oil film (estimate, below
+  // the end stop's ≈ 0.5: the squeeze film of the chamfer faces damps the rebound).
+  double restitution = 0.3;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
-    v.Number("spline_radius_m", s.spline_radius_m, Rule::Positive(), "m");
-    v.Number("chamfer_angle_deg", s.chamfer_angle_deg, Rule::Above(0.0, 90.0), "deg");
+    v.Integer("tooth_count", s.tooth_count, Rule::Between(2, 400));
+    v.Number("pitch_radius_m", s.pitch_radius_m, Rule::Positive(), "m");
+    v.Number("chamfer_angle_from_axial_deg", s.chamfer_angle_from_axial_deg, Rule::Open(0.0, 90.0), "deg");
+    v.Number("backlash_m", s.backlash_m, Rule::NonNegative(), "m");
+    v.Number("tip_flat_m", s.tip_flat_m, Rule::NonNegative(), "m");
+    v.Number("chamfer_friction", s.chamfer_friction, Rule::Between(0.0, 1.0));
+    v.Number("restitution", s.restitution, Rule::Between(0.0, 1.0));
   }
+  void Check(const config::Checker& c) const;
+  /// Returns the pitch p = 2πr/N in m.
+  double pitch_m() const { return 2.0 * M_PI * pitch_radius_m / tooth_count; }
+  /// Returns the circumferential extent (p − c − f)/2 of one chamfer in m.
+  double chamfer_width_m() const { return 0.5 * (pitch_m() - backlash_m - tip_flat_m); }
+  /// Returns the roof's axial length h = (p − c − f)/(2·tan α) in m.
+  double roof_length_m() const { return chamfer_width_m() / std::tan(chamfer_angle_from_axial_deg * M_PI / 180.0); }
 };
 
 /// Synchronizer sleeve: mass, friction, geometry, end stops (section 2.2.1).
 struct SleeveParams {
-  // m_s: estimate, REFERENCE.md range 0.2–0.5 kg.
+  // m_s: estimate, docs/reference.md range 0.2–0.5 kg.
   double mass_kg = 0.25;
   // μ_s,df: smaller than μ_a,vf (2.2.1); sum 300 N s/m from table 4.5.
   double dynamic_friction_N_s_per_m = 100.0;
   // l_synch = 3 mm (fig. 5.1).
   double sync_position_m = 3.0e-3;
-  // l_dogg,start = 3.5 mm and l_dogg,end = 5 mm (fig. 5.1).
-  double dogging_start_m = 3.5e-3;
+  // l_dogg,end = 5 mm (fig. 5.1): the full depth of the tooth roofs, where the sleeve teeth enter
+  // the gear gaps; the tips stand one roof length before it (DogTeethParams).
   double dogging_end_m = 5.0e-3;
   // End stop just beyond the detent's counteracting zone (4.5–7.5 mm, fig. 5.3).
   double end_stop_m = 8.0e-3;
-  // One-sided end-stop contact (never pulls): REFERENCE.md ranges 1e6–1e9 N/m, 1e3–1e5 N s/m.
+  // One-sided end-stop contact (never pulls): docs/reference.md ranges 1e6–1e9 N/m, 1e3–1e5 N s/m.
   // The plant resolves the impact of the sleeve on this spring–damper in closed form (its
   // duration, ≈0.15 ms, is far below every other time scale): the contact parameters give the
   // coefficient of restitution (≈0.5 here) and the peak penetration per m/s of impact speed.
@@ -183,35 +210,36 @@ struct SleeveParams {
   // Thesis' plant (5.2): no blocking force if |slip| < 20 rad/s when the sleeve arrives.
   double min_blocking_slip_rad_per_s = 20.0;
   DetentTable detent;
-  DoggingParams dogging;
+  DogTeethParams dog_teeth;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
     v.Number("mass_kg", s.mass_kg, Rule::Positive(), "kg");
     v.Number("dynamic_friction_N_s_per_m", s.dynamic_friction_N_s_per_m, Rule::NonNegative(), "N s/m");
     v.Number("sync_position_m", s.sync_position_m, Rule::Positive(), "m");
-    v.Number("dogging_start_m", s.dogging_start_m, Rule::Positive(), "m");
     v.Number("dogging_end_m", s.dogging_end_m, Rule::Positive(), "m");
     v.Number("end_stop_m", s.end_stop_m, Rule::Positive(), "m");
     v.Number("end_stop_stiffness_N_per_m", s.end_stop_stiffness_N_per_m, Rule::Positive(), "N/m");
     v.Number("end_stop_damping_N_s_per_m", s.end_stop_damping_N_s_per_m, Rule::NonNegative(), "N s/m");
     v.Number("min_blocking_slip_rad_per_s", s.min_blocking_slip_rad_per_s, Rule::NonNegative(), "rad/s");
     v.Group("detent", s.detent);
-    v.Group("dogging", s.dogging);
+    v.Group("dog_teeth", s.dog_teeth);
   }
   void Check(const config::Checker& c) const;
+  /// Returns the axial position of the dog-tooth tips l_dogg,end − h in m (the thesis' l_dogg,start).
+  double tooth_tip_m() const { return dogging_end_m - dog_teeth.roof_length_m(); }
 };
 
 /// Cone synchronizer (section 2.2.2, eq. 2.15).
 struct SynchronizerParams {
-  // μ_cone in oil: REFERENCE.md range 0.05–0.12. 0.09 with r_m = 35 mm gives
+  // μ_cone in oil: docs/reference.md range 0.05–0.12. 0.09 with r_m = 35 mm gives
   // μ r_m/sin θ = 0.028 N m per N of synchronization force, so the warm drag (≈0.5 N m at
   // 300 rad/s, 60 °C) is worth ≈18 N, well below f_end = 35 N: with 0.06 and 25 mm it was worth
   // ≈37 N, the drag compensation cancelled the force at the end of synchronization, the sleeve
   // was released at 16–20 rad/s slip and the positive gear of 5.1 never engaged. Upper end kept
   // below 0.107: table 5.1's factor 1.19 must keep μ/sin θ < 1 (no self-locking, 2.2.2).
   double cone_friction = 0.09;
-  // r_m: REFERENCE.md range 0.022–0.04 m (see cone_friction).
+  // r_m: docs/reference.md range 0.022–0.04 m (see cone_friction).
   double cone_mean_radius_m = 0.035;
   // θ_cone: synchronizer literature 6–7°.
   double cone_half_angle_deg = 6.5;
@@ -246,9 +274,9 @@ struct DragCoefficients {
 /// a script of [7] for an ordinary manual transmission; this form (viscous Couette term, a
 /// churning term and a static part) is nonlinear in ω and τ, as that script's output is, and is
 /// larger than the speed-dependent part at the speeds of chapter 5 (fig. 4.3). Magnitudes:
-/// ≈0.5 N m at 300 rad/s and 60 °C, ≈1.4 N m at 200 rad/s and 10 °C (REFERENCE.md ranges).
+/// ≈0.5 N m at 300 rad/s and 60 °C, ≈1.4 N m at 200 rad/s and 10 °C (docs/reference.md ranges).
 struct DragParams {
-  double viscosity_40C_mm2_per_s = 34.5;   // an ATF data sheet (REFERENCE.md)
+  double viscosity_40C_mm2_per_s = 34.5;   // an ATF data sheet (docs/reference.md)
   double viscosity_100C_mm2_per_s = 7.4;   // the same ATF
   double static_torque_N_m = 0.4;          // m_0 at 40 °C
   double viscous_coefficient_N_m_s = 0.8e-3;  // c_1 at 40 °C, N m per rad/s
@@ -280,7 +308,7 @@ struct DragParams {
 
 /// Input and output shafts (section 2.3).
 struct ShaftParams {
-  // J_i: REFERENCE.md range 0.001–0.004 kg m² (DCT sub-shaft); with the cone parameters it
+  // J_i: docs/reference.md range 0.001–0.004 kg m² (DCT sub-shaft); with the cone parameters it
   // gives the 5.1 synchronization times.
   double input_inertia_kg_m2 = 3.0e-3;
   // i_p, i_n: the positive gear is the lower one; with ω_o = 100 rad/s the slip to the
@@ -318,6 +346,7 @@ struct PlantParams {
     v.Group("synchronizer", s.synchronizer);
     v.Group("shafts", s.shafts);
   }
+  void Check(const config::Checker& c) const;
 };
 
 }  // namespace dctsync::sim

@@ -32,7 +32,10 @@ struct GearRequest {
   }
 };
 
-/// Pressure requests for open-loop runs, held between points (CONTRACTS.md).
+/// Most points of a pressure profile (a 1 kHz log of 100 s).
+inline constexpr std::size_t kMaxProfilePoints = 100000;
+
+/// Pressure requests for open-loop runs, held between points (docs/commands/simulate.md).
 struct PressureProfile {
   std::vector<double> t_s = {0.0, 0.05, 0.25};
   std::vector<double> p1_req_Pa = {0.0, 8.0e5, 0.0};
@@ -40,16 +43,16 @@ struct PressureProfile {
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
-    v.Numbers("t_s", s.t_s, Rule::NonNegative(), "s");
-    v.Numbers("p1_req_Pa", s.p1_req_Pa, Rule::NonNegative(), "Pa");
-    v.Numbers("p2_req_Pa", s.p2_req_Pa, Rule::NonNegative(), "Pa");
+    v.Numbers("t_s", s.t_s, Rule::NonNegative().AtMostElements(kMaxProfilePoints), "s");
+    v.Numbers("p1_req_Pa", s.p1_req_Pa, Rule::NonNegative().AtMostElements(kMaxProfilePoints), "Pa");
+    v.Numbers("p2_req_Pa", s.p2_req_Pa, Rule::NonNegative().AtMostElements(kMaxProfilePoints), "Pa");
   }
   void Check(const config::Checker& c) const;
 };
 
 /// Multiplicative factors on the plant's truth, the controller's beliefs unchanged: table 5.1's
-/// parameters, and what chapter 6 names uncertain beyond it (REFERENCE.md, engagement quality and
-/// uncertainty): the detent profile, the input-shaft drag, the masses and J_i.
+/// parameters, and what chapter 6 names uncertain beyond it (docs/model.md, what is
+/// uncertain): the detent profile, the input-shaft drag, the masses and J_i.
 struct TruthFactors {
   double actuator_delay = 1.0;          // T_ad
   double valve_time_constant = 1.0;     // a_h
@@ -112,6 +115,9 @@ struct TruthParams {
 /// field and of `scenario.truth` (from `sources`).
 void CheckTruePlant(const PlantParams& nominal, const TruthParams& truth, const config::SourceMap& sources);
 
+/// Longest simulated time: an engagement takes under a second; an hour is a drag coast-down and more.
+inline constexpr double kMaxDuration_s = 3600.0;
+
 /// One simulated case (chapter 5 setup by default: section 5 bullet list).
 struct ScenarioParams {
   std::string name = "normal";
@@ -125,6 +131,10 @@ struct ScenarioParams {
   // drag turns the input shaft until then). Closed loop only.
   std::optional<double> slip_at_sync_start_rad_per_s;
   double duration_s = 1.2;
+  // The dog teeth's circumferential offset y₀ at each release, as a fraction f of the pitch
+  // (y₀ = (f − ½)·p: 0.5 is a sleeve tooth centred on a gear gap). Unset: drawn uniformly from `seed`,
+  // which is what a real engagement sees (the slip over a synchronization turns many pitches).
+  std::optional<double> tooth_offset_fraction;
   std::vector<GearRequest> gear_requests = {{0.1, Gear::kPositive}, {0.7, Gear::kNegative}};
   TruthParams truth;
   PressureProfile pressure_profile;
@@ -137,7 +147,8 @@ struct ScenarioParams {
     v.Number("output_speed_rad_per_s", s.output_speed_rad_per_s, Rule::NonNegative(), "rad/s");
     v.Number("initial_slip_rad_per_s", s.initial_slip_rad_per_s, Rule::Any(), "rad/s");
     v.Number("slip_at_sync_start_rad_per_s", s.slip_at_sync_start_rad_per_s, Rule::Any(), "rad/s");
-    v.Number("duration_s", s.duration_s, Rule::Positive(), "s");
+    v.Number("duration_s", s.duration_s, Rule::Above(0.0, kMaxDuration_s), "s");
+    v.Number("tooth_offset_fraction", s.tooth_offset_fraction, Rule::Fraction(), "");
     v.List("gear_requests", s.gear_requests);
     v.Group("truth", s.truth);
     v.Group("pressure_profile", s.pressure_profile);

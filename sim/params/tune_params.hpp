@@ -41,12 +41,12 @@ struct TuneWeights {
   // Clash: the excess of each engagement-quality metric over its simulation.clean_engagement
   // tolerance, graded (0 when within it), so the tuner sees how far from clean a gear is even
   // when no controller near the baseline engages cleanly. Per the scales of the constraints
-  // (ScoreReferences): 5 rad/s of slip at lock (Ω_end), 0.1 m/s of throw-back (the fig. 5.1 sleeve
-  // speed bound), 1/3 of second force peak ratio (the double-bump rule). One unit weighs as much as
+  // (ScoreReferences): 5 rad/s of slip at lock (Ω_end), one tooth fault (a ratcheted tooth or a
+  // bounce behind the tooth tips), 1/3 of second force peak ratio (the double-bump rule). One unit weighs as much as
   // 0.4 s of engagement time or an end-stop impact at 0.4 m/s: a clash is a defect the driver
   // hears and the teeth wear from, not a comfort term.
   double slip_at_lock_excess = 1.0;
-  double throw_back_excess = 1.0;
+  double tooth_fault_excess = 1.0;
   double second_force_peak_excess = 1.0;
 
   template <class Self, class V>
@@ -59,7 +59,7 @@ struct TuneWeights {
     v.Number("saturation_penalty", s.saturation_penalty, Rule::NonNegative());
     v.Number("line_switch_penalty", s.line_switch_penalty, Rule::NonNegative());
     v.Number("slip_at_lock_excess", s.slip_at_lock_excess, Rule::NonNegative());
-    v.Number("throw_back_excess", s.throw_back_excess, Rule::NonNegative());
+    v.Number("tooth_fault_excess", s.tooth_fault_excess, Rule::NonNegative());
     v.Number("second_force_peak_excess", s.second_force_peak_excess, Rule::NonNegative());
   }
 };
@@ -77,14 +77,16 @@ struct TuneScheduleParams {
   }
 };
 
+/// Most Monte Carlo draws of the tuning set: each costs one simulation per scenario per evaluation.
+inline constexpr int kMaxMonteCarloDraws = 10000;
+
 /// The `tune` section.
 struct TuneParams {
   // Controlled random search (CRS2, global, seeded) with the exact-penalty route for the
-  // constraints. On the default tuning set (2026-12-14, 2-core machine) it reached 1.983 from the
-  // baseline's 2.644 (−25%) in 5000 evaluations, all gears engaged, margins kept; SBPLX reached
-  // 2.033 (−23%, 4756 evaluations), COBYLA with restarts 2.159 (−18%), MLSL+COBYLA 2.259, and
-  // Ipopt's finite-difference gradients were defeated by the small jumps of the sampled metrics
-  // (closing note of issue 5). The local methods stop in the first of many shallow minima.
+  // constraints: on the default tuning set it ended lower than SBPLX, COBYLA with restarts and
+  // MLSL+COBYLA, and the small jumps of the sampled metrics defeat Ipopt's finite-difference
+  // gradients (docs/studies/2026-12-14-tuning-solver-choice.md). The local methods stop in the
+  // first of many shallow minima.
   std::string solver = "nlopt:GN_CRS2_LM";
   // Shared evenly by the tunes of the ensemble (`ensemble`): 5000 each by default.
   int max_evaluations = 20000;
@@ -101,7 +103,7 @@ struct TuneParams {
   // masses, J_i, sensor) on the base scenario, from the tuning stream of `seed`.
   int monte_carlo_draws = 4;
   double monte_carlo_factor_low = 0.5;   // the spread of every factor (the thesis' ±50 %), cut to
-  double monte_carlo_factor_high = 1.5;  // the physical ranges of REFERENCE.md
+  double monte_carlo_factor_high = 1.5;  // the physical ranges of docs/reference.md
   // Held-out draws (an independent stream of `seed`), run after the solve with every built-in scenario.
   int validation_draws = 200;
   // An ensemble of `ensemble` tunes, each from its own seed (its tuning and screening draws, the
@@ -109,8 +111,7 @@ struct TuneParams {
   // run on `selection_draws` draws of a third stream of `seed`, independent of the tuning and the
   // validation draws; kept is the first usable one with the fewest engagements lost to the baseline
   // there, then the best mean objective there; only it is validated. One tune's outcome follows its
-  // path; over twelve seeds (2026-12-18, README, Tuning) one tune lost 54 held-out cases in total,
-  // −19.3 % mean objective, 8 of 12 usable; the ensemble of four 26, −21.8 %, 11 of 12. The tunes
+  // path; the ensemble evens that out (docs/studies/2026-12-22-tuning-ensemble.md). The tunes
   // share tune.max_evaluations and tune.max_time_s evenly.
   int ensemble = 4;
   int selection_draws = 60;
@@ -119,19 +120,18 @@ struct TuneParams {
   // on which it loses to the baseline join the tuning set and the solve resumes, at most
   // `generation_rounds` times. The budget (max_evaluations, max_time_s) is shared by the solves.
   // The solves after the first repair and refine its result with the local `refine_solver`: a
-  // new CRS2 population would spend most of its share on random points far from it (2026-12-16:
-  // its last solve, 373 evaluations, ended worse than its start). Three rounds, not two: the point
-  // of the last solve is never screened, and with two the default tune lost 5, 5 and 1 held-out
-  // cases on seeds 20090101, 2 and 3; with three 1, 3 and 1 (2026-12-17, evaluation-bounded runs).
+  // new CRS2 population would spend most of its share on random points far from it. Three rounds,
+  // not two: the point of the last solve is never screened, and with two the default tune lost
+  // more held-out cases (docs/studies/2026-12-16-robust-tuning-decisions.md).
   int generation_rounds = 3;
   std::string refine_solver = "nlopt:LN_COBYLA";
   int screening_draws = 40;
   int cases_added_per_round = 3;
   // CVaR of the case objectives, the mean of the worse half, is the default: the mean let the
-  // tuner trade a hard case for easy ones (2026-12-16: −22 % on 7 tuning cases, −0.5 % on the 211
-  // held-out ones, 44 of them lost); the worst case follows one case, the others stop mattering,
-  // and a draw no controller in the box engages would freeze it. The tail the CVaR weighs is
-  // where the generated cases land.
+  // tuner trade a hard case for easy ones (better on the tuning cases, not on the held-out ones:
+  // docs/studies/2026-12-16-robust-tuning-decisions.md); the worst case follows one case, the
+  // others stop mattering, and a draw no controller in the box engages would freeze it. The tail
+  // the CVaR weighs is where the generated cases land.
   Aggregation aggregation = Aggregation::kCvar;
   double cvar_level = 0.5;             // CVaR: mean of the worst (1 − level) share
   // Worst-case constraints over the tuning set: every gear engages, and the slip at lock, the
@@ -155,6 +155,9 @@ struct TuneParams {
   // Points of the ε-constraint front engagement time vs worst end-stop speed (0: none; --pareto N).
   int pareto_points = 0;
   TuneScheduleParams schedule;
+  // A calibrate.json: its 95 % intervals replace the uncertainty set's range of every truth factor
+  // whose plant leaf it estimated (optimize/calibration/calibrated_uncertainty.hpp); empty: none.
+  std::string uncertainty_from;
 
   template <class Self, class V>
   static void Fields(Self& s, V& v) {
@@ -166,7 +169,7 @@ struct TuneParams {
     v.Integer("threads", s.threads, Rule::NonNegative());
     v.List("variables", s.variables);
     v.Strings("scenarios", s.scenarios);
-    v.Integer("monte_carlo_draws", s.monte_carlo_draws, Rule::NonNegative());
+    v.Integer("monte_carlo_draws", s.monte_carlo_draws, Rule::Between(0, kMaxMonteCarloDraws));
     v.Number("monte_carlo_factor_low", s.monte_carlo_factor_low, Rule::Positive());
     v.Number("monte_carlo_factor_high", s.monte_carlo_factor_high, Rule::Positive());
     v.Integer("validation_draws", s.validation_draws, Rule::Between(0, 100000));
@@ -191,6 +194,7 @@ struct TuneParams {
     v.Integer("line_scan_points", s.line_scan_points, Rule::Between(0, 1000));
     v.Integer("pareto_points", s.pareto_points, Rule::Between(0, 100));
     v.Group("schedule", s.schedule);
+    v.Text("uncertainty_from", s.uncertainty_from);
   }
   void Check(const config::Checker& c) const {
     c.Require(monte_carlo_factor_low <= monte_carlo_factor_high, "monte_carlo_factor_low", monte_carlo_factor_low, "",

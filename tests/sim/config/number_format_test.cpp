@@ -110,6 +110,25 @@ TEST(FormatNumber, RoundsToTheSignificantDigitsAsked) {
   EXPECT_EQ(FormatNumber(-0.4), "-0.4");
   EXPECT_EQ(FormatNumber(1.0 / 3.0), "0.3333333333");
   EXPECT_EQ(FormatNumber(-std::numeric_limits<double>::infinity()), "-inf");
+  EXPECT_EQ(FormatNumber(0.0005), "0.0005");
+  EXPECT_EQ(FormatNumber(1200.0, 2), "1.2e+03");
+  EXPECT_EQ(FormatNumber(1200.0), "1200");
+  EXPECT_EQ(FormatNumber(0.6, 17), "0.6");
+}
+
+// Up to 15 digits (where every decimal of that many digits survives a double) the message form
+// is printf's "%.<digits>g", the C library's rounding and layout, over random values of every magnitude.
+TEST(FormatNumber, IsPrintfsGeneralFormUpTo15Digits) {
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
+  std::uniform_int_distribution<int> exponent(-12, 20), digits(1, 15);
+  for (int i = 0; i < 20000; ++i) {
+    const double v = mantissa(random) * std::pow(10.0, exponent(random));
+    const int d = digits(random);
+    char expected[64];
+    std::snprintf(expected, sizeof expected, "%.*g", d, v);
+    EXPECT_EQ(FormatNumber(v, d), expected) << d;
+  }
 }
 
 TEST(JsonText, KeepsTheTwoSpaceLayoutAndWritesShortestDoubles) {
