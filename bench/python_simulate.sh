@@ -21,15 +21,13 @@ for ((r = 1; r <= rounds; ++r)); do
 import statistics, time
 import dctsync
 dctsync.simulate(scenario="normal", trace=False)
-medians = []
+means = []  # as Google Benchmark reports: the median over 5 repetitions of a repetition's mean
 for _ in range(5):
-    t = []
-    for _ in range(60):
-        start = time.perf_counter()
+    start = time.perf_counter()
+    for _ in range(200):
         dctsync.simulate(scenario="normal", trace=False)
-        t.append(time.perf_counter() - start)
-    medians.append(statistics.median(t))
-print(f"{1e3 * statistics.median(medians):.4f}")
+    means.append((time.perf_counter() - start) / 200)
+print(f"{1e3 * statistics.median(means):.4f}")
 PY
 )
   "$python" -c "import sys; l, e, p = map(float, sys.argv[1:4]); print(f'round {sys.argv[4]}: closed loop {l:.3f} ms, '

@@ -80,6 +80,15 @@ def reproduce(config=None, set=None, *, out=None):
     return _finish(result, out, "reproduction.json")[0]
 
 
+def _integer(value):
+    return None if value is None else int(value)
+
+
+def _flags(values):
+    """Returns a command's flags as the "PATH=VALUE" settings the CLI makes of them (unset ones left out)."""
+    return [f"{path}={json.dumps(value)}" for path, value in values.items() if value is not None]
+
+
 def tune(config=None, set=None, *, solver=None, max_evals=None, seed=None, pareto=None, progress=None, out=None):
     """Runs ``dctsync tune`` (``solver``, ``max_evals``, ``seed``, ``pareto`` as its flags).
 
@@ -90,15 +99,8 @@ def tune(config=None, set=None, *, solver=None, max_evals=None, seed=None, paret
     written. Returns tune.json as a dict, with ``"gain_table"`` (gain_table.json) and
     ``"tuned_config"`` (tuned_config.json) added.
     """
-    flags = []
-    if solver is not None:
-        flags.append(f"tune.solver={json.dumps(solver)}")
-    if max_evals is not None:
-        flags.append(f"tune.max_evaluations={int(max_evals)}")
-    if seed is not None:
-        flags.append(f"seed={int(seed)}")
-    if pareto is not None:
-        flags.append(f"tune.pareto_points={int(pareto)}")
+    flags = _flags({"tune.solver": solver, "tune.max_evaluations": _integer(max_evals), "seed": _integer(seed),
+                    "tune.pareto_points": _integer(pareto)})
     result = _dctsync.tune(config_request(config, set, None, flags), None if out is None else os.fspath(out), progress)
     document, documents, _ = _finish(result, out, "tune.json")
     document["gain_table"] = documents["gain_table.json"]
@@ -116,13 +118,8 @@ def calibrate(config=None, set=None, *, solver=None, max_evals=None, seed=None, 
     nothing written. Returns calibrate.json as a dict, with ``"calibrated_config"``
     (calibrated_config.json) added.
     """
-    flags = []
-    if solver is not None:
-        flags.append(f"calibrate.solver.algorithm={json.dumps(solver)}")
-    if max_evals is not None:
-        flags.append(f"calibrate.solver.max_evaluations={int(max_evals)}")
-    if seed is not None:
-        flags.append(f"calibrate.seed={int(seed)}")
+    flags = _flags({"calibrate.solver.algorithm": solver, "calibrate.solver.max_evaluations": _integer(max_evals),
+                    "calibrate.seed": _integer(seed)})
     result = _dctsync.calibrate(config_request(config, set, None, flags), None if out is None else os.fspath(out), progress)
     document, documents, _ = _finish(result, out, "calibrate.json")
     document["calibrated_config"] = documents["calibrated_config.json"]
