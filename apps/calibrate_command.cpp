@@ -3,15 +3,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <memory>
 
 #include "apps/cli_common.hpp"
-#include "optimize/calibration/calibration_run.hpp"
+#include "apps/entry/progress_line.hpp"
 #include "optimize/solver/algorithms.hpp"
-#include "reports/calibrate/calibrate_html.hpp"
-#include "reports/calibrate/calibrate_json.hpp"
-#include "reports/io/atomic_file.hpp"
 #include "sim/config/format.hpp"
 
 namespace dctsync::apps {
@@ -34,44 +30,18 @@ struct CalibrateFlags {
 };
 
 // Shows the evaluations, the best χ² and the elapsed time on one stderr line, at most twice a second.
-optimize::ProgressCallback StderrProgress(int budget) {
+optimize::ProgressCallback StderrProgress(int budget, std::shared_ptr<ProgressLine> line) {
   auto last_shown_s = std::make_shared<double>(-1.0);
   return [=](const optimize::Progress& p) {
     if (p.elapsed_s - *last_shown_s < 0.5 && p.elapsed_s >= *last_shown_s) return true;
     *last_shown_s = p.elapsed_s;
-    const std::string best = std::isfinite(p.best_objective) ? config::FormatNumber(p.best_objective) : "-";
-    std::fprintf(stderr, "\rdctsync calibrate: %d/%d evaluations, best chi2 %s, %.0f s\033[K", p.evaluations, budget,
-                 best.c_str(), p.elapsed_s);
+    const std::string best = std::isfinite(p.best_objective) ? config::FormatNumber(p.best_objective, 4) : "-";
+    char text[160];
+    std::snprintf(text, sizeof text, "dctsync calibrate: %d/%d evaluations, best chi2 %s, %.0f s", p.evaluations, budget,
+                  best.c_str(), p.elapsed_s);
+    line->Show(text);
     return true;
   };
-}
-
-int RunCalibrateCommand(const CommonOptions& common) {
-  namespace cal = optimize::calibration;
-  const auto base = LoadConfig(common).config;
-  const auto experiments = cal::LoadExperiments(base);
-  const cal::CalibrationParameters parameters(cal::ParametersToFit(base, experiments), base, "calibrate.parameters");
-  const auto progress = ShowProgress(common) ? StderrProgress(base.calibrate.solver.max_evaluations) : optimize::ProgressCallback{};
-  const auto result = cal::RunCalibration(base, parameters, experiments, progress);
-  if (progress) std::cerr << "\n";
-  const auto folder = OutputFolder(common, "calibrate");
-  reports::WriteOutputs(folder, {{"calibrate.json", reports::CalibrateJson(base, result).dump(2) + "\n"},
-                                 {"calibrated_config.json", result.calibrated_leaves.dump(2) + "\n"},
-                                 {"calibrate.html", reports::CalibrateHtml(result)}});
-  for (const auto& e : result.estimates)
-    std::cerr << "dctsync calibrate: " << e.path << " = " << config::FormatNumber(e.value)
-              << (e.identifiable ? " [" + config::FormatNumber(e.ci95_low) + ", " + config::FormatNumber(e.ci95_high) + "] (95 %)"
-                                 : std::string(" (not identifiable)"))
-              << (e.at_bound ? " at a bound" : "") << "\n";
-  for (const auto& u : result.uncertainty.unidentifiable) std::cerr << "dctsync calibrate: " << u << "\n";
-  std::cerr << "dctsync calibrate: " << result.solver.algorithm << " " << optimize::ToString(result.solver.status)
-            << ", chi2 " << config::FormatNumber(result.objective_before) << " -> "
-            << config::FormatNumber(result.objective_after) << ", " << result.solver.evaluations << " evaluations in "
-            << config::FormatNumber(result.wall_s) << " s; wrote " << (folder / "calibrate.json").string()
-            << ", calibrated_config.json, calibrate.html\n";
-  const bool usable = optimize::IsUsable(result.solver.status) && result.uncertainty.ok;
-  if (!usable) std::cerr << "dctsync calibrate: the fit is not usable: " << result.solver.message << "; " << result.uncertainty.message << "\n";
-  return usable ? kSuccess : kResultFailure;
 }
 
 }  // namespace
@@ -92,7 +62,14 @@ void RegisterCalibrateCommand(CLI::App& app, CommandBody& selected) {
     selected = [options, flags] {
       CommonOptions with_flags = *options;
       for (const auto& s : flags->AsSets()) with_flags.sets.push_back(s);
-      return RunCalibrateCommand(with_flags);
+      const auto line = std::make_shared<ProgressLine>();
+      CalibrateProgressFactory progress;
+      if (ShowProgress(*options))
+        progress = [line](const config::Config& base) { return StderrProgress(base.calibrate.solver.max_evaluations, line); };
+      const auto folder = OutputFolder(*options, "calibrate");
+      RunOutput output = RunCalibrateCommand(Request(with_flags), folder, progress);
+      line->End();
+      return Finish(folder, output);
     };
   });
 }

@@ -5,6 +5,8 @@
 
 #include <fstream>
 
+#include "sim/config/json_text.hpp"
+
 namespace dctsync::optimize::sweep {
 namespace {
 
@@ -68,7 +70,7 @@ RunIdentity MergeShards(const std::vector<std::filesystem::path>& shards, const 
   const auto run_path = shards[0] / kRunFile;
   const config::Json run = config::ParseJsonText(config::ReadInputFile(run_path), run_path.string());
   write_atomically(out / kResultsFile, text);
-  write_atomically(out / kRunFile, merged.ToJson(run.at("config")).dump(2) + "\n");
+  write_atomically(out / kRunFile, config::JsonText(merged.ToJson(run.at("config"))));
   return merged;
 }
 

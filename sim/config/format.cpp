@@ -1,17 +1,39 @@
 #include "sim/config/format.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace dctsync::config {
 
-std::string FormatNumber(double value) {
+std::string ShortestNumber(double value) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", value);
-  return buffer;
+  char buffer[32];  // the longest shortest double, "-2.2250738585072014e-308", has 24 characters
+  const auto written = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, written.ptr);
+}
+
+std::string FormatNumber(double value, int significant_digits) {
+  if (!std::isfinite(value)) return ShortestNumber(value);
+  const int digits = std::clamp(significant_digits, 1, 17);
+  char buffer[48];  // "%.*e" rounds to the digits; parsing it back gives the nearest double to that decimal
+  std::snprintf(buffer, sizeof buffer, "%.*e", digits - 1, value);
+  const double rounded = std::strtod(buffer, nullptr);
+  // The shortest digits of the rounded value (at most `digits`), laid out as "%.<digits>g" lays
+  // them out: fixed unless the exponent is below -4 or at least `digits`.
+  char* end = std::to_chars(buffer, buffer + sizeof buffer, rounded, std::chars_format::scientific).ptr;
+  const char* e = std::find(static_cast<const char*>(buffer), static_cast<const char*>(end), 'e');
+  const int shortest = static_cast<int>(std::count_if(static_cast<const char*>(buffer), e, [](char c) { return c >= '0' && c <= '9'; }));
+  int exponent = 0;
+  std::from_chars(e + 1 + (e[1] == '+'), end, exponent);
+  if (exponent < -4 || exponent >= digits)
+    end = std::to_chars(buffer, buffer + sizeof buffer, rounded, std::chars_format::scientific, shortest - 1).ptr;
+  else
+    end = std::to_chars(buffer, buffer + sizeof buffer, rounded, std::chars_format::fixed, std::max(0, shortest - 1 - exponent)).ptr;
+  return std::string(buffer, end);
 }
 
 std::size_t EditDistance(const std::string& a, const std::string& b) {
