@@ -124,12 +124,12 @@ class PythonObjects {
         py::dict out;
         for (auto it = j.begin(); it != j.end(); ++it)
           if (PyDict_SetItem(out.ptr(), Key(it.key()).ptr(), Of(*it).ptr()) != 0) throw py::error_already_set();
-        return std::move(out);
+        return out;
       }
       case config::Json::value_t::array: {
         py::list out(j.size());
         for (std::size_t i = 0; i < j.size(); ++i) PyList_SET_ITEM(out.ptr(), static_cast<py::ssize_t>(i), Of(j[i]).release().ptr());
-        return std::move(out);
+        return out;
       }
       case config::Json::value_t::number_float: {
         const double v = j.get<double>();

@@ -13,6 +13,20 @@ std::string SweepHtml(const html::CsvTable& results, const config::Json& summary
                 sweep.at("analysis").get<std::string>() + " · seed " + summary.at("seed").dump() + " · " +
                 summary.at("cases").dump() + " cases, " + summary.at("failed").dump() + " failed");
   page.Heading("Summary");
+  // The outcome probabilities over the rows (summary.json: <event>_probability, <event>_wilson95).
+  std::vector<std::vector<html::Cell>> shares;
+  const config::Json& probabilities = summary.value("probabilities", config::Json::object());
+  const std::string suffix = "_probability";
+  for (const auto& [key, share] : probabilities.items()) {
+    if (key.size() <= suffix.size() || key.compare(key.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    const std::string event = key.substr(0, key.size() - suffix.size());
+    const config::Json& interval = probabilities.at(event + "_wilson95");
+    shares.push_back({event, html::Cell(html::FormatValue(share.get<double>()), "num"),
+                      html::Cell("[" + html::FormatValue(interval[0].get<double>()) + ", " +
+                                     html::FormatValue(interval[1].get<double>()) + "]",
+                                 "num")});
+  }
+  if (!shares.empty()) page.Table({"outcome over the rows", "probability", "95 % Wilson interval"}, shares);
   std::vector<std::vector<html::Cell>> rows;
   for (const auto& [name, m] : summary.at("metrics").items()) {
     std::vector<html::Cell> row = {name, html::Cell(m.at("count").dump(), "num")};

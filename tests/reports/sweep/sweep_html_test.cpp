@@ -75,6 +75,15 @@ TEST(SweepHtml, OneAtATimeHasATornadoPerMetric) {
   EXPECT_EQ(page.find("Margin map"), std::string::npos);
 }
 
+// A closed-loop sweep shows the outcome probabilities with their Wilson intervals (summary.json's).
+TEST(SweepHtml, ClosedLoopSweepShowsTheOutcomeProbabilities) {
+  const std::string& page = TornadoPage();
+  EXPECT_NE(page.find("95 % Wilson interval"), std::string::npos);
+  for (const char* event : {"positive.engaged_cleanly", "positive.clash", "negative.bounced"})
+    EXPECT_NE(page.find(std::string(">") + event + "<"), std::string::npos) << event;
+  EXPECT_EQ(MarginMap().find("95 % Wilson interval"), std::string::npos);  // margins only: no outcomes
+}
+
 TEST(SweepHtml, OpensOfflineAndRendersInHeadlessChromiumWithMarksInEveryPlot) {
   std::string chromium;
   for (const char* candidate : {"/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/bin/google-chrome"})
