@@ -173,7 +173,10 @@ bool SegmentsCross(std::array<double, 2> a, std::array<double, 2> b, std::array<
 void MarkCrossings(std::vector<Traced>& curves, const Window& w) {
   constexpr int kCells = 48;
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> grid(kCells * kCells);
-  auto cell = [](double v) { return std::clamp(static_cast<int>(std::floor(v * kCells)), 0, kCells - 1); };
+  auto cell = [](double v) {  // clamped before the conversion, which is undefined beyond int's range (and for NaN)
+    const double c = std::floor(v * kCells);
+    return c >= kCells - 1 ? kCells - 1 : c > 0.0 ? static_cast<int>(c) : 0;
+  };
   for (std::size_t k = 0; k < curves.size(); ++k) {
     const auto& s = curves[k].s;
     curves[k].crossed.assign(s.size(), false);

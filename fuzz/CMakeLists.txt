@@ -3,7 +3,7 @@
 # of them are also linked, with any compiler, into one replay executable `fuzz_replay` that
 # ctest runs over fuzz/corpus/<name> and fuzz/regressions/<name> (the found crashes), so that
 # CI guards them without clang.
-set(dctsync_fuzz_targets config set pressure_profile design report sweep_resume)
+set(dctsync_fuzz_targets config set pressure_profile design report sweep_resume calibration)
 # The structure-aware mutator of each target (none: libFuzzer's byte mutation).
 set(dctsync_fuzz_mutator_config json_mutator.cpp)
 set(dctsync_fuzz_mutator_pressure_profile json_mutator.cpp)
@@ -12,6 +12,7 @@ set(dctsync_fuzz_mutator_set set_mutator.cpp)
 # The library each target reads into (the sim targets build without optimize/ and reports/).
 set(dctsync_fuzz_library_report dctsync_reports)
 set(dctsync_fuzz_library_sweep_resume dctsync_optimize)
+set(dctsync_fuzz_library_calibration dctsync_optimize)
 
 add_library(dctsync_fuzz_support STATIC fuzz_support.cpp mutation_support.cpp)
 target_link_libraries(dctsync_fuzz_support PUBLIC dctsync_sim)

@@ -20,16 +20,25 @@ def walk(node, keys, strings):
         strings.add(node)
 
 
-def quoted(text):
-    return '"' + json.dumps(text, ensure_ascii=False)[1:-1] + '"'
+def entry(token):
+    """Returns `token` as a libFuzzer dictionary entry: printable ASCII as is, \\ and \" escaped, other bytes \\xNN."""
+    out = ""
+    for byte in token.encode("utf-8"):
+        char = chr(byte)
+        out += "\\" + char if char in '\\"' else char if 0x20 <= byte < 0x7F else "\\x%02X" % byte
+    return '"' + out + '"'
+
+
+def json_string(text):
+    return json.dumps(text, ensure_ascii=False)
 
 
 keys, strings = set(), set()
 walk(json.load(sys.stdin), keys, strings)
 print("# Every key and string value of `dctsync config --dump` (fuzz/make_dictionary.py), and JSON tokens.")
 for key in sorted(keys):
-    print(quoted('"' + key + '"'))
+    print(entry(json_string(key)))
 for text in sorted(strings - {""}):
-    print(quoted('"' + text + '"'))
+    print(entry(json_string(text)))
 for token in ["{", "}", "[", "]", ":", ",", "null", "true", "false", "1e999", "-0", "\\u0000", "=", "[0]", "."]:
-    print(quoted(token))
+    print(entry(token))

@@ -9,6 +9,7 @@
 #include "optimize/solver/finite_difference.hpp"
 #include "optimize/solver/optimizer.hpp"
 #include "optimize/solver/scaling.hpp"
+#include "sim/config/format.hpp"
 #include "sim/config/input_error.hpp"
 
 namespace dctsync::optimize::calibration {
@@ -165,6 +166,13 @@ std::vector<Experiment> LoadExperiments(const config::Config& base) {
     const auto& params = base.calibrate.experiments[i];
     const std::string field = "calibrate.experiments[" + std::to_string(i) + "]";
     experiments.push_back(MakeExperiment(params, field, ReadMeasuredLog(params, field), base));
+    const auto& t = experiments.back().log.t_s;
+    const double steps = (t.back() - t.front()) / base.simulation.max_step_s;
+    if (steps > sim::kMaxSimulationSteps)
+      throw config::InputError(field + ": the log " + params.file + " spans " + config::FormatNumber(t.back() - t.front()) +
+                               " s, over simulation.max_step_s = " + config::FormatNumber(base.simulation.max_step_s) +
+                               " s asks for " + config::FormatNumber(steps) + " integration steps; must be <= " +
+                               config::FormatNumber(sim::kMaxSimulationSteps) + " (the limit on simulation steps)");
     any_fitted = any_fitted || !params.holdout;
   }
   if (!any_fitted)

@@ -2,12 +2,13 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 #include "optimize/calibration/signal_units.hpp"
 #include "sim/config/format.hpp"
 #include "sim/config/input_error.hpp"
+#include "sim/config/input_limits.hpp"
+#include "sim/params/scenario_params.hpp"
 
 namespace dctsync::optimize::calibration {
 
@@ -123,15 +124,22 @@ MeasuredLog ParseMeasuredLog(const std::string& text, const std::string& file, c
   if (log.t_s.size() < 2)
     throw InputError(file + ": line " + std::to_string(lines.size()) + ": has " + std::to_string(log.t_s.size()) +
                      " data rows; a log needs at least 2");
+  const double span_s = log.t_s.back() - log.t_s.front();
+  if (!(span_s <= sim::kMaxDuration_s))
+    throw InputError(file + ": line " + std::to_string(lines.size()) + ": the log spans " + config::FormatNumber(span_s) +
+                     " s; must be <= " + config::FormatNumber(sim::kMaxDuration_s) +
+                     " s (the limit on a log's duration, as on scenario.duration_s)");
   return log;
 }
 
 MeasuredLog ReadMeasuredLog(const sim::ExperimentParams& experiment, const std::string& field) {
-  std::ifstream in(experiment.file, std::ios::binary);
-  if (!in) throw InputError(field + ".file = \"" + experiment.file + "\"; the file cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseMeasuredLog(text.str(), experiment.file, experiment, field);
+  std::string text;
+  try {
+    text = config::ReadInputFile(experiment.file);
+  } catch (const InputError& e) {
+    throw InputError(field + ".file = \"" + experiment.file + "\": " + e.what());
+  }
+  return ParseMeasuredLog(text, experiment.file, experiment, field);
 }
 
 }  // namespace dctsync::optimize::calibration

@@ -31,11 +31,12 @@ struct MeasuredLog {
 /// Parses CSV `text` of `file` for `experiment` (`field` names it in messages, e.g.
 /// "calibrate.experiments[0]"); throws config::InputError for an empty file, a missing or
 /// misnamed column, a unit that does not parse, a cell that is not a number, a row of the wrong
-/// width, a missing or non-increasing time, or fewer than two rows.
+/// width, a missing or non-increasing time, fewer than two rows, or a span above sim::kMaxDuration_s.
 MeasuredLog ParseMeasuredLog(const std::string& text, const std::string& file, const sim::ExperimentParams& experiment,
                              const std::string& field);
 
-/// Reads `experiment.file` and parses it (ParseMeasuredLog); throws config::InputError when it cannot be read.
+/// Reads `experiment.file` (config::ReadInputFile: the input-file size limit) and parses it
+/// (ParseMeasuredLog); throws config::InputError when it cannot be read or is too large.
 MeasuredLog ReadMeasuredLog(const sim::ExperimentParams& experiment, const std::string& field);
 
 }  // namespace dctsync::optimize::calibration

@@ -166,11 +166,11 @@ ValidationResult RunValidation(const std::vector<TuningCase>& cases, const Desig
   ParallelFor(
       2 * shown.size(),
       [&](std::size_t task) {
-        const auto& [index, why] = shown[task / 2];
+        const std::size_t index = shown[task / 2].first;  // not a structured binding: clang 14 cannot capture one
         ValidationFigure& f = r.figures[task / 2];
         if (task % 2 == 0) {
           f.case_name = cases[index].name;
-          f.why = why;
+          f.why = shown[task / 2].second;
           f.baseline = Excerpt([&] { return cases[index].config; });
         } else {
           f.tuned = Excerpt([&] { return WithTunedLeaves(vector, cases[index].config, tuned_x); });

@@ -91,7 +91,8 @@ Json RootLocusJson(const Model& loop, const design::LoopAnalysis& a, const char*
       if (b < poles.size()) branch.push_back(poles[b]);
     branches.push_back(PointsJson(branch));
   }
-  auto poles_at = [&](double k) { return PointsJson((den + k * num).Roots()); };
+  // Captured by name: clang 14 cannot capture a structured binding implicitly.
+  auto poles_at = [&num = num, &den = den](double k) { return PointsJson((den + k * num).Roots()); };
   return {{"plane", plane},
           {"gain", locus.gains},
           {"branches", std::move(branches)},

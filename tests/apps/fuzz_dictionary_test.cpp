@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/apps/run_dctsync.hpp"
@@ -24,6 +26,21 @@ void Collect(const nlohmann::json& j, std::vector<std::string>& out) {
   }
 }
 
+// Returns the JSON string literal of `word` as a libFuzzer dictionary entry: printable ASCII as
+// is, backslash and quote escaped, every other byte \xNN (libFuzzer's dictionary syntax).
+std::string DictionaryEntry(const std::string& word) {
+  std::string entry = "\"";
+  for (const unsigned char c : nlohmann::json(word).dump()) {
+    char hex[5];
+    std::snprintf(hex, sizeof hex, "\\x%02X", c);
+    if (c == '\\' || c == '"')
+      entry += std::string{'\\', static_cast<char>(c)};
+    else
+      entry += c >= 0x20 && c < 0x7F ? std::string(1, static_cast<char>(c)) : std::string(hex);
+  }
+  return entry + "\"";
+}
+
 TEST(FuzzDictionary, HoldsEveryConfigKeyAndStringValue) {
   const auto run = RunDctsync({"config", "--dump"});
   ASSERT_EQ(run.status, 0) << run.err;
@@ -32,7 +49,7 @@ TEST(FuzzDictionary, HoldsEveryConfigKeyAndStringValue) {
   ASSERT_GT(words.size(), 100u);
   const std::string dictionary = ReadText(DCTSYNC_SOURCE_DIR "/fuzz/config.dict");
   for (const auto& word : words) {
-    const std::string entry = "\"\\\"" + nlohmann::json(word).dump().substr(1, nlohmann::json(word).dump().size() - 2) + "\\\"\"";
+    const std::string entry = DictionaryEntry(word);
     EXPECT_NE(dictionary.find("\n" + entry + "\n"), std::string::npos) << "fuzz/config.dict lacks " << entry;
   }
 }

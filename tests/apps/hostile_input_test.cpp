@@ -70,6 +70,23 @@ TEST(HostileInput, ATwoGigabyteFileIsRefusedWithoutReadingIt) {
   ExpectRefused("config", {"--dump", "--config", folder + "/huge.json"}, "the input-file size limit", folder);
 }
 
+TEST(HostileInput, HugeOrEndlessCalibrationLogsAreRefusedNamingTheLimit) {
+  const std::string folder = MakeTempFolder("dctsync_hostile");
+  const auto experiment = [&](const std::string& file) {
+    return "calibrate.experiments=[{\"file\": \"" + folder + "/" + file +
+           R"(", "fit": ["measured_position_m"], "noise": {"measured_position_m": 1e-5}}])";
+  };
+  std::ofstream(folder + "/huge.csv").close();
+  std::filesystem::resize_file(folder + "/huge.csv", std::uintmax_t{2} << 30);  // sparse: no disk used
+  ExpectRefused("calibrate", {"--set", experiment("huge.csv")}, "the input-file size limit", folder);
+  WriteText(folder + "/endless.csv", "t_s,p1_req_Pa,p2_req_Pa,measured_position_m\n0,0,0,0\n1e9,0,0,0\n");
+  ExpectRefused("calibrate", {"--set", experiment("endless.csv")}, "must be <= 3600 s (the limit on a log's duration", folder);
+  WriteText(folder + "/long.csv", "t_s,p1_req_Pa,p2_req_Pa,measured_position_m\n0,0,0,0\n1000,0,0,0\n");
+  ExpectRefused("calibrate",
+                {"--set", experiment("long.csv"), "--set", "simulation.max_step_s=1e-9", "--set", "scenario.duration_s=0.05"},
+                "the limit on simulation steps", folder);
+}
+
 TEST(HostileInput, AbsurdSimulationsAreRefusedNamingTheLimit) {
   ExpectRefused("simulate", {"--set", "simulation.trace_interval_s=1e-15"}, "the limit on trace rows");
   ExpectRefused("simulate", {"--set", "scenario.duration_s=1e9"}, "must be finite, > 0 and <= 3600");

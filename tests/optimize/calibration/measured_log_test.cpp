@@ -89,6 +89,19 @@ TEST(MeasuredLog, RejectsTimeThatDoesNotIncrease) {
             std::string::npos);
 }
 
+// A log is replayed on the plant at every evaluation, at a cost proportional to its span: one
+// that spans more than a scenario may last is refused (1e9 ms = 10⁶ s, and 1e308 − (−1e308) = ∞).
+TEST(MeasuredLog, RejectsALogLongerThanAScenarioMayLast) {
+  auto e = PositionExperiment();
+  EXPECT_EQ(ErrorOf("t_s,p1_req_Pa,p2_req_Pa,measured_position_m\n0,0,0,0\n3600,0,0,0\n", e), "");
+  Set(e.units, "t_s", "ms");
+  EXPECT_EQ(ErrorOf("t_s,p1_req_Pa,p2_req_Pa,measured_position_m\n0,0,0,0\n1,0,0,0\n1e9,0,0,0\n", e),
+            "rig.csv: line 4: the log spans 1000000 s; must be <= 3600 s (the limit on a log's duration, as on scenario.duration_s)");
+  EXPECT_NE(ErrorOf("t_s,p1_req_Pa,p2_req_Pa,measured_position_m\n-1e308,0,0,0\n1e308,0,0,0\n", PositionExperiment())
+                .find("the log spans inf s; must be <= 3600 s"),
+            std::string::npos);
+}
+
 TEST(MeasuredLog, RejectsAUnitThatDoesNotParse) {
   auto e = PositionExperiment();
   Set(e.units, "measured_position_m", "furlong");
