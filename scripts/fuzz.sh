@@ -13,16 +13,19 @@ shift || true
 targets=("$@")
 ((${#targets[@]})) || targets=(config set pressure_profile design report sweep_resume calibration)
 
-DCTSYNC_WITH_FUZZERS=1 scripts/setup.sh  # clang-14 and libclang-rt-14-dev
+# DCTSYNC_FUZZ_PREBUILT=1 runs the targets already in build/fuzz (built before, e.g. at a higher priority).
+if [[ "${DCTSYNC_FUZZ_PREBUILT:-0}" != 1 ]]; then
+  DCTSYNC_WITH_FUZZERS=1 scripts/setup.sh  # clang-14 and libclang-rt-14-dev
 
-flags=(-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -gline-tables-only" -DDCTSYNC_BUILD_FUZZERS=ON
-       -DDCTSYNC_BUILD_TESTS=OFF -DDCTSYNC_BUILD_BENCH=OFF -DDCTSYNC_LTO=OFF)
-if command -v ccache >/dev/null; then
-  export CCACHE_BASEDIR="$PWD"
-  flags+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  flags=(-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -gline-tables-only" -DDCTSYNC_BUILD_FUZZERS=ON
+         -DDCTSYNC_BUILD_TESTS=OFF -DDCTSYNC_BUILD_BENCH=OFF -DDCTSYNC_LTO=OFF)
+  if command -v ccache >/dev/null; then
+    export CCACHE_BASEDIR="$PWD"
+    flags+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  fi
+  cmake -S . -B build/fuzz "${flags[@]}" >/dev/null
+  cmake --build build/fuzz -j "$(nproc)" --target "${targets[@]/%/_fuzzer}"
 fi
-cmake -S . -B build/fuzz "${flags[@]}" >/dev/null
-cmake --build build/fuzz -j "$(nproc)" --target "${targets[@]/%/_fuzzer}"
 
 # Targets whose input is configuration text get the dictionary of every config key.
 declare -A dictionary=([config]=1 [set]=1 [pressure_profile]=1 [report]=1 [sweep_resume]=1 [calibration]=1)

@@ -203,6 +203,13 @@ void ApplySet(const std::string& assignment, ResolvedConfig& resolved) {
     value = ParseJsonText(text, source);
   } catch (const MalformedJson&) {
     value = text;
+    try {
+      (void)value.dump();  // every string of a configuration is UTF-8 (a JSON file's are checked by the parser)
+    } catch (const Json::type_error& e) {
+      const std::string what = e.what();
+      throw InputError(source.substr(0, source.find('=') + 1) + "...: the value is neither JSON nor UTF-8 text (" +
+                       what.substr(what.rfind("] ") + 2) + "); a plain string value must be UTF-8");
+    }
   }
   // The patch names only the assigned leaf; a list element patches a copy of its whole list,
   // because list elements are read onto defaults.

@@ -62,6 +62,15 @@ TEST(ConfigErrors, UnknownKeySuggestsTheClosestName) {
   EXPECT_NE(ErrorOf({"plant.hydraulic.delay_s=1"}).find("did you mean 'hydraulics'"), std::string::npos);
 }
 
+// A --set value that is not JSON is a plain string, and every configuration string is UTF-8:
+// other bytes are refused (they made every later dump of the configuration throw).
+TEST(ConfigErrors, APlainStringValueThatIsNotUtf8IsRefused) {
+  EXPECT_EQ(ErrorOf({"scenario.description=y1\xc4\x01"}),
+            "--set scenario.description=...: the value is neither JSON nor UTF-8 text (invalid UTF-8 byte at index 3: "
+            "0x01); a plain string value must be UTF-8");
+  EXPECT_EQ(ErrorOf({"scenario.description=60 \xc2\xb0" "C"}), "");
+}
+
 TEST(ConfigErrors, WrongTypeNamesFieldValueAndExpectedType) {
   EXPECT_EQ(ErrorOf({"plant.fork.mass_kg=\"heavy\""}),
             "--set plant.fork.mass_kg=\"heavy\": plant.fork.mass_kg = \"heavy\" (string); expected a number in kg");
