@@ -8,10 +8,11 @@
 // experiment's `file` is always the scratch file holding the CSV.
 // Properties: every log kept has strictly increasing finite times and one value per row for each
 // signal it has, and every signal the fit or the kind needs; the residuals, when the replay
-// succeeds, are finite, one per finite fitted sample (and prior).
+// succeeds, are finite, one per finite fitted sample and one per prior.
 
 #include <cmath>
 #include <fstream>
+#include <set>
 
 #include "fuzz/config_round_trip.hpp"
 #include "optimize/calibration/calibration_run.hpp"
@@ -60,16 +61,18 @@ DCTSYNC_FUZZ_TARGET(calibration) {
     for (const auto& e : experiments) RequireWellFormed(e);
     const cal::CalibrationParameters parameters(cal::ParametersToFit(base, experiments), base, "calibrate.parameters");
     const cal::ResidualModel model(base, experiments, parameters);
-    std::size_t finite_samples = 0;
-    for (const auto& b : model.blocks())
-      for (std::size_t k : b.samples) {
-        const auto& measured = model.experiments()[b.experiment].log.Signal(b.signal);
-        fuzz::Require(k < measured.size() && std::isfinite(measured[k]), "a residual row points at a missing sample");
-        ++finite_samples;
-      }
+    // One row per finite sample of each fitted signal, counted from the log, then one per prior.
+    std::size_t expected_rows = 0;
+    for (const auto& e : model.experiments()) {
+      const std::set<std::string> fitted(e.params.fit.begin(), e.params.fit.end());
+      for (const auto& signal : fitted)
+        for (double v : e.log.Signal(signal)) expected_rows += std::isfinite(v) ? 1 : 0;
+    }
+    for (const auto& p : parameters.parameters()) expected_rows += p.spec.prior_mean ? 1 : 0;
+    fuzz::Require(model.size() == expected_rows, "the residual rows are not one per finite fitted sample and prior");
     std::vector<double> r;
     if (model.Residuals(parameters.Nominal(), r)) {
-      fuzz::Require(r.size() == model.size() && r.size() >= finite_samples, "the residuals are not one per fitted sample");
+      fuzz::Require(r.size() == expected_rows, "the replay gives not one residual per row");
       for (double v : r) fuzz::Require(std::isfinite(v), "a residual of a successful replay is not finite");
     }
   } catch (const config::InputError&) {  // a bad log or column map (exit 2 for the user)
