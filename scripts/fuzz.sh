@@ -6,6 +6,8 @@
 # run time, the corpus size and any crash, leak or time-out (inputs in build/fuzz/findings/NAME;
 # copy one into fuzz/regressions/NAME to have ctest replay it). Exit 1 when anything was found.
 #   scripts/fuzz.sh [SECONDS] [NAME...]      e.g. scripts/fuzz.sh 600 design
+# The time-out of one input is wall time, 20 s, or DCTSYNC_FUZZ_TIMEOUT_S (raise it when the
+# fuzzers run at a low priority on a busy machine: a starved input is not a slow one).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -34,7 +36,7 @@ summary=()
 for name in "${targets[@]}"; do
   corpus=build/fuzz/corpus/$name findings=build/fuzz/findings/$name log=build/fuzz/$name.log
   mkdir -p "$corpus" "$findings"
-  options=(-max_total_time="$seconds" -runs=1000000 -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$findings/")
+  options=(-max_total_time="$seconds" -runs=1000000 -timeout="${DCTSYNC_FUZZ_TIMEOUT_S:-20}" -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$findings/")
   [[ -n "${dictionary[$name]:-}" ]] && options+=(-dict=fuzz/config.dict)
   echo "fuzz: $name for $seconds s" >&2
   status=0 started=$SECONDS
