@@ -285,6 +285,10 @@ void ResolveDerivedFields(ResolvedConfig& resolved) {
         {"Kd_s", {given->Kd_s, computed->Kd_s}}};
     for (const auto& [field, values] : gains) {
       const std::string path = std::string("controller.transport.") + name + "." + field;
+      if (controller.transport.derive_from_model && !std::isfinite(values.second))
+        throw InputError(path + ": the gain derived from the nominal plant is " + FormatNumber(values.second) +
+                         ", not finite; the plant is outside what the derivation can use (e.g. a friction near the "
+                         "largest double), or set controller.transport.derive_from_model to false and give the gains");
       const bool given_by_user = resolved.sources.count(path) > 0;
       const bool differs = std::abs(values.first - values.second) > 1e-9 * std::abs(values.second);
       if (controller.transport.derive_from_model && given_by_user && differs)

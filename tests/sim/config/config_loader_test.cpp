@@ -71,6 +71,16 @@ TEST(ConfigErrors, APlainStringValueThatIsNotUtf8IsRefused) {
   EXPECT_EQ(ErrorOf({"scenario.description=60 \xc2\xb0" "C"}), "");
 }
 
+// Every rule accepts a friction of the largest double, but the transport gain derived from that
+// plant overflows: refused, rather than a configuration whose dump (null) does not read back.
+TEST(ConfigErrors, ADerivedGainThatIsNotFiniteIsRefused) {
+  const std::string error = ErrorOf({"plant.fork.viscous_friction_N_s_per_m=1.7976931348623157e+308"});
+  EXPECT_NE(error.find("controller.transport.before_sync.K_N_per_m: the gain derived from the nominal plant is"),
+            std::string::npos) << error;
+  EXPECT_NE(error.find("not finite"), std::string::npos) << error;
+  EXPECT_EQ(ErrorOf({"plant.fork.viscous_friction_N_s_per_m=100"}), "");
+}
+
 TEST(ConfigErrors, WrongTypeNamesFieldValueAndExpectedType) {
   EXPECT_EQ(ErrorOf({"plant.fork.mass_kg=\"heavy\""}),
             "--set plant.fork.mass_kg=\"heavy\": plant.fork.mass_kg = \"heavy\" (string); expected a number in kg");
