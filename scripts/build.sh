@@ -10,6 +10,11 @@ case "$flavour" in
   mpi)     flags=(-DCMAKE_BUILD_TYPE=Release -DDCTSYNC_WITH_MPI=ON -DDCTSYNC_BUILD_TESTS=OFF -DDCTSYNC_BUILD_BENCH=OFF) ;;
   *) echo "build.sh: unknown flavour '$flavour' (release|asan|mpi)" >&2; exit 2 ;;
 esac
+# The Python module and its tests use Debian's interpreter (setup.sh installs NumPy and pytest for
+# it), not whichever python3 comes first on PATH.
+if [[ -x /usr/bin/python3 ]]; then
+  flags+=(-DPython_EXECUTABLE=/usr/bin/python3)
+fi
 # ccache (installed by setup.sh) lets the flavours share the objects whose compile lines agree.
 if command -v ccache >/dev/null; then
   export CCACHE_BASEDIR="$PWD"
