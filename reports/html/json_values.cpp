@@ -25,6 +25,11 @@ std::string CellText(const config::Json& value) {
   if (value.is_number_integer() || value.is_number_unsigned()) return value.dump();
   if (value.is_number()) return FormatValue(value.get<double>());
   if (value.is_string()) return value.get<std::string>();
+  if (value.is_array()) {  // e.g. an interval [lo, hi], each end as its own cell would show it
+    std::string out = "[";
+    for (std::size_t i = 0; i < value.size(); ++i) out += (i ? ", " : "") + CellText(value[i]);
+    return out + "]";
+  }
   return value.dump();
 }
 

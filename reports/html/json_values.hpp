@@ -16,7 +16,7 @@ std::optional<double> OptionalNumber(const config::Json& value);
 std::vector<double> NumberArray(const config::Json& value);
 
 /// Returns the value as table text: numbers with 4 significant digits, true/false as "yes"/"no",
-/// null as "—", strings as they are, arrays and objects as compact JSON.
+/// null as "—", strings as they are, arrays as [a, b, …] of these, objects as compact JSON.
 std::string CellText(const config::Json& value);
 
 }  // namespace dctsync::reports::html

@@ -1,6 +1,7 @@
 // The HTML page builder: escaping of every text, table shape, contents.
 
 #include "reports/html/html_page.hpp"
+#include "reports/html/json_values.hpp"
 
 #include <stdexcept>
 
@@ -41,6 +42,13 @@ TEST(HtmlPage, ContentsLinkEveryTopSection) {
   EXPECT_NE(html.find("<h2 id=\"s2\">Second</h2>"), std::string::npos);
   EXPECT_EQ(html.find("href=\"#s3\""), std::string::npos);
   EXPECT_NE(html.find("@media print"), std::string::npos);
+}
+
+// An interval in a table cell reads as [lo, hi] with each end formatted like a number cell.
+TEST(CellText, FormatsTheEndsOfAnInterval) {
+  EXPECT_EQ(CellText(config::Json::array({0, 0.6576197722933469})), "[0, 0.6576]");
+  EXPECT_EQ(CellText(config::Json::array({nullptr, true})), "[—, yes]");
+  EXPECT_EQ(CellText(config::Json::array()), "[]");
 }
 
 }  // namespace
