@@ -27,7 +27,9 @@ double AutoDuration(double radius, double T, int delay_samples) {
 }
 
 StepResponse Run(const SampledStateSpace& s, double duration_s, int max_samples, bool feedback) {
-  const int n = std::clamp(static_cast<int>(std::ceil(duration_s / s.sample_time_s)) + 1, 2, max_samples);
+  // Clamped as a double first: a slow pole's duration over T may exceed int's range (or be NaN).
+  const double samples = std::ceil(duration_s / s.sample_time_s) + 1.0;
+  const int n = !(samples > 2.0) ? 2 : samples < max_samples ? static_cast<int>(samples) : std::max(2, max_samples);
   const std::vector<double> r(static_cast<std::size_t>(n), 1.0);
   StepResponse out;
   out.output = feedback ? SimulateUnityFeedback(s, r) : Simulate(s, r);
