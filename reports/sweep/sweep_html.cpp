@@ -18,7 +18,7 @@ std::string SweepHtml(const html::CsvTable& results, const config::Json& summary
   const config::Json& probabilities = summary.value("probabilities", config::Json::object());
   const std::string suffix = "_probability";
   for (const auto& [key, share] : probabilities.items()) {
-    if (key.size() <= suffix.size() || key.compare(key.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    if (key.size() <= suffix.size() || !key.ends_with(suffix)) continue;
     const std::string event = key.substr(0, key.size() - suffix.size());
     const config::Json& interval = probabilities.at(event + "_wilson95");
     shares.push_back({event, html::Cell(html::FormatValue(share.get<double>()), "num"),

@@ -83,8 +83,7 @@ Json SweepSummaryJson(const html::CsvTable& results, const Json& config, const S
     const std::string& name = results.header[c];
     for (const Share& share : kShares) {
       const std::string suffix = share.suffix;
-      if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
-        continue;
+      if (name.size() <= suffix.size() || !name.ends_with(suffix)) continue;
       const std::string event = *share.event ? name.substr(0, name.size() - suffix.size()) + share.event : name;
       const auto events = static_cast<int>(std::count_if(v.begin(), v.end(), share.counts));
       const auto p = sim::metrics::WilsonProportion(events, static_cast<int>(v.size()));
